@@ -28,6 +28,7 @@
 
 #include "core/Error.h"
 #include "core/io/Image.h"
+#include "core/io/MikkTSpace.h"
 
 namespace dermis::io {
 namespace fs = std::filesystem;
@@ -586,14 +587,10 @@ Mesh loadGltf(const fs::path& path) {
         throw Error("{}: glTF has no triangle meshes in its scene", file);
 
     validateMesh(mesh, file);
-    // Generate tangents where the file gave none, keep the ones it gave.
-    if (std::find(hasTangent.begin(), hasTangent.end(), false) != hasTangent.end()) {
-        std::vector<glm::vec4> given(mesh.vertices.size());
-        for (size_t i = 0; i < mesh.vertices.size(); ++i) given[i] = mesh.vertices[i].tangentObject;
-        computeTangents(mesh);
-        for (size_t i = 0; i < mesh.vertices.size(); ++i)
-            if (hasTangent[i]) mesh.vertices[i].tangentObject = given[i];
-    }
+    // Generate tangents where the file gave none (splitting only those vertices), keep
+    // the ones it gave.
+    if (std::find(hasTangent.begin(), hasTangent.end(), false) != hasTangent.end())
+        computeMikkTSpaceTangents(mesh, hasTangent);
     // A given tangent need not be perpendicular to the normal after a non-uniform scale.
     for (Vertex& v : mesh.vertices) {
         glm::vec3 t = glm::vec3(v.tangentObject);
@@ -759,56 +756,7 @@ void computeBounds(Mesh& mesh) {
     }
 }
 
-void computeTangents(Mesh& mesh) {
-    const size_t n = mesh.vertices.size();
-    // Sums of per-face unit directions weighted by corner angle (MikkTSpace weights
-    // this way so a vertex's result does not depend on how its fan is triangulated).
-    std::vector<glm::dvec3> tangentSum(n, glm::dvec3(0.0)), bitangentSum(n, glm::dvec3(0.0));
-    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
-        const uint32_t idx[3] = {mesh.indices[t], mesh.indices[t + 1], mesh.indices[t + 2]};
-        if (idx[0] >= n || idx[1] >= n || idx[2] >= n) continue;
-        const glm::dvec3 p0(mesh.vertices[idx[0]].posObject), p1(mesh.vertices[idx[1]].posObject),
-            p2(mesh.vertices[idx[2]].posObject);
-        const glm::dvec2 w0(mesh.vertices[idx[0]].uv), w1(mesh.vertices[idx[1]].uv),
-            w2(mesh.vertices[idx[2]].uv);
-        const glm::dvec3 e1 = p1 - p0, e2 = p2 - p0;
-        const glm::dvec2 d1 = w1 - w0, d2 = w2 - w0;
-        // Solve e = T du + V dv for T = dP/du and V = dP/dv over the triangle.
-        const double r = d1.x * d2.y - d2.x * d1.y;
-        if (!(std::abs(r) > 1e-30)) continue;  // degenerate UVs: no direction to offer
-        const glm::dvec3 dPdu = (e1 * d2.y - e2 * d1.y) / r;
-        const glm::dvec3 dPdv = (e2 * d1.x - e1 * d2.x) / r;
-        const double lu = glm::length(dPdu), lv = glm::length(dPdv);
-        if (!(lu > 0.0) || !(lv > 0.0) || !std::isfinite(lu) || !std::isfinite(lv)) continue;
-        // The bitangent points along −v: toward the image's top row (glTF convention).
-        const glm::dvec3 faceT = dPdu / lu, faceB = -dPdv / lv;
-        const glm::dvec3 p[3] = {p0, p1, p2};
-        for (int c = 0; c < 3; ++c) {
-            const glm::dvec3 a = p[(c + 1) % 3] - p[c], b = p[(c + 2) % 3] - p[c];
-            const double la = glm::length(a), lb = glm::length(b);
-            if (!(la > 0.0) || !(lb > 0.0)) continue;
-            const double angle = std::acos(std::clamp(glm::dot(a, b) / (la * lb), -1.0, 1.0));
-            tangentSum[idx[c]] += faceT * angle;
-            bitangentSum[idx[c]] += faceB * angle;
-        }
-    }
-    for (size_t i = 0; i < n; ++i) {
-        Vertex& v = mesh.vertices[i];
-        const glm::dvec3 normal(v.normalObject);
-        const glm::dvec3 bitangent = bitangentSum[i];
-        // Gram–Schmidt against the normal; if the accumulated tangent is (nearly)
-        // parallel to the normal or absent, derive it from the bitangent, then from
-        // anything perpendicular.
-        glm::dvec3 t = tangentSum[i] - normal * glm::dot(normal, tangentSum[i]);
-        if (glm::length(t) <= 1e-9 * std::max(1.0, glm::length(tangentSum[i]))) {
-            t = glm::cross(bitangent, normal);
-            if (glm::length(t) <= 1e-12) t = glm::dvec3(anyPerpendicular(v.normalObject));
-        }
-        t = glm::normalize(t);
-        const double handedness = glm::dot(glm::cross(normal, t), bitangent);
-        v.tangentObject = glm::vec4(glm::vec3(t), handedness < 0.0 ? -1.0f : 1.0f);
-    }
-}
+void computeTangents(Mesh& mesh) { computeMikkTSpaceTangents(mesh); }
 
 Mesh makePlane(float sizeX, float sizeY, int segX, int segY) {
     if (!(sizeX > 0.0f) || !(sizeY > 0.0f) || !std::isfinite(sizeX) || !std::isfinite(sizeY))

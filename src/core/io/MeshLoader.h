@@ -6,8 +6,9 @@
 // glTF's v (v = 0 is the image's top row), bounds computed, and a unit tangent along +u
 // with w = ±1 chosen so that
 //     bitangent = cross(normal, tangent.xyz) * tangent.w
-// points along −v, i.e. toward the image's top row. That is the glTF / MikkTSpace
-// convention (MikkTSpace as Blender runs it, on v-up UVs), so a tangent-space normal map
+// points along −v, i.e. toward the image's top row. Generated tangents are MikkTSpace
+// (MikkTSpace.h) in the glTF convention (MikkTSpace as Blender runs it, on v-up UVs),
+// the frame bakers bake normal maps in, so a tangent-space normal map
 // with +Y up (green = up in the image, OpenGL style) decodes as
 //     n = normalize(mat3(T, B, N) * (2 * texel - 1)).
 // A flat plane in XY facing +Z with u along +X therefore gets tangent (1, 0, 0, +1).
@@ -29,20 +30,22 @@ namespace dermis::io {
 //                 transforms applied; winding is flipped under mirroring transforms.
 //                 Skinned meshes are taken in their bind pose: as glTF prescribes, the
 //                 node transform of a skinned mesh is ignored and skinning is not run.
-//                 TANGENT is used when present, otherwise generated. Images are not
+//                 TANGENT is used when present, otherwise generated (MikkTSpace;
+//                 vertices may be split, see computeTangents). Images are not
 //                 decoded. Geometry-compression extensions (Draco, meshopt) → Error.
 //   .obj          tinyobjloader; polygons triangulated; corners deduplicated by their
 //                 (v, vt, vn) index triple; v flipped (v' = 1 − v) to glTF's convention;
-//                 tangents generated. Materials are not read.
+//                 tangents generated (MikkTSpace). Materials are not read.
 // Mesh::name is the file name.
 Mesh loadMesh(const std::filesystem::path& path);
 
-// (Re)computes tangentObject for every vertex from positions, normals and UVs, in the
-// convention above (MikkTSpace-style: per-triangle tangent and bitangent from the UV
-// derivatives, weighted by the corner angle, Gram–Schmidt against the vertex normal,
-// handedness in w). Triangles with degenerate UVs contribute nothing; a vertex left
-// with no usable direction gets a unit vector perpendicular to its normal (w = +1).
-// Indices must be in range (loaders validate them first).
+// (Re)computes tangentObject for every vertex from positions, normals and UVs: MikkTSpace
+// (MikkTSpace.h, computeMikkTSpaceTangents), in the convention above, so normal maps
+// baked by Blender, Substance or xNormal decode as baked. A vertex whose triangles
+// disagree (mirrored UVs meet there) is split into copies, one per tangent frame, and
+// the triangles re-indexed: the mesh may gain vertices. Triangles with degenerate UVs
+// take their group's frame; a vertex that no frame reaches gets a unit vector
+// perpendicular to its normal (w = +1). Indices must be in range (loaders validate them).
 void computeTangents(Mesh& mesh);
 
 // Recomputes boundsMin / boundsMax from the vertex positions (zero for an empty mesh).
