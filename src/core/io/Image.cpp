@@ -5,6 +5,8 @@
 // only includes their declarations, so no *_IMPLEMENTATION macro may be defined here.
 #include <stb/stb_image.h>
 #include <stb/stb_image_write.h>
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <tinyexr.h>
 #include <unistd.h>
 
@@ -20,8 +22,10 @@
 #include <initializer_list>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "core/Error.h"
+#include "core/io/MessageText.h"
 
 namespace dermis::io {
 namespace fs = std::filesystem;
@@ -338,55 +342,150 @@ void checkImage(const fs::path& path, int width, int height, int channels, size_
 
 // ---- files ---------------------------------------------------------------------
 
-std::vector<uint8_t> readFileBytes(const fs::path& path) {
-    std::error_code ec;
-    const auto status = fs::status(path, ec);
-    if (!fs::exists(status)) throw Error("{}: file not found", path.string());
-    if (fs::is_directory(status)) throw Error("{}: is a folder, not a file", path.string());
+namespace {
 
-    std::unique_ptr<FILE, int (*)(FILE*)> file(std::fopen(path.c_str(), "rb"), &std::fclose);
-    if (!file) throw Error("{}: cannot open ({})", path.string(), std::strerror(errno));
+// "256 MiB", "2 GiB", or bytes.
+std::string sizeText(uint64_t bytes) {
+    if (bytes >= (uint64_t(1) << 30) && bytes % (uint64_t(1) << 30) == 0)
+        return fmt::format("{} GiB", bytes >> 30);
+    if (bytes >= (uint64_t(1) << 20) && bytes % (uint64_t(1) << 20) == 0)
+        return fmt::format("{} MiB", bytes >> 20);
+    return fmt::format("{} bytes", bytes);
+}
+
+// Closes a descriptor once; close() reports the last write error on some file systems,
+// so the writer calls it explicitly and checks it.
+struct Fd {
+    int fd = -1;
+    ~Fd() {
+        if (fd >= 0) ::close(fd);
+    }
+    int release() { return std::exchange(fd, -1); }
+};
+
+// write() until all bytes are out; false with errno set on failure.
+bool writeAll(int fd, std::span<const uint8_t> bytes) {
+    size_t done = 0;
+    while (done < bytes.size()) {
+        const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+        if (n < 0) {
+            if (errno == EINTR) continue;
+            return false;
+        }
+        if (n == 0) {
+            errno = EIO;
+            return false;
+        }
+        done += size_t(n);
+    }
+    return true;
+}
+
+// The file `path` names after following symbolic links (a dangling link: the file it
+// would create). Relative link targets are relative to the link's folder.
+fs::path followLinks(const fs::path& path, const std::string& name) {
+    fs::path target = path;
+    for (int hops = 0;; ++hops) {
+        std::error_code ec;
+        if (!fs::is_symlink(fs::symlink_status(target, ec))) return target;
+        if (hops == 40)
+            throw Error("{}: cannot write (too many levels of symbolic links)", name);
+        const fs::path link = fs::read_symlink(target, ec);
+        if (ec) throw Error("{}: cannot write ({})", name, ec.message());
+        target = link.is_absolute() ? link : target.parent_path() / link;
+    }
+}
+
+}  // namespace
+
+std::vector<uint8_t> readFileBytes(const fs::path& path, uint64_t maxBytes) {
+    const std::string name = displayPath(path);
+    // O_NONBLOCK: a FIFO must not block the open; it is refused below like a device.
+    Fd file{::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY | O_NONBLOCK)};
+    if (file.fd < 0) {
+        if (errno == ENOENT || errno == ENOTDIR) throw Error("{}: file not found", name);
+        throw Error("{}: cannot open ({})", name, std::strerror(errno));
+    }
+    struct stat st {};
+    if (::fstat(file.fd, &st) != 0)
+        throw Error("{}: cannot read ({})", name, std::strerror(errno));
+    if (S_ISDIR(st.st_mode)) throw Error("{}: is a folder, not a file", name);
+    if (!S_ISREG(st.st_mode))
+        throw Error("{}: is not a regular file (a device, FIFO or socket)", name);
+    auto tooLarge = [&](uint64_t size) {
+        return Error("{}: file is too large ({} bytes; the limit is {})", name, size,
+                     sizeText(maxBytes));
+    };
+    if (uint64_t(st.st_size) > maxBytes) throw tooLarge(uint64_t(st.st_size));
+
     std::vector<uint8_t> bytes;
-    std::error_code sizeError;
-    const auto expectedSize = fs::file_size(path, sizeError);
-    if (!sizeError) bytes.reserve(size_t(expectedSize));
+    bytes.reserve(size_t(st.st_size));
     uint8_t buffer[1 << 16];
     for (;;) {
-        const size_t n = std::fread(buffer, 1, sizeof buffer, file.get());
+        const ssize_t n = ::read(file.fd, buffer, sizeof buffer);
+        if (n < 0) {
+            if (errno == EINTR) continue;
+            throw Error("{}: cannot read ({})", name, std::strerror(errno));
+        }
+        if (n == 0) break;
+        // A file that grows while it is read (or a /proc file, which reports size 0).
+        if (bytes.size() + size_t(n) > maxBytes) throw tooLarge(bytes.size() + size_t(n));
         bytes.insert(bytes.end(), buffer, buffer + n);
-        if (n < sizeof buffer) break;
     }
-    if (std::ferror(file.get()))
-        throw Error("{}: cannot read ({})", path.string(), std::strerror(errno));
     return bytes;
 }
 
 void writeFileAtomic(const fs::path& path, std::span<const uint8_t> bytes) {
-    // The temporary lives in the destination folder so the rename stays on one file
-    // system and is atomic; pid + counter keep concurrent writers apart.
-    static std::atomic<unsigned> counter{0};
-    const fs::path folder = path.has_parent_path() ? path.parent_path() : fs::path(".");
-    const fs::path temp = folder / fmt::format(".{}.{}.{}.tmp", path.filename().string(),
-                                               long(::getpid()), counter++);
+    const std::string name = displayPath(path);
     auto fail = [&](const std::string& reason) {
-        std::error_code ignored;
-        fs::remove(temp, ignored);
-        throw Error("{}: cannot write ({})", path.string(), reason);
+        throw Error("{}: cannot write ({})", name, reason);
     };
-
-    FILE* file = std::fopen(temp.c_str(), "wb");
-    if (!file) fail(std::strerror(errno));
-    const size_t written = bytes.empty() ? 0 : std::fwrite(bytes.data(), 1, bytes.size(), file);
-    const int writeErrno = errno;
-    const bool flushed = std::fflush(file) == 0;
-    const int flushErrno = errno;
-    const bool closed = std::fclose(file) == 0;
-    if (written != bytes.size()) fail(std::strerror(writeErrno));
-    if (!flushed || !closed) fail(std::strerror(flushErrno));
-
+    // Through a symbolic link to what it names, so the link is kept.
+    const fs::path target = followLinks(path, name);
     std::error_code ec;
-    fs::rename(temp, path, ec);
-    if (ec) fail(ec.message());
+    const fs::file_status targetStatus = fs::status(target, ec);
+    if (fs::is_directory(targetStatus)) fail("it is a folder");
+
+    if (fs::exists(targetStatus) && !fs::is_regular_file(targetStatus)) {
+        // A device or FIFO cannot be replaced by a rename; write to it directly.
+        Fd file{::open(target.c_str(), O_WRONLY | O_CLOEXEC | O_NOCTTY)};
+        if (file.fd < 0) fail(std::strerror(errno));
+        if (!writeAll(file.fd, bytes)) fail(std::strerror(errno));
+        // Devices and FIFOs need not support fsync (EINVAL, ENOTSUP).
+        if (::fsync(file.fd) != 0 && errno != EINVAL && errno != ENOTSUP && errno != EROFS)
+            fail(std::strerror(errno));
+        if (::close(file.release()) != 0) fail(std::strerror(errno));
+        return;
+    }
+
+    // The temporary lives in the destination folder so the rename stays on one file
+    // system and is atomic; mkstemp keeps concurrent writers apart, and its short name
+    // keeps a destination name of up to NAME_MAX bytes legal.
+    const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
+    std::string temp = (folder / ".dermis-XXXXXX").string();
+    Fd file{::mkstemp(temp.data())};
+    if (file.fd < 0) fail(std::strerror(errno));
+    auto failTemp = [&](int error) {
+        if (file.fd >= 0) ::close(file.release());
+        ::unlink(temp.c_str());
+        fail(std::strerror(error));
+    };
+    // mkstemp creates the file 0600; an output gets the usual 0666 & ~umask, or the mode
+    // of the file it replaces.
+    mode_t mode = 0;
+    if (fs::is_regular_file(targetStatus)) {
+        struct stat st {};
+        mode = ::stat(target.c_str(), &st) == 0 ? st.st_mode & 07777 : 0644;
+    } else {
+        const mode_t mask = ::umask(0);
+        ::umask(mask);
+        mode = 0666 & ~mask;
+    }
+    if (::fchmod(file.fd, mode) != 0) failTemp(errno);
+    if (!writeAll(file.fd, bytes)) failTemp(errno);
+    if (::fsync(file.fd) != 0) failTemp(errno);
+    if (::close(file.release()) != 0) failTemp(errno);
+    if (::rename(temp.c_str(), target.c_str()) != 0) failTemp(errno);
 }
 
 // ---- loading -------------------------------------------------------------------

@@ -82,12 +82,26 @@ void writeImage(const std::filesystem::path& path, const ImageF& linear);
 
 // ---- files ---------------------------------------------------------------------
 
-// The whole file. Throws Error ("<path>: file not found", "<path>: cannot read (...)").
-std::vector<uint8_t> readFileBytes(const std::filesystem::path& path);
+// Size limits on input files (docs/scene-format.md, "Limits"): scene files and `dermis
+// fit` parameter files are text; meshes, glTF buffers and images are data.
+constexpr uint64_t kMaxDocumentFileBytes = uint64_t(256) << 20;  // 256 MiB
+constexpr uint64_t kMaxDataFileBytes = uint64_t(2) << 30;        // 2 GiB
 
-// Writes `bytes` to a temporary file beside `path`, then renames it over `path`.
+// The whole file, which must be a regular file (symbolic links are followed) of at most
+// `maxBytes`: a folder, a device such as /dev/zero, a FIFO or a socket is refused
+// before anything is read. Throws Error ("<path>: file not found", "<path>: is a
+// folder, not a file", "<path>: is not a regular file (a device, FIFO or socket)",
+// "<path>: file is too large (N bytes; the limit is 256 MiB)", "<path>: cannot read (...)").
+std::vector<uint8_t> readFileBytes(const std::filesystem::path& path,
+                                   uint64_t maxBytes = kMaxDataFileBytes);
+
+// Writes `bytes` to a temporary file beside `path` (".dermis-XXXXXX", so a name of up
+// to NAME_MAX bytes stays legal), flushes it to disk, then renames it over `path`.
 // On any failure the temporary is removed and Error names `path` and the reason.
-// The destination folder must exist (it is not created).
+// The destination folder must exist (it is not created). When `path` is a symbolic
+// link, the file it points to is written: a regular file (or a missing one) is replaced
+// atomically and the link kept; a non-regular target (a device such as /dev/full or
+// /dev/null, a FIFO) is written directly, and a failed write (ENOSPC) is an Error.
 void writeFileAtomic(const std::filesystem::path& path, std::span<const uint8_t> bytes);
 
 // ---- checks and colour ---------------------------------------------------------

@@ -28,6 +28,8 @@
 
 #include "core/Error.h"
 #include "core/io/Image.h"
+#include "core/io/JsonDepth.h"
+#include "core/io/MessageText.h"
 #include "core/io/MikkTSpace.h"
 
 namespace dermis::io {
@@ -38,6 +40,9 @@ namespace {
 // Guards against absurd element counts in hostile files before anything is allocated:
 // 2^28 vertices is 16 GiB of dermis::Vertex, far beyond any mesh this renderer takes.
 constexpr uint64_t kMaxElements = uint64_t(1) << 28;
+// An accessor without a buffer view is zeros (plus sparse values): its count costs no
+// bytes in the file, so it is bounded on its own (1 Mi elements, 12 MiB of VEC3 floats).
+constexpr uint64_t kMaxElementsWithoutBufferView = uint64_t(1) << 20;
 
 const char* const kNoUvsMessage =
     "{}: mesh has no TEXCOORD_0 / vt; texture-space diffusion needs UVs";
@@ -142,7 +147,11 @@ void validateMesh(Mesh& mesh, const std::string& file) {
 class GltfReader {
 public:
     GltfReader(const tinygltf::Model& model, std::string file)
-        : mModel(model), mFile(std::move(file)) {}
+        : mModel(model), mFile(std::move(file)) {
+        for (const auto* list : {&model.extensionsUsed, &model.extensionsRequired})
+            for (const std::string& ext : *list)
+                if (ext == "KHR_mesh_quantization") mQuantized = true;
+    }
 
     // `count * components` floats of accessor `index`, converted from its component type
     // (normalized integers map to [0, 1] / [−1, 1] as glTF specifies). Validates every
@@ -153,13 +162,15 @@ public:
             throw Error("{}: accessor {} ({}) has type {}, expected {}", mFile, index, what,
                         typeName(acc.type), typeName(expectedType));
         const int components = tinygltf::GetNumComponentsInType(uint32_t(acc.type));
+        // Every byte range is checked before the output is allocated for acc.count.
+        const Layout layout = checkLayout(acc, index, what);
         std::vector<float> out(size_t(acc.count) * size_t(components), 0.0f);
         auto store = [&](const uint8_t* element, size_t dst) {
             for (int c = 0; c < components; ++c)
                 out[dst * size_t(components) + size_t(c)] =
                     component(element, c, acc.componentType, acc.normalized, index);
         };
-        forEachElement(acc, index, what, store);
+        forEachElement(acc, layout, index, what, store);
         return out;
     }
 
@@ -175,14 +186,79 @@ public:
                 "{}: accessor {} (indices) has component type {}, expected an unsigned "
                 "integer type",
                 mFile, index, acc.componentType);
+        const Layout layout = checkLayout(acc, index, "indices");
         std::vector<uint32_t> out(acc.count, 0);
-        forEachElement(acc, index, "indices", [&](const uint8_t* element, size_t dst) {
+        forEachElement(acc, layout, index, "indices", [&](const uint8_t* element, size_t dst) {
             out[dst] = unsignedComponent(element, acc.componentType);
         });
         return out;
     }
 
+    // The component types glTF 2.0 allows for a vertex attribute (§3.7.2.1), widened by
+    // KHR_mesh_quantization when the file declares it. Throws Error naming the accessor.
+    void checkVertexFormat(int index, const char* what) const {
+        const bool quantized = mQuantized;
+        const tinygltf::Accessor& acc = accessor(index, what);
+        const int t = acc.componentType;
+        const bool n = acc.normalized;
+        const bool isFloat = t == TINYGLTF_COMPONENT_TYPE_FLOAT;
+        const bool byteOrShort = t == TINYGLTF_COMPONENT_TYPE_BYTE ||
+                                 t == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+                                 t == TINYGLTF_COMPONENT_TYPE_SHORT ||
+                                 t == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+        const bool signedNormalized =
+            n && (t == TINYGLTF_COMPONENT_TYPE_BYTE || t == TINYGLTF_COMPONENT_TYPE_SHORT);
+        const bool unsignedNormalized = n && (t == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+                                              t == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
+        const std::string_view name = what;
+        bool core = isFloat, extension = false;
+        const char* coreRule = "FLOAT";
+        const char* extensionRule = "FLOAT or (normalized) BYTE, UNSIGNED_BYTE, SHORT, UNSIGNED_SHORT";
+        if (name == "POSITION") {
+            extension = byteOrShort;
+        } else if (name == "NORMAL" || name == "TANGENT") {
+            extension = signedNormalized;
+            extensionRule = "FLOAT or normalized BYTE or SHORT";
+        } else if (name.starts_with("TEXCOORD")) {
+            core = isFloat || unsignedNormalized;
+            coreRule = "FLOAT or normalized UNSIGNED_BYTE or UNSIGNED_SHORT";
+            extension = byteOrShort;
+        }
+        if (core || (quantized && extension)) return;
+        const std::string got = fmt::format("{}{}", n ? "normalized " : "", componentTypeName(t));
+        if (quantized)
+            throw Error("{}: accessor {} ({}) has component type {}; with KHR_mesh_quantization {} must be {}",
+                        mFile, index, what, got, what, extensionRule);
+        throw Error(
+            "{}: accessor {} ({}) has component type {}; {} must be {} unless the file declares "
+            "KHR_mesh_quantization",
+            mFile, index, what, got, what, coreRule);
+    }
+
 private:
+    static std::string componentTypeName(int t) {
+        switch (t) {
+            case TINYGLTF_COMPONENT_TYPE_BYTE:
+                return "BYTE";
+            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+                return "UNSIGNED_BYTE";
+            case TINYGLTF_COMPONENT_TYPE_SHORT:
+                return "SHORT";
+            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+                return "UNSIGNED_SHORT";
+            case TINYGLTF_COMPONENT_TYPE_INT:
+                return "INT";
+            case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+                return "UNSIGNED_INT";
+            case TINYGLTF_COMPONENT_TYPE_FLOAT:
+                return "FLOAT";
+            case TINYGLTF_COMPONENT_TYPE_DOUBLE:
+                return "DOUBLE";
+            default:
+                return std::to_string(t);
+        }
+    }
+
     const tinygltf::Accessor& accessor(int index, const char* what) const {
         if (index < 0 || size_t(index) >= mModel.accessors.size())
             throw Error("{}: {} refers to accessor {}, but the file has {}", mFile, what, index,
@@ -228,25 +304,40 @@ private:
         return data.data() + view.byteOffset + offset;
     }
 
-    template <typename Store>
-    void forEachElement(const tinygltf::Accessor& acc, int index, const char* what,
-                        Store&& store) const {
+    // Where an accessor's bytes are, every range checked against its buffer view and
+    // buffer (and the count without a buffer view bounded) before anything is allocated
+    // for acc.count elements: a 600-byte file that claims 2^28 vertices fails here.
+    struct Layout {
+        const uint8_t* base = nullptr;  // null: no buffer view, the values are zeros
+        uint64_t stride = 0, elementSize = 0;
+        const uint8_t* sparseIndices = nullptr;
+        const uint8_t* sparseValues = nullptr;
+        uint64_t sparseCount = 0, sparseIndexSize = 0;
+        int sparseIndexType = 0;
+    };
+
+    Layout checkLayout(const tinygltf::Accessor& acc, int index, const char* what) const {
+        Layout l;
         const uint64_t componentSize =
             uint64_t(tinygltf::GetComponentSizeInBytes(uint32_t(acc.componentType)));
-        const uint64_t elementSize =
+        l.elementSize =
             componentSize * uint64_t(tinygltf::GetNumComponentsInType(uint32_t(acc.type)));
         if (acc.bufferView >= 0) {
             if (size_t(acc.bufferView) >= mModel.bufferViews.size())
                 throw Error("{}: accessor {} ({}) refers to buffer view {}, but the file has {}",
                             mFile, index, what, acc.bufferView, mModel.bufferViews.size());
             const tinygltf::BufferView& view = mModel.bufferViews[size_t(acc.bufferView)];
-            const uint64_t stride = view.byteStride ? uint64_t(view.byteStride) : elementSize;
-            if (stride < elementSize || stride > (1u << 16))
+            l.stride = view.byteStride ? uint64_t(view.byteStride) : l.elementSize;
+            if (l.stride < l.elementSize || l.stride > (1u << 16))
                 throw Error("{}: accessor {} ({}) has byte stride {} for {}-byte elements", mFile,
-                            index, what, stride, elementSize);
-            const uint8_t* base = viewData(acc.bufferView, acc.byteOffset, stride, acc.count,
-                                           elementSize, index, what);
-            for (size_t i = 0; i < acc.count; ++i) store(base + i * stride, i);
+                            index, what, l.stride, l.elementSize);
+            l.base = viewData(acc.bufferView, acc.byteOffset, l.stride, acc.count, l.elementSize,
+                              index, what);
+        } else if (acc.count > kMaxElementsWithoutBufferView) {
+            throw Error(
+                "{}: accessor {} ({}) has {} elements but no buffer view (at most {} without "
+                "one)",
+                mFile, index, what, acc.count, kMaxElementsWithoutBufferView);
         }
         // No buffer view: the values are zeros (glTF 2.0 §3.6.2.3), then sparse ones.
         if (acc.sparse.isSparse) {
@@ -254,30 +345,40 @@ private:
             if (sparse.count < 0 || uint64_t(sparse.count) > acc.count)
                 throw Error("{}: accessor {} ({}) has {} sparse values for {} elements", mFile,
                             index, what, sparse.count, acc.count);
-            const int indexType = sparse.indices.componentType;
-            const uint64_t indexSize =
-                uint64_t(std::max(0, tinygltf::GetComponentSizeInBytes(uint32_t(indexType))));
-            if (indexType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
-                indexType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
-                indexType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
+            l.sparseIndexType = sparse.indices.componentType;
+            l.sparseIndexSize = uint64_t(
+                std::max(0, tinygltf::GetComponentSizeInBytes(uint32_t(l.sparseIndexType))));
+            if (l.sparseIndexType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+                l.sparseIndexType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+                l.sparseIndexType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
                 throw Error("{}: accessor {} ({}) has sparse indices of component type {}", mFile,
-                            index, what, indexType);
-            const uint64_t n = uint64_t(sparse.count);
-            const uint8_t* indices = viewData(sparse.indices.bufferView,
-                                              uint64_t(std::max(0, sparse.indices.byteOffset)),
-                                              indexSize, n, indexSize, index, what);
-            const uint8_t* values =
+                            index, what, l.sparseIndexType);
+            l.sparseCount = uint64_t(sparse.count);
+            l.sparseIndices = viewData(sparse.indices.bufferView,
+                                       uint64_t(std::max(0, sparse.indices.byteOffset)),
+                                       l.sparseIndexSize, l.sparseCount, l.sparseIndexSize, index,
+                                       what);
+            l.sparseValues =
                 viewData(sparse.values.bufferView, uint64_t(std::max(0, sparse.values.byteOffset)),
-                         elementSize, n, elementSize, index, what);
-            for (uint64_t k = 0; k < n; ++k) {
-                const uint32_t target = unsignedComponent(indices + k * indexSize, indexType);
-                if (target >= acc.count)
-                    throw Error(
-                        "{}: accessor {} ({}) has sparse index {} out of range ({} "
-                        "elements)",
-                        mFile, index, what, target, acc.count);
-                store(values + k * elementSize, size_t(target));
-            }
+                         l.elementSize, l.sparseCount, l.elementSize, index, what);
+        }
+        return l;
+    }
+
+    template <typename Store>
+    void forEachElement(const tinygltf::Accessor& acc, const Layout& l, int index,
+                        const char* what, Store&& store) const {
+        if (l.base)
+            for (size_t i = 0; i < acc.count; ++i) store(l.base + i * l.stride, i);
+        for (uint64_t k = 0; k < l.sparseCount; ++k) {
+            const uint32_t target =
+                unsignedComponent(l.sparseIndices + k * l.sparseIndexSize, l.sparseIndexType);
+            if (target >= acc.count)
+                throw Error(
+                    "{}: accessor {} ({}) has sparse index {} out of range ({} "
+                    "elements)",
+                    mFile, index, what, target, acc.count);
+            store(l.sparseValues + k * l.elementSize, size_t(target));
         }
     }
 
@@ -362,6 +463,7 @@ private:
 
     const tinygltf::Model& mModel;
     std::string mFile;
+    bool mQuantized = false;  // KHR_mesh_quantization declared
 };
 
 // Meshes do not need texture images; skipping the decode keeps loads fast and makes a
@@ -369,6 +471,154 @@ private:
 bool skipImage(tinygltf::Image*, const int, std::string*, std::string*, int, int,
                const unsigned char*, int, void*) {
     return true;
+}
+
+// glTF 2.0 §3.12: a loader must refuse a file that requires an extension it does not
+// implement. dermis implements KHR_mesh_quantization (quantized attributes); it reads
+// geometry only, but a required extension can change what the geometry means.
+void checkRequiredExtensions(const std::vector<std::string>& required, const std::string& file) {
+    for (const std::string& ext : required) {
+        if (ext == "KHR_mesh_quantization") continue;
+        const bool compression = ext == "KHR_draco_mesh_compression" ||
+                                 ext == "EXT_meshopt_compression" ||
+                                 ext == "KHR_meshopt_compression";
+        throw Error("{}: glTF requires extension {}, which dermis does not support{}", file,
+                    quotedInput(ext),
+                    compression ? " (re-export without geometry compression)" : "");
+    }
+}
+
+// The JSON of a .gltf, or the JSON chunk of a .glb; empty when the container is
+// malformed (tinygltf then says how).
+std::string_view gltfJsonText(const std::vector<uint8_t>& bytes, bool binary) {
+    if (!binary) return {reinterpret_cast<const char*>(bytes.data()), bytes.size()};
+    if (bytes.size() < 20) return {};
+    uint32_t chunkLength = 0, chunkType = 0;
+    std::memcpy(&chunkLength, bytes.data() + 12, 4);
+    std::memcpy(&chunkType, bytes.data() + 16, 4);
+    if (chunkType != 0x4E4F534Au || chunkLength > bytes.size() - 20) return {};
+    return {reinterpret_cast<const char*>(bytes.data() + 20), chunkLength};
+}
+
+// A buffer's or image's uri: a data: URI, or a relative reference resolved inside the
+// glTF file's folder. Refused: other schemes, absolute paths and '..' that leaves the
+// folder (a file must not make dermis read /etc/passwd as geometry). Percent escapes are
+// decoded first, as tinygltf decodes them.
+void checkGltfUri(const std::string& uri, const std::string& where, const std::string& file) {
+    if (tinygltf::IsDataURI(uri)) return;
+    std::string decoded;
+    for (size_t i = 0; i < uri.size(); ++i) {
+        if (uri[i] == '%' && i + 2 < uri.size() && std::isxdigit(uint8_t(uri[i + 1])) &&
+            std::isxdigit(uint8_t(uri[i + 2]))) {
+            decoded += char(std::stoi(uri.substr(i + 1, 2), nullptr, 16));
+            i += 2;
+        } else {
+            decoded += uri[i] == '+' ? ' ' : uri[i];
+        }
+    }
+    auto refuse = [&](const char* why) {
+        throw Error("{}: {} {} {}", file, where, quotedInput(uri), why);
+    };
+    if (decoded.empty()) refuse("is empty");
+    if (decoded.find('\0') != std::string::npos) refuse("contains a NUL byte");
+    const size_t colon = decoded.find(':');
+    if (colon != std::string::npos && colon > 0 && std::isalpha(uint8_t(decoded[0])) &&
+        decoded.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789+.-") ==
+            colon)
+        refuse("has a URI scheme; only data: URIs and file names relative to the glTF file are read");
+    if (decoded[0] == '/' || decoded[0] == '\\')
+        refuse("is an absolute path; a file it names must be relative to the glTF file's folder");
+    const fs::path normal = fs::path(decoded).lexically_normal();
+    if (normal.empty() || *normal.begin() == "..")
+        refuse("leaves the glTF file's folder; the files it names must be inside it");
+}
+
+// Checks the glTF document before tinygltf reads it and the files it names: nesting
+// depth (kMaxJsonDepth, counted by the parser before the deep levels are built; tinygltf
+// recurses on extras), required extensions, and every buffer and image uri.
+void checkGltfDocument(std::string_view text, const std::string& file) {
+    if (text.empty()) return;
+    nlohmann::json doc;
+    try {
+        doc = nlohmann::json::parse(
+            text.begin(), text.end(),
+            [&file](int depth, nlohmann::json::parse_event_t e, nlohmann::json& parsed) {
+                checkJsonDepth(depth, e, file);
+                // Only these top-level members are kept; tinygltf reads the rest.
+                if (e == nlohmann::json::parse_event_t::key && depth == 1) {
+                    const auto& key = parsed.get_ref<const std::string&>();
+                    return key == "extensionsRequired" || key == "buffers" || key == "images";
+                }
+                return true;
+            });
+    } catch (const nlohmann::json::exception&) {
+        return;  // not JSON: tinygltf reports it
+    }
+    if (!doc.is_object()) return;
+    if (const auto it = doc.find("extensionsRequired"); it != doc.end() && it->is_array()) {
+        std::vector<std::string> required;
+        for (const auto& e : *it)
+            if (e.is_string()) required.push_back(e.get<std::string>());
+        checkRequiredExtensions(required, file);
+    }
+    for (const char* list : {"buffers", "images"}) {
+        const auto it = doc.find(list);
+        if (it == doc.end() || !it->is_array()) continue;
+        for (size_t i = 0; i < it->size(); ++i) {
+            const auto& entry = (*it)[i];
+            if (!entry.is_object()) continue;
+            const auto uri = entry.find("uri");
+            if (uri != entry.end() && uri->is_string())
+                checkGltfUri(uri->get<std::string>(), fmt::format("{}[{}].uri", list, i), file);
+        }
+    }
+}
+
+// tinygltf's file access, replaced: no shell-style expansion of names, no fallback to
+// the working folder, only files inside the glTF file's folder, read with
+// readFileBytes (regular files only, size-limited: a uri naming a folder or /dev/zero is
+// an error, not a read until memory runs out).
+struct GltfFiles {
+    fs::path folder;    // absolute, lexically normal
+    std::string error;  // the first read error, for the message
+};
+
+bool insideFolder(const fs::path& folder, const std::string& name) {
+    std::error_code ec;
+    const fs::path abs = fs::absolute(name, ec).lexically_normal();
+    if (ec) return false;
+    const fs::path rel = abs.lexically_relative(folder);
+    return !rel.empty() && *rel.begin() != "..";
+}
+
+bool gltfFileExists(const std::string& name, void* user) {
+    const auto* files = static_cast<const GltfFiles*>(user);
+    std::error_code ec;
+    return insideFolder(files->folder, name) && fs::exists(name, ec);
+}
+
+std::string gltfExpandFilePath(const std::string& name, void*) {
+    return name;
+}
+
+bool gltfReadWholeFile(std::vector<unsigned char>* out, std::string* err, const std::string& name,
+                       void* user) {
+    auto* files = static_cast<GltfFiles*>(user);
+    try {
+        if (!insideFolder(files->folder, name))
+            throw Error("{}: outside the glTF file's folder", displayPath(name));
+        *out = readFileBytes(name);
+        return true;
+    } catch (const Error& e) {
+        if (files->error.empty()) files->error = e.what();
+        if (err) *err += e.what();
+        return false;
+    }
+}
+
+bool gltfWriteWholeFile(std::string*, const std::string&, const std::vector<unsigned char>&,
+                        void*) {
+    return false;
 }
 
 glm::dmat4 nodeTransform(const tinygltf::Node& node, const std::string& file, size_t nodeIndex) {
@@ -423,6 +673,10 @@ void appendPrimitive(const GltfReader& reader, const tinygltf::Primitive& prim,
     if (uvIndex < 0) throw Error(fmt::runtime(kNoUvsMessage), file);
     if (normalIndex < 0) throw Error(fmt::runtime(kNoNormalsMessage), file);
 
+    reader.checkVertexFormat(posIndex, "POSITION");
+    reader.checkVertexFormat(normalIndex, "NORMAL");
+    reader.checkVertexFormat(uvIndex, "TEXCOORD_0");
+    if (tangentIndex >= 0) reader.checkVertexFormat(tangentIndex, "TANGENT");
     const std::vector<float> positions =
         reader.readFloats(posIndex, TINYGLTF_TYPE_VEC3, "POSITION");
     const std::vector<float> normals = reader.readFloats(normalIndex, TINYGLTF_TYPE_VEC3, "NORMAL");
@@ -510,34 +764,42 @@ void appendPrimitive(const GltfReader& reader, const tinygltf::Primitive& prim,
 }
 
 Mesh loadGltf(const fs::path& path) {
-    const std::string file = path.string();
+    const std::string file = displayPath(path);
     const std::vector<uint8_t> bytes = readFileBytes(path);
     if (bytes.empty()) throw Error("{}: cannot parse glTF (the file is empty)", file);
     if (bytes.size() > std::numeric_limits<unsigned int>::max())
         throw Error("{}: glTF file is too large", file);
 
-    tinygltf::TinyGLTF gltf;
-    gltf.SetImageLoader(&skipImage, nullptr);
-    tinygltf::Model model;
-    std::string err, warn;
-    const std::string baseDir = path.has_parent_path() ? path.parent_path().string() : ".";
     // The binary container is recognised by its magic, whatever the extension says.
     const bool binary = bytes.size() >= 4 && std::memcmp(bytes.data(), "glTF", 4) == 0;
+    checkGltfDocument(gltfJsonText(bytes, binary), file);
+
+    tinygltf::TinyGLTF gltf;
+    gltf.SetImageLoader(&skipImage, nullptr);
+    const std::string baseDir = path.has_parent_path() ? path.parent_path().string() : ".";
+    GltfFiles files;
+    {
+        std::error_code ec;
+        const fs::path abs = fs::absolute(baseDir, ec);
+        files.folder = (ec ? fs::path(baseDir) : abs).lexically_normal();
+    }
+    gltf.SetFsCallbacks(tinygltf::FsCallbacks{&gltfFileExists, &gltfExpandFilePath,
+                                              &gltfReadWholeFile, &gltfWriteWholeFile, &files});
+    tinygltf::Model model;
+    std::string err, warn;
     const bool ok =
         binary ? gltf.LoadBinaryFromMemory(&model, &err, &warn, bytes.data(),
                                            static_cast<unsigned int>(bytes.size()), baseDir)
                : gltf.LoadASCIIFromString(&model, &err, &warn,
                                           reinterpret_cast<const char*>(bytes.data()),
                                           static_cast<unsigned int>(bytes.size()), baseDir);
-    if (!ok) throw Error("{}: cannot parse glTF ({})", file, condense(err.empty() ? warn : err));
-
-    for (const std::string& ext : model.extensionsRequired)
-        if (ext == "KHR_draco_mesh_compression" || ext == "EXT_meshopt_compression" ||
-            ext == "KHR_meshopt_compression")
-            throw Error(
-                "{}: glTF requires extension {}, which dermis does not support "
-                "(re-export without geometry compression)",
-                file, ext);
+    if (!ok) {
+        // A buffer file that could not be read says why in our words ("…/sub: is a folder").
+        if (!files.error.empty())
+            throw Error("{}: cannot read a buffer it names ({})", file, files.error);
+        throw Error("{}: cannot parse glTF ({})", file, condense(err.empty() ? warn : err));
+    }
+    checkRequiredExtensions(model.extensionsRequired, file);
 
     GltfReader reader(model, file);
     Mesh mesh;
@@ -622,36 +884,72 @@ struct CornerKeyHash {
     }
 };
 
-// tinyobjloader reads "nan" and "inf" as 0, so non-finite numbers in v/vt/vn lines are
-// caught here, before it sees them (NaN/Inf input must be an error, not a silent zero).
+// What tinyobjloader gets wrong silently is caught here, before it sees the text:
+//  - it reads "nan" and "inf" as 0, so non-finite numbers in v/vt/vn lines are errors
+//    (NaN/Inf input must be an error, not a silent zero);
+//  - its face indices wrap (atoi), so 99999999999999999999 would land on a valid vertex:
+//    an index beyond the int range is an error.
+// Lines are matched as tinyobjloader matches them, after leading blanks. Tokens quoted
+// in messages are clipped (quotedInput): a 10^6-digit number must not fill the line.
 void checkObjNumbers(const std::string& text, const std::string& file) {
     size_t lineNo = 0, pos = 0;
     while (pos < text.size()) {
         size_t end = text.find('\n', pos);
         if (end == std::string::npos) end = text.size();
         ++lineNo;
-        const std::string_view line(text.data() + pos, end - pos);
+        std::string_view line(text.data() + pos, end - pos);
         pos = end + 1;
-        if (line.size() < 2 || line[0] != 'v' || (line[1] != ' ' && line[1] != '\t' && line[1] != 't' && line[1] != 'n'))
-            continue;
+        const size_t first = line.find_first_not_of(" \t");
+        if (first == std::string_view::npos) continue;
+        line.remove_prefix(first);
+        const bool vertexLine =
+            line.size() >= 2 && line[0] == 'v' &&
+            (line[1] == ' ' || line[1] == '\t' ||
+             ((line[1] == 't' || line[1] == 'n') && line.size() >= 3 &&
+              (line[2] == ' ' || line[2] == '\t')));
+        const bool faceLine = line.size() >= 2 && line[0] == 'f' && (line[1] == ' ' || line[1] == '\t');
+        if (!vertexLine && !faceLine) continue;
         size_t i = line.find_first_of(" \t");
         while (i != std::string_view::npos && i < line.size()) {
             const size_t start = line.find_first_not_of(" \t\r", i);
             if (start == std::string_view::npos) break;
             size_t stop = line.find_first_of(" \t\r", start);
             if (stop == std::string_view::npos) stop = line.size();
-            const std::string token(line.substr(start, stop - start));
-            char* parsedEnd = nullptr;
-            const double value = std::strtod(token.c_str(), &parsedEnd);
-            if (parsedEnd != token.c_str() && !std::isfinite(value))
-                throw Error("{}: line {}: '{}' is a NaN or Inf number", file, lineNo, token);
+            const std::string_view token = line.substr(start, stop - start);
             i = stop;
+            if (vertexLine) {
+                const std::string number(token);
+                char* parsedEnd = nullptr;
+                const double value = std::strtod(number.c_str(), &parsedEnd);
+                if (parsedEnd != number.c_str() && !std::isfinite(value))
+                    throw Error("{}: line {}: {} is a NaN or Inf number (or overflows)", file,
+                                lineNo, quotedInput(token));
+                continue;
+            }
+            // f v, f v/vt, f v//vn, f v/vt/vn: each index an int, negative = relative.
+            size_t partStart = 0;
+            while (partStart <= token.size()) {
+                size_t slash = token.find('/', partStart);
+                if (slash == std::string_view::npos) slash = token.size();
+                std::string_view part = token.substr(partStart, slash - partStart);
+                partStart = slash + 1;
+                if (!part.empty() && (part[0] == '-' || part[0] == '+')) part.remove_prefix(1);
+                const size_t digits = part.find_first_not_of("0123456789");
+                const std::string_view number = part.substr(0, digits);
+                const size_t significant = number.find_first_not_of('0');
+                if (significant != std::string_view::npos &&
+                    (number.size() - significant > 10 ||
+                     std::stoll(std::string(number.substr(significant))) >
+                         std::numeric_limits<int>::max()))
+                    throw Error("{}: line {}: face index {} is out of range", file, lineNo,
+                                quotedInput(token));
+            }
         }
     }
 }
 
 Mesh loadObj(const fs::path& path) {
-    const std::string file = path.string();
+    const std::string file = displayPath(path);
     const std::vector<uint8_t> bytes = readFileBytes(path);
     if (bytes.empty()) throw Error("{}: mesh has no triangles (the file is empty)", file);
 
@@ -740,8 +1038,8 @@ Mesh loadMesh(const fs::path& path) {
     const std::string ext = lowerExtension(path);
     if (ext == ".gltf" || ext == ".glb") return loadGltf(path);
     if (ext == ".obj") return loadObj(path);
-    throw Error("{}: unsupported mesh format '{}' (expected .gltf, .glb or .obj)", path.string(),
-                ext);
+    throw Error("{}: unsupported mesh format {} (expected .gltf, .glb or .obj)", displayPath(path),
+                quotedInput(ext));
 }
 
 void computeBounds(Mesh& mesh) {

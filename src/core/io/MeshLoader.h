@@ -32,7 +32,11 @@ namespace dermis::io {
 //                 node transform of a skinned mesh is ignored and skinning is not run.
 //                 TANGENT is used when present, otherwise generated (MikkTSpace;
 //                 vertices may be split, see computeTangents). Images are not
-//                 decoded. Geometry-compression extensions (Draco, meshopt) → Error.
+//                 decoded. KHR_mesh_quantization is supported (integer and normalized
+//                 attributes dequantized); any other extension in extensionsRequired
+//                 (Draco, meshopt, ...) → Error. Buffer and image URIs must be data:
+//                 URIs or relative names inside the file's folder; accessors are
+//                 bounds-checked before anything is allocated for them.
 //   .obj          tinyobjloader; polygons triangulated; corners deduplicated by their
 //                 (v, vt, vn) index triple; v flipped (v' = 1 − v) to glTF's convention;
 //                 tangents generated (MikkTSpace). Materials are not read.

@@ -1,0 +1,379 @@
+// Hostile files at the loader level: every one must end in a dermis::Error whose message is
+// one line that names the file and the problem, fast and without allocating what the file
+// merely claims. The inputs are made here, small; a claim of 2^28 vertices is a 600-byte
+// glTF whose accessor says so.
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstring>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "core/Error.h"
+#include "core/io/Image.h"
+#include "core/io/MeshLoader.h"
+#include "support/TestSupport.h"
+
+using namespace dermis;
+using namespace dermis::io;
+namespace fs = std::filesystem;
+
+namespace {
+
+template <typename F>
+std::string errorOf(F&& f) {
+    try {
+        f();
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "";
+}
+
+void writeText(const fs::path& p, const std::string& text) {
+    std::ofstream out(p, std::ios::binary);
+    out << text;
+}
+
+std::string base64(const std::vector<uint8_t>& data) {
+    static const char* kAlphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    for (size_t i = 0; i < data.size(); i += 3) {
+        const uint32_t b0 = data[i], b1 = i + 1 < data.size() ? data[i + 1] : 0,
+                       b2 = i + 2 < data.size() ? data[i + 2] : 0;
+        const uint32_t triple = (b0 << 16) | (b1 << 8) | b2;
+        out += kAlphabet[(triple >> 18) & 63];
+        out += kAlphabet[(triple >> 12) & 63];
+        out += i + 1 < data.size() ? kAlphabet[(triple >> 6) & 63] : '=';
+        out += i + 2 < data.size() ? kAlphabet[triple & 63] : '=';
+    }
+    return out;
+}
+
+template <typename T>
+void put(std::vector<uint8_t>& out, const std::vector<T>& values) {
+    const auto* p = reinterpret_cast<const uint8_t*>(values.data());
+    out.insert(out.end(), p, p + values.size() * sizeof(T));
+}
+
+// One non-indexed triangle. POSITION is three floats per vertex, or (quantized) three
+// 16-bit values per vertex padded to an 8-byte stride.
+struct Triangle {
+    int positionComponentType = 5126;  // FLOAT; 5123 UNSIGNED_SHORT
+    bool positionNormalized = false;
+    std::vector<uint16_t> quantizedPositions{0, 0, 0, 0, 2, 0, 0, 0, 0, 2, 0, 0};  // with padding
+    std::string top;                   // more top-level members, each ending in ','
+    std::string bufferUri;             // "" → a data URI
+    std::string positionCount = "3";   // what the accessor claims
+    bool positionView = true;
+
+    std::vector<uint8_t> bin() const {
+        std::vector<uint8_t> out;
+        if (positionComponentType == 5126)
+            put(out, std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0});
+        else
+            put(out, quantizedPositions);
+        put(out, std::vector<float>{0, 0, 1, 0, 0, 1, 0, 0, 1});
+        put(out, std::vector<float>{0, 1, 1, 1, 0, 0});
+        return out;
+    }
+
+    std::string json() const {
+        const std::vector<uint8_t> data = bin();
+        const size_t posBytes = positionComponentType == 5126 ? 36 : 24;
+        const std::string posView =
+            positionComponentType == 5126
+                ? fmt::format(R"({{"buffer":0,"byteOffset":0,"byteLength":{}}})", posBytes)
+                : fmt::format(R"({{"buffer":0,"byteOffset":0,"byteLength":{},"byteStride":8}})", posBytes);
+        const std::string uri =
+            bufferUri.empty() ? "data:application/octet-stream;base64," + base64(data) : bufferUri;
+        return fmt::format(
+            R"({{{}"asset":{{"version":"2.0"}},"scene":0,"scenes":[{{"nodes":[0]}}],"nodes":[{{"mesh":0}}],)"
+            R"("meshes":[{{"primitives":[{{"attributes":{{"POSITION":0,"NORMAL":1,"TEXCOORD_0":2}}}}]}}],)"
+            R"("accessors":[{{{}"componentType":{},"normalized":{},"count":{},"type":"VEC3"}},)"
+            R"({{"bufferView":1,"componentType":5126,"count":3,"type":"VEC3"}},)"
+            R"({{"bufferView":2,"componentType":5126,"count":3,"type":"VEC2"}}],)"
+            R"("bufferViews":[{},{{"buffer":0,"byteOffset":{},"byteLength":36}},)"
+            R"({{"buffer":0,"byteOffset":{},"byteLength":24}}],)"
+            R"("buffers":[{{"byteLength":{},"uri":"{}"}}]}})",
+            top, positionView ? R"("bufferView":0,)" : "", positionComponentType,
+            positionNormalized ? "true" : "false", positionCount, posView, posBytes, posBytes + 36,
+            data.size(), uri);
+    }
+};
+
+void expectOneLine(const std::string& message) {
+    EXPECT_FALSE(message.empty()) << "expected an Error";
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    EXPECT_EQ(message.find('\r'), std::string::npos) << message;
+}
+
+double secondsOf(const std::function<void()>& f) {
+    const auto start = std::chrono::steady_clock::now();
+    f();
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+// ---- files that are not regular, or too large ----------------------------------------
+
+TEST(HostileFiles, DevicesAndFifosAreRefusedBeforeReading) {
+    const fs::path dir = dermis::test::scratchDir("HostileDevices");
+    std::string m;
+    const double s = secondsOf([&] { m = errorOf([] { readFileBytes("/dev/zero"); }); });
+    EXPECT_NE(m.find("/dev/zero: is not a regular file"), std::string::npos) << m;
+    EXPECT_LT(s, 1.0);
+    ASSERT_EQ(::mkfifo((dir / "pipe.obj").c_str(), 0600), 0);
+    m = errorOf([&] { loadMesh(dir / "pipe.obj"); });  // must not block on the open
+    EXPECT_NE(m.find("pipe.obj: is not a regular file"), std::string::npos) << m;
+    fs::create_symlink("/dev/zero", dir / "zero.obj");
+    m = errorOf([&] { loadMesh(dir / "zero.obj"); });
+    EXPECT_NE(m.find("zero.obj: is not a regular file"), std::string::npos) << m;
+    fs::create_directory(dir / "folder.png");
+    m = errorOf([&] { loadImage8(dir / "folder.png"); });
+    EXPECT_NE(m.find("folder.png: is a folder"), std::string::npos) << m;
+}
+
+TEST(HostileFiles, SizeLimitIsCheckedBeforeReading) {
+    const fs::path dir = dermis::test::scratchDir("HostileSize");
+    // A sparse file: 257 MiB by its size, no blocks on disk.
+    const fs::path big = dir / "big.json";
+    writeText(big, "{}");
+    fs::resize_file(big, kMaxDocumentFileBytes + (uint64_t(1) << 20));
+    std::string m;
+    const double s = secondsOf([&] { m = errorOf([&] { readFileBytes(big, kMaxDocumentFileBytes); }); });
+    EXPECT_NE(m.find("big.json: file is too large"), std::string::npos) << m;
+    EXPECT_NE(m.find("256 MiB"), std::string::npos) << m;
+    EXPECT_LT(s, 1.0);
+    writeText(dir / "small.bin", std::string(100, 'x'));
+    EXPECT_EQ(readFileBytes(dir / "small.bin", 100).size(), 100u);
+    m = errorOf([&] { readFileBytes(dir / "small.bin", 99); });
+    EXPECT_NE(m.find("small.bin: file is too large (100 bytes; the limit is 99 bytes)"), std::string::npos) << m;
+}
+
+// ---- atomic writes -------------------------------------------------------------------
+
+TEST(HostileWrites, LongNamesSymlinksAndFullDevices) {
+    const fs::path dir = dermis::test::scratchDir("HostileWrites");
+    const std::vector<uint8_t> bytes{1, 2, 3};
+    // A legal 244-byte name: the temporary must not add a suffix past NAME_MAX (255).
+    const fs::path longName = dir / (std::string(240, 'a') + ".png");
+    ASSERT_EQ(longName.filename().string().size(), 244u);
+    EXPECT_EQ(errorOf([&] { writeFileAtomic(longName, bytes); }), "");
+    EXPECT_EQ(readFileBytes(longName), bytes);
+
+    // A link to a regular file: the file is replaced, the link kept.
+    writeText(dir / "target.json", "old");
+    fs::create_symlink("target.json", dir / "link.json");
+    EXPECT_EQ(errorOf([&] { writeFileAtomic(dir / "link.json", bytes); }), "");
+    EXPECT_TRUE(fs::is_symlink(dir / "link.json"));
+    EXPECT_EQ(readFileBytes(dir / "target.json"), bytes);
+
+    // A link to /dev/full: ENOSPC is an error, the link stays a link.
+    fs::create_symlink("/dev/full", dir / "full.png");
+    const std::string m = errorOf([&] { writeFileAtomic(dir / "full.png", bytes); });
+    EXPECT_NE(m.find("full.png: cannot write (No space left on device)"), std::string::npos) << m;
+    EXPECT_TRUE(fs::is_symlink(dir / "full.png"));
+
+    // No temporaries left behind.
+    size_t entries = 0;
+    for (const auto& e : fs::directory_iterator(dir)) {
+        ++entries;
+        EXPECT_NE(e.path().filename().string().rfind(".dermis-", 0), 0u) << e.path();
+    }
+    EXPECT_EQ(entries, 4u);
+}
+
+TEST(HostileWrites, NewFilesGetTheUsualMode) {
+    const fs::path dir = dermis::test::scratchDir("HostileWriteMode");
+    const mode_t mask = ::umask(022);
+    writeFileAtomic(dir / "out.bin", std::vector<uint8_t>{7});
+    ::umask(mask);
+    struct stat st {};
+    ASSERT_EQ(::stat((dir / "out.bin").c_str(), &st), 0);
+    EXPECT_EQ(st.st_mode & 0777, 0644u);  // not mkstemp's 0600
+}
+
+// ---- glTF ----------------------------------------------------------------------------
+
+TEST(HostileGltf, ClaimedCountIsCheckedBeforeAllocating) {
+    const fs::path dir = dermis::test::scratchDir("HostileGltfCount");
+    Triangle t;
+    t.positionCount = "268435456";  // 2^28 vertices, 3 GiB of floats if allocated first
+    writeText(dir / "claim.gltf", t.json());
+    EXPECT_LT(fs::file_size(dir / "claim.gltf"), 1000u);
+    std::string m;
+    const double s = secondsOf([&] { m = errorOf([&] { loadMesh(dir / "claim.gltf"); }); });
+    EXPECT_NE(m.find("claim.gltf: accessor 0 (POSITION) reads bytes"), std::string::npos) << m;
+    EXPECT_LT(s, 0.5);
+
+    // Without a buffer view the values are zeros: the count is bounded on its own.
+    t.positionView = false;
+    writeText(dir / "zeros.gltf", t.json());
+    m = errorOf([&] { loadMesh(dir / "zeros.gltf"); });
+    EXPECT_NE(m.find("zeros.gltf: accessor 0 (POSITION) has 268435456 elements but no buffer view"),
+              std::string::npos)
+        << m;
+}
+
+TEST(HostileGltf, UnsupportedRequiredExtensionIsRefused) {
+    const fs::path dir = dermis::test::scratchDir("HostileGltfExtension");
+    Triangle t;
+    t.top = R"("extensionsUsed":["KHR_texture_basisu"],"extensionsRequired":["KHR_texture_basisu"],)";
+    writeText(dir / "ext.gltf", t.json());
+    const std::string m = errorOf([&] { loadMesh(dir / "ext.gltf"); });
+    EXPECT_NE(m.find("ext.gltf: glTF requires extension 'KHR_texture_basisu', which dermis does not support"),
+              std::string::npos)
+        << m;
+    // Used but not required: the file loads.
+    t.top = R"("extensionsUsed":["KHR_texture_basisu"],)";
+    writeText(dir / "used.gltf", t.json());
+    EXPECT_EQ(errorOf([&] { loadMesh(dir / "used.gltf"); }), "");
+}
+
+TEST(HostileGltf, UrisStayInsideTheFilesFolder) {
+    const fs::path dir = dermis::test::scratchDir("HostileGltfUri");
+    fs::create_directories(dir / "assets" / "sub");
+    Triangle t;
+    const std::vector<uint8_t> data = t.bin();
+    {
+        std::ofstream out(dir / "assets" / "tri.bin", std::ios::binary);
+        out.write(reinterpret_cast<const char*>(data.data()), std::streamsize(data.size()));
+    }
+    writeText(dir / "secret.bin", std::string(data.size(), 'x'));
+    auto load = [&](const std::string& uri, const std::string& extraTop = {}) {
+        Triangle u;
+        u.bufferUri = uri;
+        u.top = extraTop;
+        writeText(dir / "assets" / "m.gltf", u.json());
+        return errorOf([&] { loadMesh(dir / "assets" / "m.gltf"); });
+    };
+    EXPECT_EQ(load("tri.bin"), "");
+    EXPECT_EQ(load("sub/../tri.bin"), "");
+    EXPECT_EQ(load("./tri.bin"), "");
+
+    std::string m = load("../../etc/passwd");
+    EXPECT_NE(m.find("m.gltf: buffers[0].uri '../../etc/passwd' leaves the glTF file's folder"),
+              std::string::npos)
+        << m;
+    m = load("../secret.bin");
+    EXPECT_NE(m.find("leaves the glTF file's folder"), std::string::npos) << m;
+    m = load("%2e%2e/secret.bin");  // percent-decoded as tinygltf decodes it
+    EXPECT_NE(m.find("leaves the glTF file's folder"), std::string::npos) << m;
+    m = load("/etc/passwd");
+    EXPECT_NE(m.find("is an absolute path"), std::string::npos) << m;
+    m = load("file:///etc/passwd");
+    EXPECT_NE(m.find("has a URI scheme"), std::string::npos) << m;
+
+    // A uri naming a folder: an error naming the folder, not std::bad_alloc.
+    m = load("sub");
+    EXPECT_NE(m.find("m.gltf: cannot read a buffer it names"), std::string::npos) << m;
+    EXPECT_NE(m.find("sub: is a folder, not a file"), std::string::npos) << m;
+    expectOneLine(m);
+
+    // Images are read by tinygltf (not decoded): the same rules.
+    m = load("tri.bin", R"("images":[{"uri":"../secret.png"}],)");
+    EXPECT_NE(m.find("m.gltf: images[0].uri '../secret.png' leaves the glTF file's folder"),
+              std::string::npos)
+        << m;
+}
+
+TEST(HostileGltf, DeepNestingFailsFast) {
+    const fs::path dir = dermis::test::scratchDir("HostileGltfDeep");
+    Triangle t;
+    const size_t depth = 100000;
+    t.top = "\"extras\":" + std::string(depth, '[') + std::string(depth, ']') + ",";
+    writeText(dir / "deep.gltf", t.json());
+    std::string m;
+    const double s = secondsOf([&] { m = errorOf([&] { loadMesh(dir / "deep.gltf"); }); });
+    EXPECT_NE(m.find("deep.gltf: arrays and objects are nested more than 256 levels deep"),
+              std::string::npos)
+        << m;
+    EXPECT_LT(s, 1.0);
+    // 200 levels are fine.
+    t.top = "\"extras\":" + std::string(200, '[') + std::string(200, ']') + ",";
+    writeText(dir / "ok.gltf", t.json());
+    EXPECT_EQ(errorOf([&] { loadMesh(dir / "ok.gltf"); }), "");
+}
+
+TEST(HostileGltf, QuantizedPositionNeedsTheExtension) {
+    const fs::path dir = dermis::test::scratchDir("HostileGltfQuantized");
+    Triangle t;
+    t.positionComponentType = 5123;  // UNSIGNED_SHORT
+    writeText(dir / "q.gltf", t.json());
+    const std::string m = errorOf([&] { loadMesh(dir / "q.gltf"); });
+    EXPECT_NE(m.find("q.gltf: accessor 0 (POSITION) has component type UNSIGNED_SHORT; POSITION must "
+                     "be FLOAT unless the file declares KHR_mesh_quantization"),
+              std::string::npos)
+        << m;
+    EXPECT_EQ(m.find("TEXCOORD"), std::string::npos) << m;
+
+    // Declared: integer positions as they are, normalized ones divided by 65535.
+    t.top = R"("extensionsUsed":["KHR_mesh_quantization"],"extensionsRequired":["KHR_mesh_quantization"],)";
+    writeText(dir / "q.gltf", t.json());
+    Mesh mesh;
+    ASSERT_EQ(errorOf([&] { mesh = loadMesh(dir / "q.gltf"); }), "");
+    ASSERT_EQ(mesh.vertices.size(), 3u);
+    EXPECT_EQ(mesh.vertices[1].posObject, glm::vec3(2, 0, 0));
+    EXPECT_EQ(mesh.vertices[2].posObject, glm::vec3(0, 2, 0));
+    t.positionNormalized = true;
+    t.quantizedPositions = {0, 0, 0, 0, 65535, 0, 0, 0, 0, 32768, 0, 0};
+    writeText(dir / "qn.gltf", t.json());
+    ASSERT_EQ(errorOf([&] { mesh = loadMesh(dir / "qn.gltf"); }), "");
+    EXPECT_EQ(mesh.vertices[1].posObject, glm::vec3(1, 0, 0));
+    EXPECT_NEAR(mesh.vertices[2].posObject.y, 32768.0f / 65535.0f, 1e-6f);
+    EXPECT_EQ(mesh.boundsMax.x, 1.0f);
+}
+
+// ---- OBJ -----------------------------------------------------------------------------
+
+const char* const kObjTail = "vt 0 0\nvt 1 0\nvt 0 1\nvn 0 0 1\n";
+
+TEST(HostileObj, IndentedNanIsAnError) {
+    const fs::path dir = dermis::test::scratchDir("HostileObjNan");
+    writeText(dir / "nan.obj", std::string("v 0 0 0\n  v nan nan nan\nv 0 1 0\n") + kObjTail + "f 1/1/1 2/2/1 3/3/1\n");
+    std::string m = errorOf([&] { loadMesh(dir / "nan.obj"); });
+    EXPECT_NE(m.find("nan.obj: line 2: 'nan' is a NaN or Inf number"), std::string::npos) << m;
+    writeText(dir / "tab.obj", std::string("v 0 0 0\n\tvn inf 0 0\nv 1 0 0\nv 0 1 0\n") + kObjTail + "f 1/1/1 3/2/1 4/3/1\n");
+    m = errorOf([&] { loadMesh(dir / "tab.obj"); });
+    EXPECT_NE(m.find("tab.obj: line 2: 'inf' is a NaN or Inf number"), std::string::npos) << m;
+}
+
+TEST(HostileObj, FaceIndexBeyondIntIsAnError) {
+    const fs::path dir = dermis::test::scratchDir("HostileObjIndex");
+    writeText(dir / "idx.obj",
+              std::string("v 0 0 0\nv 1 0 0\nv 0 1 0\n") + kObjTail + "f 1/1/1 2/2/1 99999999999999999999/3/1\n");
+    std::string m = errorOf([&] { loadMesh(dir / "idx.obj"); });
+    EXPECT_NE(m.find("idx.obj: line 8: face index '99999999999999999999/3/1' is out of range"), std::string::npos)
+        << m;
+    writeText(dir / "neg.obj", std::string("v 0 0 0\nv 1 0 0\nv 0 1 0\n") + kObjTail + "f 1/1/1 2/2/1 3/3/-2147483649\n");
+    m = errorOf([&] { loadMesh(dir / "neg.obj"); });
+    EXPECT_NE(m.find("out of range"), std::string::npos) << m;
+    // Relative and ordinary indices still load.
+    writeText(dir / "ok.obj", std::string("v 0 0 0\nv 1 0 0\nv 0 1 0\n") + kObjTail + "  f -3/1/1 2/2/1 3/-1/-1\n");
+    EXPECT_EQ(errorOf([&] { loadMesh(dir / "ok.obj"); }), "");
+}
+
+TEST(HostileObj, HugeTokensAreClippedInMessages) {
+    const fs::path dir = dermis::test::scratchDir("HostileObjClip");
+    writeText(dir / "huge.obj", "v 1" + std::string(1000000, '0') + " 0 0\n" + "v 1 0 0\nv 0 1 0\n" + kObjTail +
+                                    "f 1/1/1 2/2/1 3/3/1\n");
+    const std::string m = errorOf([&] { loadMesh(dir / "huge.obj"); });
+    EXPECT_NE(m.find("huge.obj: line 1: '1000"), std::string::npos) << m;
+    EXPECT_NE(m.find("...'"), std::string::npos) << m;
+    EXPECT_LT(m.size(), 300u) << m.size();
+}
+
+TEST(HostileObj, FileNameWithANewlineStaysOneLine) {
+    const fs::path dir = dermis::test::scratchDir("HostileObjName");
+    const fs::path file = dir / "two\nlines.obj";
+    writeText(file, "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1\n");  // no UVs
+    const std::string m = errorOf([&] { loadMesh(file); });
+    expectOneLine(m);
+    EXPECT_NE(m.find("two\\nlines.obj: mesh has no TEXCOORD_0"), std::string::npos) << m;
+}
