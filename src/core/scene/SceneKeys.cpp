@@ -17,6 +17,7 @@
 #include <map>
 
 #include "core/Error.h"
+#include "core/io/MessageText.h"
 #include "core/scene/SceneLoader.h"
 #include "core/scene/Suggest.h"
 
@@ -57,26 +58,10 @@ std::string describeJson(const json& j) {
     }
 }
 
-// Escapes what would break the one-line rule; clips what would drown the message.
+// Escapes what would break the one-line rule; clips what would drown the message
+// (io::oneLineText, shared with the mesh and image loaders).
 static std::string oneLine(const std::string& text, size_t maxChars) {
-    std::string out;
-    for (unsigned char c : text) {
-        if (out.size() >= maxChars) {
-            out += "...";
-            break;
-        }
-        if (c == '\n')
-            out += "\\n";
-        else if (c == '\r')
-            out += "\\r";
-        else if (c == '\t')
-            out += "\\t";
-        else if (c < 0x20 || c == 0x7f)
-            out += fmt::format("\\x{:02x}", c);
-        else
-            out += static_cast<char>(c);
-    }
-    return out;
+    return io::oneLineText(text, maxChars);
 }
 
 std::string quoted(const std::string& text) {
@@ -759,7 +744,8 @@ const Schema<physics::GaussianTerm>& gaussianTermSchema() {
                        "SPEC §2.5", "Variance v of this Gaussian; sigma = sqrt(v)."),
                 vec3("weights", &physics::GaussianTerm::weightsRgb, VecKind::Color, "—",
                      "SPEC §2.7",
-                     "Per-channel weights; each channel is renormalised to sum 1 (SPEC §4.3)."),
+                     "Per-channel weights; each channel is renormalised to sum 1 (SPEC §4.3), so "
+                     "each channel needs a weight > 0 in some term."),
             },
             {}};
         for (auto& f : g.fields) f.required = true;
@@ -790,6 +776,16 @@ const Schema<ProfileDesc>& profileObjectSchema() {
             d.custom.terms.assign(j.size(), {});
             for (size_t i = 0; i < j.size(); ++i)
                 readObject(c, j[i], indexKey(path, i), gaussianTermSchema(), d.custom.terms[i]);
+            // A channel whose weights are all 0 cannot be renormalised to white: its
+            // diffuse light would be 0, silently.
+            for (int ch = 0; ch < 3; ++ch) {
+                double sum = 0.0;
+                for (const auto& t : d.custom.terms) sum += t.weightsRgb[ch];
+                if (!(sum > 0.0))
+                    c.fail(path, fmt::format("every {} weight is 0; each channel is renormalised "
+                                             "to sum 1, so it needs a weight > 0 in some term",
+                                             ch == 0 ? "red" : ch == 1 ? "green" : "blue"));
+            }
         };
         f.write = [](const ProfileDesc& d, const WriteOptions& w) -> std::optional<json> {
             json a = json::array();

@@ -7,10 +7,14 @@
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 
 #include "core/Error.h"
+#include "core/io/Image.h"
+#include "core/io/JsonDepth.h"
+#include "core/io/MessageText.h"
 #include "core/scene/SceneKeys.h"
 
 namespace dermis {
@@ -120,8 +124,40 @@ static std::string applyOverrideTracked(json& doc, const std::string& assignment
     const auto segments = splitKeyPath(key, what, assignment);
 
     // JSON if it parses, else the text itself: `profile=none` needs no shell quoting.
-    json value = json::parse(text, nullptr, /*allow_exceptions=*/false);
-    if (value.is_discarded()) value = text;
+    // Nesting beyond io::kMaxJsonDepth is an error, not a string; so is a number that
+    // overflows a double (1e999), reported once the key path is known.
+    json value;
+    std::string overflow;
+    const std::string label = fmt::format("{}: {}", what, quoted(assignment));
+    try {
+        value = io::parseJsonBounded(text, label);
+    } catch (const json::out_of_range&) {
+        // "[json.exception.out_of_range.406] number overflow parsing '1e999'": JSON with a
+        // number too large for a double, if the text parses once each such number is
+        // replaced by 0 ("1e999x" does not: it is a string).
+        std::string probe = text;
+        for (;;) {
+            try {
+                io::parseJsonBounded(probe, label);
+                break;
+            } catch (const json::out_of_range& e) {
+                std::string token = e.what();
+                const size_t open = token.find('\''), close = token.rfind('\'');
+                if (open == std::string::npos || close <= open) break;
+                token = token.substr(open + 1, close - open - 1);
+                const size_t at = probe.find(token);
+                if (token.empty() || at == std::string::npos) break;
+                if (overflow.empty()) overflow = scene_detail::quoted(token);
+                probe.replace(at, token.size(), "0");
+            } catch (const json::exception&) {
+                overflow.clear();
+                break;
+            }
+        }
+        if (overflow.empty()) value = text;
+    } catch (const json::exception&) {
+        value = text;
+    }
 
     json* cur = &doc;
     std::string path;
@@ -149,6 +185,10 @@ static std::string applyOverrideTracked(json& doc, const std::string& assignment
                         path.empty() ? "the document" : path, describeJson(*cur), seg);
         }
     }
+    if (!overflow.empty())
+        throw Error("{}: {}: {}: number {} is out of range (it overflows a double, |x| > {:g})", what,
+                    quoted(assignment), path.empty() ? "the document" : path, overflow,
+                    std::numeric_limits<double>::max());
     *cur = std::move(value);
     return path;
 }
@@ -258,7 +298,11 @@ Scene parseSceneText(const std::string& text, const fs::path& sourceFile,
     json doc;
     try {
         doc = json::parse(
-            text, [&dup](int, json::parse_event_t e, json& parsed) { return dup.event(e, parsed); },
+            text,
+            [&dup, &label](int depth, json::parse_event_t e, json& parsed) {
+                io::checkJsonDepth(depth, e, label);  // before the level is built
+                return dup.event(e, parsed);
+            },
             /*allow_exceptions=*/true, /*ignore_comments=*/true);
     } catch (const json::exception& e) {
         // "[json.exception.parse_error.101] parse error at line 3, column 5: …" without the tag.
@@ -268,20 +312,27 @@ Scene parseSceneText(const std::string& text, const fs::path& sourceFile,
             msg = msg.substr(tag + 2);
         for (char& c : msg)
             if (c == '\n' || c == '\r') c = ' ';
-        throw Error("{}: not valid JSON: {}", label, msg);
+        // The parser quotes the token it stopped at whole: clip a 1 MB number.
+        throw Error("{}: not valid JSON: {}", label, io::oneLineText(msg, 300));
     }
     if (!dup.duplicate.empty()) throw Error("{}: {}: duplicate key", label, dup.duplicate);
     return parseScene(doc, sourceFile, overrides);
 }
 
 Scene loadScene(const fs::path& file, const std::vector<std::string>& overrides) {
-    std::error_code ec;
-    std::ifstream in(file, std::ios::binary);
-    if (!in || fs::is_directory(file, ec)) throw Error("{}: cannot open scene file", file.string());
-    std::stringstream text;
-    text << in.rdbuf();
-    if (in.bad()) throw Error("{}: cannot read scene file", file.string());
-    return parseSceneText(text.str(), file, overrides);
+    // A regular file of at most io::kMaxDocumentFileBytes: /dev/zero or a FIFO is refused
+    // before it is read, not read until memory runs out.
+    std::vector<uint8_t> bytes;
+    try {
+        bytes = io::readFileBytes(file, io::kMaxDocumentFileBytes);
+    } catch (const Error&) {
+        std::error_code ec;
+        const fs::file_status st = fs::status(file, ec);
+        if (!fs::exists(st) || fs::is_directory(st))
+            throw Error("{}: cannot open scene file", io::displayPath(file));
+        throw;
+    }
+    return parseSceneText(std::string(bytes.begin(), bytes.end()), file, overrides);
 }
 
 json sceneToJson(const Scene& scene, const fs::path& relativeTo) {

@@ -1,0 +1,100 @@
+// Hostile scene input: nesting, numbers that overflow a double, files that are not regular
+// or too large, and profiles that cannot be renormalised. Each is one line that names the
+// file (or --set) and the key, and fails fast.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <fstream>
+#include <string>
+
+#include "SceneTestSupport.h"
+#include "core/io/Image.h"
+#include "support/TestSupport.h"
+
+using namespace dermis;
+using dermis::test::errorOf;
+using dermis::test::parseError;
+
+namespace {
+
+double secondsOf(const std::function<void()>& f) {
+    const auto start = std::chrono::steady_clock::now();
+    f();
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+std::string nested(size_t depth) {
+    return std::string(depth, '[') + std::string(depth, ']');
+}
+
+}  // namespace
+
+TEST(SceneHostile, DeepNestingFailsBeforeTheTreeIsBuilt) {
+    // 100,000 levels took 25 s and gigabytes (the duplicate-key finder keeps a path per
+    // level) and ended in std::bad_alloc.
+    const std::string text = "{\"extras\": " + nested(100000) + "}";
+    std::string msg;
+    const double s = secondsOf([&] { msg = errorOf([&] { parseSceneText(text, "deep.json"); }); });
+    EXPECT_EQ(msg, "deep.json: arrays and objects are nested more than 256 levels deep");
+    EXPECT_LT(s, 1.0);
+    // 256 levels are fine for the parser (the key is then unknown, which is another error).
+    msg = errorOf([&] { parseSceneText("{\"extras\": " + nested(255) + "}", "ok.json"); });
+    EXPECT_EQ(msg.find("nested"), std::string::npos) << msg;
+}
+
+TEST(SceneHostile, DeepSetValueFails) {
+    const std::string value = nested(60000);
+    const std::string msg = parseError("{}", {"materials.skin.albedo=" + value});
+    EXPECT_NE(msg.find("--set: 'materials.skin.albedo=[[[["), std::string::npos) << msg.substr(0, 200);
+    EXPECT_NE(msg.find("nested more than 256 levels deep"), std::string::npos) << msg.substr(0, 200);
+    EXPECT_LT(msg.size(), 300u);
+}
+
+TEST(SceneHostile, SetNumberThatOverflowsADoubleIsOutOfRange) {
+    std::string msg = parseError("{}", {"units_mm=1e999"});
+    EXPECT_EQ(msg,
+              "--set: 'units_mm=1e999': units_mm: number '1e999' is out of range (it overflows a "
+              "double, |x| > 1.79769e+308)");
+    msg = parseError("{}", {"camera.eye=[0,-1e400,1]"});
+    EXPECT_NE(msg.find("camera.eye: number '-1e400' is out of range"), std::string::npos) << msg;
+    // Not a number at all: still a string, reported by the key's type check.
+    msg = parseError("{}", {"units_mm=1e999x"});
+    EXPECT_NE(msg.find("units_mm: expected a number, got string"), std::string::npos) << msg;
+}
+
+TEST(SceneHostile, ParserMessagesAreClipped) {
+    const std::string text = "{\"units_mm\": 1" + std::string(1000000, '0') + "}";
+    const std::string msg = errorOf([&] { parseSceneText(text, "big.json"); });
+    EXPECT_EQ(msg.rfind("big.json: not valid JSON: number overflow", 0), 0u) << msg.substr(0, 200);
+    EXPECT_LT(msg.size(), 400u);
+}
+
+TEST(SceneHostile, SceneFileMustBeARegularFileOfBoundedSize) {
+    std::string msg;
+    const double s = secondsOf([&] { msg = errorOf([] { loadScene("/dev/zero"); }); });
+    EXPECT_EQ(msg, "/dev/zero: is not a regular file (a device, FIFO or socket)");
+    EXPECT_LT(s, 1.0);
+    const auto dir = dermis::test::scratchDir("SceneHostile.Size");
+    const auto big = dir / "big.json";
+    std::ofstream(big) << "{}";
+    std::filesystem::resize_file(big, io::kMaxDocumentFileBytes + 1);  // sparse
+    msg = errorOf([&] { loadScene(big); });
+    EXPECT_EQ(msg, big.string() + ": file is too large (268435457 bytes; the limit is 256 MiB)");
+}
+
+TEST(SceneHostile, ProfileChannelWithOnlyZeroWeightsIsRefused) {
+    const std::string msg = parseError(
+        R"({"materials": {"skin": {"profile": {"gaussians": [{"variance_mm2": 0.1, "weights": [1, 0, 1]}]}}}})");
+    EXPECT_EQ(msg,
+              "head.json: materials.skin.profile.gaussians: every green weight is 0; each channel is "
+              "renormalised to sum 1, so it needs a weight > 0 in some term");
+    // Zero in one term only is fine.
+    EXPECT_EQ(parseError(R"({"materials": {"skin": {"profile": {"gaussians": [
+                {"variance_mm2": 0.1, "weights": [1, 0, 1]}, {"variance_mm2": 1, "weights": [0, 1, 0]}]}}}})"),
+              "(no error)");
+    // Through --set, the override is named.
+    const std::string set = parseError(
+        "{}", {R"(materials.skin.profile={"gaussians":[{"variance_mm2":0.1,"weights":[0,1,1]}]})"});
+    EXPECT_NE(set.find("every red weight is 0"), std::string::npos) << set;
+    EXPECT_NE(set.find("(from --set"), std::string::npos) << set;
+}
