@@ -2,10 +2,12 @@
 // map the scene key materials.*.ao_map reads (issue 4 item 7, docs/ao-bake.md).
 #include <unistd.h>
 
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -16,6 +18,7 @@
 #include "core/bake/AoBaker.h"
 #include "core/io/Image.h"
 #include "core/io/MeshLoader.h"
+#include "core/io/MessageText.h"
 #include "core/scene/SceneLoader.h"
 
 namespace dermis::app {
@@ -25,6 +28,8 @@ struct BakeAoOptions {
     std::string mesh;
     std::string out;
     bake::AoBakeOptions bake;
+    // Read as text: CLI11 converts "-1" to an unsigned 2^64 − 1 without a word.
+    std::string seed = "1";
     bool flipV = false;
     bool quiet = false;
 };
@@ -68,7 +73,24 @@ private:
     int mLastQuarter = 0;   // pipe: the last quarter printed (0 = none yet)
 };
 
+// --seed: a decimal integer in [0, 2^64 − 1]; a sign, a fraction or a larger number is
+// an error, not a wrapped seed.
+uint64_t parseSeed(const std::string& text) {
+    uint64_t seed = 0;
+    const char* end = text.data() + text.size();
+    const auto [ptr, ec] = std::from_chars(text.data(), end, seed);
+    const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+    if (digits && ec == std::errc::result_out_of_range)
+        throw Error("--seed: {} is out of range (0 to {})", io::quotedInput(text),
+                    std::numeric_limits<uint64_t>::max());
+    if (!digits || ec != std::errc() || ptr != end)
+        throw Error("--seed: expected an integer from 0 to {}, got {}",
+                    std::numeric_limits<uint64_t>::max(), io::quotedInput(text));
+    return seed;
+}
+
 int runBakeAo(const BakeAoOptions& o) {
+    const uint64_t seed = parseSeed(o.seed);
     const std::filesystem::path out = o.out;
     if (lowerExtension(out) != ".png")
         throw Error("{}: output must end in .png (8-bit linear grey)", o.out);
@@ -84,6 +106,7 @@ int runBakeAo(const BakeAoOptions& o) {
 
     ProgressReporter reporter(o.quiet);
     bake::AoBakeOptions options = o.bake;
+    options.seed = seed;
     options.progress = [&reporter](double fraction) { reporter.update(fraction); };
     bake::AoBakeResult result;
     try {
@@ -142,7 +165,8 @@ void registerBakeCommand(CLI::App& root, CommandAction& action) {
     ao->add_option("--dilate", opts->bake.dilateTexels, "Texels filled past chart borders")
         ->check(CLI::Range(0, bake::kMaxAoDilateTexels))
         ->capture_default_str();
-    ao->add_option("--seed", opts->bake.seed, "Random seed (same seed, same map)")
+    ao->add_option("--seed", opts->seed,
+                   "Random seed, an integer from 0 to 2^64 - 1 (same seed, same map)")
         ->capture_default_str();
     ao->add_option("--threads", opts->bake.threads,
                    "Worker threads; 0 = all cores (same map either way)")

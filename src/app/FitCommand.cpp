@@ -7,6 +7,7 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -21,6 +22,8 @@
 #include "app/FitPlot.h"
 #include "core/Error.h"
 #include "core/io/Image.h"
+#include "core/io/JsonDepth.h"
+#include "core/io/MessageText.h"
 #include "core/physics/Fit.h"
 #include "core/physics/MaterialPresets.h"
 
@@ -133,11 +136,11 @@ glm::dvec3 jsonRgb(const json& j, const std::string& what) {
     if (j.is_number()) return glm::dvec3(j.get<double>());
     if (j.is_array() && j.size() == 3 && j[0].is_number() && j[1].is_number() && j[2].is_number())
         return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()};
-    throw Error("{}: expected a number or [r, g, b], got {}", what, j.dump());
+    throw Error("{}: expected a number or [r, g, b], got {}", what, io::oneLineText(j.dump(), 80));
 }
 
 double jsonNumber(const json& j, const std::string& what) {
-    if (!j.is_number()) throw Error("{}: expected a number, got {}", what, j.dump());
+    if (!j.is_number()) throw Error("{}: expected a number, got {}", what, io::oneLineText(j.dump(), 80));
     return j.get<double>();
 }
 
@@ -145,7 +148,7 @@ double jsonThickness(const json& j, const std::string& what) {
     if (j.is_string() && (j.get<std::string>() == "inf" || j.get<std::string>() == "infinite"))
         return kSemiInfinite;
     if (!j.is_number())
-        throw Error("{}: expected a number (mm) or \"inf\", got {}", what, j.dump());
+        throw Error("{}: expected a number (mm) or \"inf\", got {}", what, io::oneLineText(j.dump(), 80));
     return j.get<double>();
 }
 
@@ -168,8 +171,8 @@ void readMedium(const json& j, const std::string& where, const std::vector<std::
                         std::find(extra.begin(), extra.end(), key) != extra.end();
         if (!ok)
             throw Error(
-                "{}: unknown key '{}' (expected sigma_a, sigma_s_prime, eta, thickness_mm{})",
-                where, key, extra.empty() ? "" : ", model, dipole_pairs, layers");
+                "{}: unknown key {} (expected sigma_a, sigma_s_prime, eta, thickness_mm{})",
+                where, io::quotedInput(key), extra.empty() ? "" : ", model, dipole_pairs, layers");
         if (key == "sigma_a") sa = jsonRgb(value, where + ".sigma_a");
         if (key == "sigma_s_prime") ss = jsonRgb(value, where + ".sigma_s_prime");
         if (key == "eta") eta = jsonNumber(value, where + ".eta");
@@ -177,16 +180,21 @@ void readMedium(const json& j, const std::string& where, const std::vector<std::
     }
 }
 
-ModelParams readParamsFile(const std::string& path) {
-    const std::vector<uint8_t> bytes = io::readFileBytes(path);
+// Every message about the file starts with its name (`path` below is that name, made
+// one line). The file is read with the limits of scene files: a regular file of at most
+// io::kMaxDocumentFileBytes, JSON nested at most io::kMaxJsonDepth levels.
+ModelParams readParamsFile(const std::string& fileName) {
+    const std::string path = io::displayPath(fileName);
+    const std::vector<uint8_t> bytes = io::readFileBytes(fileName, io::kMaxDocumentFileBytes);
     json j;
     try {
-        j = json::parse(bytes.begin(), bytes.end());
+        j = io::parseJsonBounded(std::string(bytes.begin(), bytes.end()), path);
     } catch (const json::exception& e) {
+        // "[json.exception.parse_error.101] parse error at …" without the tag, clipped.
         std::string msg = e.what();
-        for (auto& c : msg)
-            if (c == '\n') c = ' ';
-        throw Error("{}: not valid JSON ({})", path, msg);
+        if (const size_t tag = msg.find("] "); msg.starts_with("[json.exception") && tag != std::string::npos)
+            msg = msg.substr(tag + 2);
+        throw Error("{}: not valid JSON ({})", path, io::oneLineText(msg, 300));
     }
     if (!j.is_object()) throw Error("{}: expected a JSON object, got {}", path, j.type_name());
     ModelParams p;
@@ -200,7 +208,13 @@ ModelParams readParamsFile(const std::string& path) {
     if (j.contains("dipole_pairs")) {
         const json& d = j["dipole_pairs"];
         if (!d.is_number_integer()) throw Error("{}: dipole_pairs: expected an integer", path);
-        p.dipolePairs = d.get<int>();
+        const int64_t pairs = d.is_number_unsigned() && d.get<uint64_t>() > uint64_t(INT64_MAX)
+                                  ? INT64_MAX
+                                  : d.get<int64_t>();
+        if (pairs != kAutoDipolePairs && (pairs < 0 || pairs > kMaxDipolePairs))
+            throw Error("{}: dipole_pairs: must be -1 (automatic) or in [0, {}], got {}", path,
+                        kMaxDipolePairs, io::oneLineText(d.dump(), 40));
+        p.dipolePairs = int(pairs);
         top.erase("dipole_pairs");
     }
     if (j.contains("layers")) {
@@ -326,19 +340,30 @@ ResolvedModel resolveModel(const FitCliOptions& o) {
     if (!p.layers.empty())
         throw Error("fit: layers were given but the model is {}; use --model layers",
                     modelName(r.model));
-    if (!p.sigmaA)
+    const bool fromFile = !o.params.empty();
+    if (!p.sigmaA) {
+        if (fromFile)
+            throw Error("fit: sigma_a is required for model {} (in the file or as --sigma-a)",
+                        modelName(r.model));
         throw Error("fit: --sigma-a is required for --model {} (or use --preset or --params)",
                     modelName(r.model));
-    if (!p.sigmaS)
+    }
+    if (!p.sigmaS) {
+        if (fromFile)
+            throw Error("fit: sigma_s_prime is required for model {} (in the file or as --sigma-s)",
+                        modelName(r.model));
         throw Error("fit: --sigma-s is required for --model {} (or use --preset or --params)",
                     modelName(r.model));
+    }
     r.medium = ScatteringMedium{*p.sigmaA, *p.sigmaS, p.eta.value_or(1.3)};
     if (r.model == ProfileModel::Multipole) {
         if (!p.thicknessMm || *p.thicknessMm == kSemiInfinite)
-            throw Error("fit: --model multipole needs a finite --thickness (mm)");
+            throw Error(fromFile ? "fit: model multipole needs a finite thickness_mm (or --thickness)"
+                                 : "fit: --model multipole needs a finite --thickness (mm)");
         r.thicknessMm = *p.thicknessMm;
     } else if (p.thicknessMm && *p.thicknessMm != kSemiInfinite) {
-        throw Error("fit: --thickness applies to --model multipole, not dipole");
+        throw Error(fromFile ? "fit: thickness_mm (--thickness) applies to model multipole, not dipole"
+                             : "fit: --thickness applies to --model multipole, not dipole");
     }
     return r;
 }
@@ -480,9 +505,42 @@ int runFit(const FitCliOptions& o) {
         checkOutputPath(o.plotOut, "--plot");
     }
 
-    const ResolvedModel model = resolveModel(o);
-    const FitTarget target = makeTarget(model);
-    const FitResult result = fitGaussians(target, fit);
+    // Every error about what a --params file gave starts with the file's name (the model's
+    // own checks say "dipole: sigma_a must be ..." without it).
+    const std::string paramsName = o.params.empty() ? std::string() : io::displayPath(o.params);
+    auto naming = [&paramsName](auto&& step) {
+        try {
+            return step();
+        } catch (const Error& e) {
+            std::string_view msg = e.what();
+            if (paramsName.empty() || msg.starts_with(paramsName + ": ")) throw;
+            if (msg.starts_with("fit: ")) msg.remove_prefix(5);
+            throw Error("{}: {}", paramsName, msg);
+        }
+    };
+    const ResolvedModel model = naming([&] { return resolveModel(o); });
+    const FitTarget target = naming([&] { return makeTarget(model); });
+    const FitResult result = naming([&] { return fitGaussians(target, fit); });
+
+    // A scene refuses a profile with a channel whose weights are all 0 (it cannot be
+    // renormalised to sum 1), so --json refuses to write one.
+    if (!o.jsonOut.empty()) {
+        for (int c = 0; c < 3; ++c) {
+            double sum = 0.0;
+            bool finite = true;
+            for (const auto& t : result.gaussians.terms) {
+                sum += t.weightsRgb[c];
+                finite = finite && std::isfinite(t.weightsRgb[c]);
+            }
+            const char* channel = c == 0 ? "red" : c == 1 ? "green" : "blue";
+            if (!finite || !(sum > 0.0))
+                throw Error(
+                    "{}: the fitted {} weights are {} (the {} profile is 0 on the fit samples); "
+                    "a scene cannot use the profile, so --json writes nothing",
+                    paramsName.empty() ? std::string("fit") : paramsName, channel,
+                    finite ? "all 0" : "not finite", channel);
+        }
+    }
 
     if (!o.quiet) {
         printModel(model);

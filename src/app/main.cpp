@@ -4,6 +4,7 @@
 
 #include "app/Commands.h"
 #include "core/Error.h"
+#include "core/io/MessageText.h"
 
 namespace dermis::app {
 const char* const kAssetCredits =
@@ -37,10 +38,12 @@ int main(int argc, char** argv) {
     try {
         return action ? action() : 0;
     } catch (const Error& e) {
-        std::fprintf(stderr, "dermis: %s\n", e.what());
+        // One line whatever the message quotes (a file name with a newline, a token): the
+        // loaders escape and clip already; this is the last guard.
+        std::fprintf(stderr, "dermis: %s\n", io::oneLineText(e.what(), 4096).c_str());
         return 1;
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "dermis: internal error: %s\n", e.what());
+        std::fprintf(stderr, "dermis: internal error: %s\n", io::oneLineText(e.what(), 4096).c_str());
         return 2;
     }
 }
