@@ -14,6 +14,7 @@ option(DERMIS_WERROR "Treat warnings as errors" OFF)
 option(DERMIS_BUILD_TESTS "Build the test suite" ON)
 option(DERMIS_BUILD_VIEWER "Build the GLFW/ImGui viewer into the dermis executable" ON)
 
+include(GNUInstallDirs)
 include(cmake/Warnings.cmake)
 include(cmake/EmbedShaders.cmake)
 

@@ -4,7 +4,7 @@
 # which inserts `#line` directives so driver errors name the original file and line.
 function(dermis_embed_shaders target shader_dir)
     file(GLOB_RECURSE shader_files CONFIGURE_DEPENDS "${shader_dir}/*.glsl" "${shader_dir}/*.vert"
-        "${shader_dir}/*.frag" "${shader_dir}/*.comp")
+        "${shader_dir}/*.frag" "${shader_dir}/*.comp" "${shader_dir}/*.h")
     set(out "${CMAKE_CURRENT_BINARY_DIR}/EmbeddedShaders.cpp")
     add_custom_command(
         OUTPUT "${out}"

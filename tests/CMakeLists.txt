@@ -29,7 +29,9 @@ function(dermis_test_suite name label)
     if(name STREQUAL "cli" OR name STREQUAL "golden")
         add_dependencies(dermis_${name}_tests dermis)
     endif()
-    gtest_discover_tests(dermis_${name}_tests
+    # NO_PRETTY_VALUES: parameterised tests are listed by their names (name generators
+    # below each INSTANTIATE_TEST_SUITE_P), not by a byte dump of the parameter.
+    gtest_discover_tests(dermis_${name}_tests NO_PRETTY_VALUES
         PROPERTIES LABELS ${label} TIMEOUT 600
         DISCOVERY_TIMEOUT 60)
 endfunction()
@@ -41,3 +43,9 @@ dermis_test_suite(unit/bake unit dermis_bake)
 dermis_test_suite(gpu gpu)
 dermis_test_suite(golden golden)
 dermis_test_suite(cli cli)
+
+# The installed package: cmake --install, then examples/embed built against it with
+# find_package(dermis) and run (label "embed").
+add_test(NAME EmbedExampleBuildsAgainstInstalledPackage
+         COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/embed/run-embed-example.sh" "${PROJECT_BINARY_DIR}" "${PROJECT_SOURCE_DIR}")
+set_tests_properties(EmbedExampleBuildsAgainstInstalledPackage PROPERTIES LABELS embed TIMEOUT 900)

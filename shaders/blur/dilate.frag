@@ -2,9 +2,10 @@
 // nearest covered texel within the widest kernel's reach (a nearest-texel map computed
 // once per UV layout on the CPU); farther texels stay empty.
 in vec2 vUv;
-layout(binding = 0) uniform sampler2D uSource;
-layout(binding = 1) uniform sampler2D uNearestUv;  // RG = uv of the nearest covered texel, B = 1 if within reach
-layout(binding = 2) uniform sampler2D uCoverage;
+#include "common/limits.h"
+layout(binding = DERMIS_UNIT_SOURCE) uniform sampler2D uSource;
+layout(binding = DERMIS_UNIT_DILATE_NEAREST) uniform sampler2D uNearestUv;  // RG = uv of the nearest covered texel, B = 1 if within reach
+layout(binding = DERMIS_UNIT_BLUR_COVERAGE) uniform sampler2D uCoverage;
 out vec4 outColor;
 void main() {
     if (texture(uCoverage, vUv).r > 0.5) {

@@ -2,7 +2,8 @@
 // ρdt = max(1 − ρs·T(N·L, m), 0) and light leaving by the same table at N·V. T is the
 // hemispherical integral of the KSK specular with ρs = 1 (π × the directional albedo,
 // matching our π-scaled BRDF), tabulated on the CPU (physics/Luts) over x = cosθ, y = m.
-layout(binding = 5) uniform sampler2D uRhoDtTable;
+#include "common/limits.h"
+layout(binding = DERMIS_UNIT_RHO_DT) uniform sampler2D uRhoDtTable;
 uniform int uEnergyConservation;
 
 float specularAlbedoT(float cosTheta, float roughnessScale) {

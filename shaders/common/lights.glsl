@@ -1,7 +1,8 @@
 // Punctual lights (DESIGN §5.2 conventions). Colour is premultiplied by intensity:
 // a directional light delivers irradiance uLightColor on a surface facing it, a point
 // or spot light uLightColor / d² at distance d (scene units).
-#define MAX_LIGHTS 8
+#include "common/limits.h"
+#define MAX_LIGHTS DERMIS_MAX_LIGHTS
 #define LIGHT_DIRECTIONAL 0
 #define LIGHT_POINT 1
 #define LIGHT_SPOT 2

@@ -2,23 +2,24 @@
 // decodes it to linear (unless render.gamma is off: then the texture is plain RGBA8
 // and the encoded value is used as if linear, the talk's "no gamma" comparison).
 // Normal, specular and AO maps are linear data, never decoded.
-layout(binding = 0) uniform sampler2D uAlbedoMap;
-layout(binding = 1) uniform sampler2D uNormalMap;
-layout(binding = 2) uniform sampler2D uSpecularMap;
-layout(binding = 3) uniform sampler2D uAoMap;
-layout(binding = 7) uniform sampler2D uRoughnessMap;  // multiplies every lobe's m (white 1×1 when absent)
+#include "common/limits.h"
+layout(binding = DERMIS_UNIT_ALBEDO) uniform sampler2D uAlbedoMap;
+layout(binding = DERMIS_UNIT_NORMAL) uniform sampler2D uNormalMap;
+layout(binding = DERMIS_UNIT_SPECULAR) uniform sampler2D uSpecularMap;
+layout(binding = DERMIS_UNIT_AO) uniform sampler2D uAoMap;
+layout(binding = DERMIS_UNIT_ROUGHNESS) uniform sampler2D uRoughnessMap;  // multiplies every lobe's m (white 1×1 when absent)
 uniform vec3 uAlbedoFactor;   // multiplies the map (white 1×1 when the material has none)
 uniform float uMix;           // pre-scatter exponent (SPEC §4.3)
 uniform int uHasNormalMap;
 
-// Tileable detail bumps (SPEC §7): heights of up to 4 procedural tiles are summed at
+// Tileable detail bumps (SPEC §7): heights of up to DERMIS_MAX_DETAIL_TILES procedural tiles are summed at
 // uv, uv + ddx(uv) and uv + ddy(uv), and one normal is derived from the sum:
 // n = normalize(h_c − h_o, s·(h_c − h_u), |ddx uv|·K), s = |ddx uv| / |ddy uv| — never an
 // average of per-tile normals. In the UV-space pass the derivatives are one texel along
 // u and v, so the normal is exact there; on screen they follow the pixel footprint.
-layout(binding = 17) uniform sampler2DArray uDetailTileMaps;
+layout(binding = DERMIS_UNIT_DETAIL_TILES) uniform sampler2DArray uDetailTileMaps;
 uniform int uDetailCount;
-uniform vec2 uDetailTiles[4];   // (repeats per UV unit, height weight)
+uniform vec2 uDetailTiles[DERMIS_MAX_DETAIL_TILES];   // (repeats per UV unit, height weight)
 uniform float uDetailStrength;  // K
 
 float detailHeight(vec2 uv, vec2 dx, vec2 dy) {
@@ -44,6 +45,15 @@ vec3 detailNormal(vec2 uv) {
 }
 
 vec3 albedoAt(vec2 uv) { return texture(uAlbedoMap, uv).rgb * uAlbedoFactor; }
+
+// albedo^e per channel, with albedo^0 = 1 for every albedo, 0 included: GLSL leaves
+// pow(0, 0) undefined (drivers return 0 or NaN), and real albedo maps hold exact zeros.
+// Used for the pre-scatter (e = mix) and post-scatter (e = 1 − mix) factors (SPEC §4.3).
+vec3 albedoPower(vec3 albedo, float e) {
+    if (e <= 0.0) return vec3(1.0);
+    if (e == 1.0) return albedo;
+    return mix(vec3(0.0), pow(max(albedo, vec3(1e-30)), vec3(e)), greaterThan(albedo, vec3(0.0)));
+}
 float roughnessScaleAt(vec2 uv) { return max(texture(uRoughnessMap, uv).r, 1e-3); }
 
 // Tangent-space normal mapping. The map's green axis points up the image (toward v = 0

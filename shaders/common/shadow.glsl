@@ -1,6 +1,6 @@
 // Shadow maps (one layer per shadowed light) with 3×3 PCF. uShadowLayer[i] < 0 means
 // light i casts no shadow.
-layout(binding = 6) uniform sampler2DArrayShadow uShadowMaps;
+layout(binding = DERMIS_UNIT_SHADOW_MAPS) uniform sampler2DArrayShadow uShadowMaps;
 uniform int uShadowLayer[MAX_LIGHTS];
 uniform mat4 uShadowMatrix[MAX_LIGHTS];   // world → light clip, then [0,1] texture space
 uniform float uShadowNormalOffset[MAX_LIGHTS]; // world units: ~1.5 shadow texels at the receiver

@@ -4,14 +4,15 @@
 #define SPEC_BLINN_PHONG 1
 #define SPEC_PHONG 2
 #define SPEC_NONE 3
-#define MAX_LOBES 4
+#include "common/limits.h"
+#define MAX_LOBES DERMIS_MAX_SPECULAR_LOBES
 uniform int uSpecModel;
 uniform int uLobeCount;
 uniform vec2 uLobes[MAX_LOBES];   // (weight, roughness m); Blinn-Phong/Phong: (weight, exponent)
 uniform float uRhoS;              // ρs, multiplied by the specular map
 uniform float uF0;                // Fresnel reflectance at normal incidence
 uniform int uBeckmannFromLut;     // 1: P_H from the 512² texture (SPEC §5.2)
-layout(binding = 4) uniform sampler2D uBeckmannLut;
+layout(binding = DERMIS_UNIT_BECKMANN_LUT) uniform sampler2D uBeckmannLut;
 
 // P_H(c, m) = exp(−tan²α/m²) / (m² c⁴), c = N·H (SPEC §5.1).
 float beckmannPH(float cosNH, float m) {

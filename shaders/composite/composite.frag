@@ -1,12 +1,11 @@
-// Final pass (SPEC §4.3 "final combination", §5): the weighted sum of the irradiance
-// levels at this fragment's UV, renormalised to white, times albedo^(1−mix), times the
+// Final pass (SPEC §4.3 "final combination", §5): the diffusion (the weighted sum of the
+// irradiance levels, renormalised to white) at this fragment's UV, times albedo^(1−mix), times the
 // exit energy term ρdt(N·V), plus unblurred white specular. With "profile: none" the
 // diffuse is the dry baseline albedo·E evaluated per pixel.
 #include "common/material.glsl"
 #include "common/specular.glsl"
 #include "common/energy.glsl"
 #include "common/irradiance.glsl"
-#define MAX_TERMS 8
 #define VIEW_FINAL 0
 #define VIEW_DIFFUSE 1
 #define VIEW_SPECULAR 2
@@ -17,22 +16,13 @@ in vec3 vPosWorld;
 in vec3 vNormalWorld;
 in vec4 vTangentWorld;
 in vec2 vUv;
-// Irradiance levels (level 0 = raw irradiance). Separate samplers, not an array: llvmpipe
-// (Mesa 22.3) crashes compiling a dynamically indexed sampler array in this shader.
-layout(binding = 8) uniform sampler2D uLevel0;
-layout(binding = 9) uniform sampler2D uLevel1;
-layout(binding = 10) uniform sampler2D uLevel2;
-layout(binding = 11) uniform sampler2D uLevel3;
-layout(binding = 12) uniform sampler2D uLevel4;
-layout(binding = 13) uniform sampler2D uLevel5;
-layout(binding = 14) uniform sampler2D uLevel6;
-layout(binding = 15) uniform sampler2D uLevel7;
-layout(binding = 16) uniform sampler2D uLevel8;
+// The diffusion Σ_levels weight ⊙ level (UV space), accumulated by the blur chain.
+layout(binding = DERMIS_UNIT_DIFFUSION) uniform sampler2D uDiffusionMap;
+layout(binding = DERMIS_UNIT_NEAREST_COVERED) uniform sampler2D uNearestCovered;  // uv of the nearest covered texel
 uniform int uDiffusion;             // 0: profile "none" (per-pixel albedo·E)
-uniform int uLevelCount;
-// Σ of the profile weights w_i/Σw (per channel, SPEC §4.3 step 2) of the terms that read
-// each level; several terms below a texel share level 0.
-uniform vec3 uLevelWeight[MAX_TERMS + 1];
+// seams = "mask": texels outside the charts hold 0, so a bilinear fetch near a chart
+// border is renormalised by the coverage fetched with the same footprint.
+uniform int uSeamRenormalize;
 uniform vec3 uEyeWorld;
 uniform vec4 uViewDirWorld;         // xyz toward the camera; w = 1 for orthographic cameras
 uniform int uView;
@@ -40,17 +30,18 @@ uniform vec3 uRimColor;             // colour × intensity (0: off)
 uniform float uRimPower;
 layout(location = 0) out vec4 outRadiance;
 
-vec3 combineLevels(vec2 uv) {
-    vec3 D = uLevelWeight[0] * texture(uLevel0, uv).rgb;
-    if (uLevelCount > 1) D += uLevelWeight[1] * texture(uLevel1, uv).rgb;
-    if (uLevelCount > 2) D += uLevelWeight[2] * texture(uLevel2, uv).rgb;
-    if (uLevelCount > 3) D += uLevelWeight[3] * texture(uLevel3, uv).rgb;
-    if (uLevelCount > 4) D += uLevelWeight[4] * texture(uLevel4, uv).rgb;
-    if (uLevelCount > 5) D += uLevelWeight[5] * texture(uLevel5, uv).rgb;
-    if (uLevelCount > 6) D += uLevelWeight[6] * texture(uLevel6, uv).rgb;
-    if (uLevelCount > 7) D += uLevelWeight[7] * texture(uLevel7, uv).rgb;
-    if (uLevelCount > 8) D += uLevelWeight[8] * texture(uLevel8, uv).rgb;
-    return D;
+// The diffusion at this fragment's UV. A chart border crosses the texel grid at any
+// angle, so the four texels of a bilinear fetch near it are partly outside the chart;
+// with seams = "mask" those hold 0 and would darken the border into a dotted line.
+// The diffusion's alpha holds the coverage, so one fetch returns Σ w_i c_i D_i and
+// Σ w_i c_i with identical filter weights: their ratio is the average of the covered
+// texels. Where the covered share is small (a sliver thinner than a texel, or weights
+// quantised by the filter) the nearest covered texel stands in.
+vec3 diffusionAt(vec2 uv) {
+    vec4 D = texture(uDiffusionMap, uv);
+    if (uSeamRenormalize == 0) return D.rgb;
+    if (D.a > 0.25) return D.rgb / D.a;
+    return texture(uDiffusionMap, texture(uNearestCovered, uv).rg).rgb;
 }
 
 void main() {
@@ -68,7 +59,7 @@ void main() {
 
     vec3 diffuse;
     if (uDiffusion != 0) {
-        diffuse = combineLevels(vUv) * pow(albedo, vec3(1.0 - uMix));
+        diffuse = diffusionAt(vUv) * albedoPower(albedo, 1.0 - uMix);
     } else {
         diffuse = surfaceIrradiance(vPosWorld, N, geomN, vUv, rhoS, roughnessScale) * albedo;
     }

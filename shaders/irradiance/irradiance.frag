@@ -13,5 +13,5 @@ void main() {
     vec3 N = shadingNormal(vNormalWorld, vTangentWorld, vUv);
     float rhoS = uRhoS * texture(uSpecularMap, vUv).r;
     vec3 E = surfaceIrradiance(vPosWorld, N, normalize(vNormalWorld), vUv, rhoS, roughnessScaleAt(vUv));
-    outIrradiance = vec4(E * pow(albedoAt(vUv), vec3(uMix)), 1.0);
+    outIrradiance = vec4(E * albedoPower(albedoAt(vUv), uMix), 1.0);
 }

@@ -2,7 +2,8 @@
 // image; the sRGB framebuffer encodes once on write (or, with render.gamma off, the
 // value is written as is: the talk's "no gamma correction" comparison).
 in vec2 vUv;
-layout(binding = 0) uniform sampler2D uHdr;
+#include "common/limits.h"
+layout(binding = DERMIS_UNIT_SOURCE) uniform sampler2D uHdr;
 uniform float uExposureScale;   // 2^exposure
 uniform int uTonemap;           // 0 none, 1 Reinhard, 2 ACES (Narkowicz fit)
 out vec4 outColor;

@@ -1,7 +1,8 @@
 // Shows a UV-space texture (irradiance, stretch, blur levels) over the whole frame,
 // v = 0 at the top as in the material images.
 in vec2 vUv;
-layout(binding = 0) uniform sampler2D uTexture;
+#include "common/limits.h"
+layout(binding = DERMIS_UNIT_SOURCE) uniform sampler2D uTexture;
 uniform vec4 uScale;   // per-channel display scale (stretch is rescaled to be visible)
 out vec4 outColor;
 void main() {

@@ -14,20 +14,6 @@
 namespace dermis::app {
 
 namespace {
-// A lit sphere with a constant skin-like albedo: the default when no assets are found.
-constexpr const char* kProceduralSceneJson = R"({
-  "units_mm": 1.0,
-  "camera": {"eye": [0, 20, 260], "target": [0, 0, 0], "fov_y_deg": 30},
-  "lights": [{"type": "directional", "to_light": [-0.5, 0.6, 0.62], "color": [1.0, 0.95, 0.9], "intensity": 2.5},
-             {"type": "directional", "to_light": [0.7, 0.1, -0.7], "color": [0.9, 0.95, 1.0], "intensity": 0.6}],
-  "ambient": [0.03, 0.03, 0.035],
-  "objects": [{"mesh": "builtin:sphere", "transform": {"scale": 50}, "material": "skin"}],
-  "materials": {"skin": {"albedo": [0.62, 0.4, 0.32], "mix": 0.5, "profile": "gpu-gems-3",
-                          "specular": {"model": "ksk", "rho_s": 0.18,
-                                       "lobes": [{"weight": 1.0, "roughness": 0.3}]}}},
-  "render": {"width": 1024, "height": 1024, "irradiance_size": 1024}
-})";
-
 void ensureAssetPath() {
     if (std::getenv("DERMIS_ASSET_PATH")) return;
     const std::filesystem::path src = DERMIS_SOURCE_DIR;
@@ -74,7 +60,7 @@ LoadedScene loadCommandScene(const std::string& file, const std::vector<std::str
         out.scene = parseScene(doc, sceneFile, overrides);
         out.description = "built-in head scene (Lee Perry-Smith, scenes/head.json)";
     } else {
-        out.scene = parseScene(nlohmann::json::parse(kProceduralSceneJson), {}, overrides);
+        out.scene = parseScene(nlohmann::json::parse(kProceduralSceneJson, nullptr, true, true), {}, overrides);
         out.description = "built-in procedural scene (head assets not found on DERMIS_ASSET_PATH)";
     }
     std::fprintf(stderr, "dermis: no scene given; using the %s\n", out.description.c_str());

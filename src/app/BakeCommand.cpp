@@ -14,7 +14,7 @@
 #include "app/Commands.h"
 #include "app/OutputFile.h"
 #include "core/Error.h"
-#include "core/GpuScene.h"
+#include "core/scene/SceneAssets.h"
 #include "core/bake/AoBaker.h"
 #include "core/io/Image.h"
 #include "core/io/MeshLoader.h"

@@ -10,7 +10,7 @@
 #include "app/Commands.h"
 #include "app/OutputFile.h"
 #include "core/Error.h"
-#include "core/Renderer.h"
+#include "core/render/Renderer.h"
 #include "core/io/Image.h"
 #include "platform/GlContext.h"
 
@@ -44,7 +44,8 @@ int runBench(const BenchOptions& o) {
     std::unique_ptr<Renderer> rendererPtr;
     PassTimer timer;
     const bool tty = isatty(fileno(stderr));
-    // Warm-up: the first frame also builds the per-mesh stretch chain; it is not measured.
+    // Warm-up frames are not measured (the per-layout stretch chain is built when the
+    // renderer takes the scene; its time is reported as layout_ms).
     withSceneContext(loaded, [&] {
         rendererPtr = std::make_unique<Renderer>(loaded.scene, library);
         for (int i = 0; i < o.warmup; ++i) rendererPtr->render(&timer);
@@ -83,6 +84,8 @@ int runBench(const BenchOptions& o) {
         passes.push_back({{"name", name}, {"ms", m}});
     }
     std::printf("%-24s %10.3f\n", "total", totalMedian);
+    std::printf("%-24s %10.3f   (once per UV layout, when the scene is set: stretch chains)\n", "layout",
+                renderer.layoutMs());
     if (!o.json.empty()) {
         nlohmann::json doc = {{"renderer", context->rendererName()},
                               {"width", r.width},
@@ -91,7 +94,8 @@ int runBench(const BenchOptions& o) {
                               {"frames", o.frames},
                               {"timer", timer.gpuTimersWork() ? "gpu" : "cpu"},
                               {"passes", passes},
-                              {"total_ms", totalMedian}};
+                              {"total_ms", totalMedian},
+                              {"layout_ms", renderer.layoutMs()}};
         const std::string text = doc.dump(2) + "\n";
         io::writeFileAtomic(o.json, std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
     }
@@ -111,7 +115,7 @@ void registerBenchCommand(CLI::App& root, CommandAction& action) {
     cmd->add_option("--width", opts->width, "Output width in pixels (overrides render.width)")->check(CLI::Range(1, 16384));
     cmd->add_option("--height", opts->height, "Output height in pixels (overrides render.height)")->check(CLI::Range(1, 16384));
     cmd->add_option("--json", opts->json,
-                    "Also write {renderer, width, height, frames, passes: [{name, ms}], total_ms} to FILE");
+                    "Also write {renderer, width, height, frames, passes: [{name, ms}], total_ms, layout_ms} to FILE");
     addSetOption(cmd, opts->overrides);
     cmd->callback([&action, opts] { action = [opts] { return runBench(*opts); }; });
 }

@@ -9,7 +9,8 @@
 #include "app/Commands.h"
 #include "app/OutputFile.h"
 #include "core/Error.h"
-#include "core/Renderer.h"
+#include "core/render/Renderer.h"
+#include "core/scene/View.h"
 #include "core/io/Image.h"
 #include "platform/GlContext.h"
 
@@ -37,7 +38,6 @@ int runRender(const RenderOptions& o) {
     if (o.height > 0) overrides.push_back("render.height=" + std::to_string(o.height));
     if (!o.view.empty()) overrides.push_back("render.view=\"" + o.view + "\"");
     LoadedScene loaded = loadCommandScene(o.scene, overrides);
-    ViewSelection::parse(loaded.scene.render.view, "--view");  // fail before any GL work
 
     const auto start = std::chrono::steady_clock::now();
     auto context = platform::createHeadlessContext();
@@ -73,9 +73,10 @@ void registerRenderCommand(CLI::App& root, CommandAction& action) {
     cmd->add_option("--height", opts->height, "Output height in pixels (overrides render.height)")
         ->check(CLI::Range(1, 16384));
     cmd->add_option("--view", opts->view,
-                    "What to show (overrides render.view): final (default), diffuse, specular, r, g, b (one\n"
-                    "channel of the final image as grey), or a UV-space texture: irradiance (level 0),\n"
-                    "blur:K (irradiance level K), stretch (texels per mm, U in red, V in green)");
+                    "What to show (overrides render.view): " + viewGrammar() +
+                        ".\nr, g, b: one channel of the final image as grey; irradiance (level 0), blur:K\n"
+                        "(irradiance level K) and stretch (texels per mm, U red, V green): UV-space textures of\n"
+                        "the first object");
     addSetOption(cmd, opts->overrides);
     cmd->add_flag("--quiet,-q", opts->quiet, "Print nothing on success");
     cmd->callback([&action, opts] { action = [opts] { return runRender(*opts); }; });

@@ -1,6 +1,7 @@
 // `dermis render` / `dermis bench` / help: the happy paths of the command-line contract
 // (DESIGN §5.1). Every render is 16×16 with a 32² irradiance and 64² shadow targets.
 #include "CliTestUtil.h"
+#include "core/io/Image.h"
 
 using namespace dermis::clitest;
 using dermis::test::runDermis;
@@ -81,28 +82,46 @@ TEST(CliRender, ExrHasMagic) {
 
 // The intermediate views. blur:2 needs at least three levels: at 32² over a 100 mm plane
 // only the widest Gaussian is resolved, so the plane is shrunk to 10 mm (units_mm 0.1),
-// which resolves five of the six GPU Gems 3 terms.
-class CliView : public ::testing::TestWithParam<const char*> {};
+// which resolves five of the six GPU Gems 3 terms. The plane is uniformly lit, albedo
+// (0.6, 0.3, 0.15) with mix 1, so every view has a known, uniform value: the irradiance
+// and each blurred level hold E·albedo^mix = albedo, the final image albedo·E, `r` the
+// red channel as grey, and `stretch` the mean stretch scaled to 0.18 in red and green.
+struct ViewCase {
+    const char* view;
+    double linear[3];  // expected linear RGB of every pixel
+};
 
-TEST_P(CliView, WritesAPng) {
-    const std::string view = GetParam();
+class CliView : public ::testing::TestWithParam<ViewCase> {};
+
+TEST_P(CliView, WritesTheSelectedImage) {
+    const ViewCase& c = GetParam();
     const fs::path dir = testDir();
     auto doc = planeScene();
     doc["units_mm"] = 0.1;
+    doc["materials"]["skin"]["albedo"] = {0.6, 0.3, 0.15};
+    doc["materials"]["skin"]["mix"] = 1.0;
     writeScene(dir / "plane.json", doc);
     const fs::path out = dir / "view.png";
-    const auto r = runDermis("render " + q(dir / "plane.json") + " --out " + q(out) + " --view " + q(view));
+    const auto r = runDermis("render " + q(dir / "plane.json") + " --out " + q(out) + " --view " + q(std::string(c.view)));
     ASSERT_EQ(r.exitCode, 0) << trace(r);
-    EXPECT_NE(r.err.find("view " + view), std::string::npos) << trace(r);
-    const PngHeader h = readPngHeader(out);
-    EXPECT_TRUE(h.signature);
-    EXPECT_EQ(h.width, 16u);
-    EXPECT_EQ(h.height, 16u);
+    EXPECT_NE(r.err.find(std::string("view ") + c.view), std::string::npos) << trace(r);
+    const dermis::io::Image8 img = dermis::io::loadImage8(out, 3);
+    ASSERT_EQ(img.width, 16);
+    ASSERT_EQ(img.height, 16);
+    // ±2 codes: fp16 targets and the GPU's sRGB encode.
+    for (int ch = 0; ch < 3; ++ch) {
+        const int expected = dermis::io::encodeSrgb8(static_cast<float>(c.linear[ch]));
+        for (size_t i = 0; i < size_t(img.width) * img.height; ++i)
+            ASSERT_NEAR(int(img.pixels[i * 3 + ch]), expected, 2) << c.view << " channel " << ch << " pixel " << i;
+    }
 }
 
-INSTANTIATE_TEST_SUITE_P(Views, CliView, ::testing::Values("irradiance", "blur:2", "stretch", "r"),
-                         [](const ::testing::TestParamInfo<const char*>& param) {
-                             std::string n = param.param;
+INSTANTIATE_TEST_SUITE_P(Views, CliView,
+                         ::testing::Values(ViewCase{"final", {0.6, 0.3, 0.15}}, ViewCase{"irradiance", {0.6, 0.3, 0.15}},
+                                           ViewCase{"blur:2", {0.6, 0.3, 0.15}}, ViewCase{"r", {0.6, 0.6, 0.6}},
+                                           ViewCase{"g", {0.3, 0.3, 0.3}}, ViewCase{"stretch", {0.18, 0.18, 0.0}}),
+                         [](const ::testing::TestParamInfo<ViewCase>& param) {
+                             std::string n = param.param.view;
                              std::replace(n.begin(), n.end(), ':', '_');
                              return n;
                          });

@@ -2,6 +2,8 @@
 // head-on by a directional light of intensity I, specular off: EXR pixel = a·I, PNG pixel
 // = sRGB(a·I). Checked for the dry baseline and through the whole diffusion chain (whose
 // weights are normalised to white, so a uniform field must come back unchanged).
+#include <algorithm>
+
 #include "GpuFixture.h"
 
 using namespace dermis;
@@ -45,7 +47,12 @@ TEST_P(ColourContract, FlatLitSurfaceGivesAlbedoTimesIntensity) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Profiles, ColourContract, ::testing::Values("none", "gpu-gems-3", "gdc-2007"));
+INSTANTIATE_TEST_SUITE_P(Profiles, ColourContract, ::testing::Values("none", "gpu-gems-3", "gdc-2007"),
+                         [](const ::testing::TestParamInfo<const char*>& param) {
+                             std::string n = param.param;
+                             std::replace(n.begin(), n.end(), '-', '_');
+                             return n;
+                         });
 
 TEST_F(GpuTest, SrgbEncodeOfKnownValues) {
     // Linear 0.5 → 188, 0.2140 → 128, 0.0031308 → 0.04045·255 ≈ 10 (IEC 61966-2-1).

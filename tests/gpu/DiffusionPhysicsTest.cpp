@@ -37,7 +37,7 @@ std::vector<glm::vec3> combinedRow(const Renderer& r, const physics::GaussianSum
     const auto normalized = profile.normalizedToWhite();
     std::vector<glm::vec3> out(n, glm::vec3(0.0f));
     for (size_t i = 0; i < normalized.terms.size(); ++i) {
-        const auto& level = levels[uv->plan.termLevel[i]];
+        const auto& level = levels[uv->plan.plan.termLevel[i]];
         for (int x = 0; x < n; ++x) {
             const size_t k = (size_t(row) * n + x) * 4;
             out[x] += glm::vec3(normalized.terms[i].weightsRgb) * glm::vec3(level[k], level[k + 1], level[k + 2]);

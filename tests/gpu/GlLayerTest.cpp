@@ -5,7 +5,9 @@
 #include "GpuFixture.h"
 #include "core/Error.h"
 #include "core/gl/Program.h"
-#include "core/gl/Resources.h"
+#include "core/gl/Buffer.h"
+#include "core/gl/Framebuffer.h"
+#include "core/gl/Texture.h"
 
 using namespace dermis;
 using dermis::test::GpuTest;
@@ -17,7 +19,7 @@ static_assert(!std::is_copy_constructible_v<gl::Program>);
 TEST_F(GpuTest, MoveTransfersOwnershipAndDestructionDeletes) {
     GLuint id = 0;
     {
-        gl::Texture a = gl::Texture::create2D(GL_RGBA8, 4, 4, 1, "move test");
+        gl::Texture a({.internalFormat = GL_RGBA8, .width = 4, .height = 4}, "move test");
         id = a.id();
         ASSERT_NE(id, 0u);
         EXPECT_TRUE(glIsTexture(id));
@@ -33,9 +35,9 @@ TEST_F(GpuTest, MoveTransfersOwnershipAndDestructionDeletes) {
     }
     EXPECT_FALSE(glIsTexture(id));  // deleted exactly once, by the last owner
 
-    gl::Buffer buffer = gl::Buffer::create(16, nullptr, GL_DYNAMIC_STORAGE_BIT, "buffer");
+    gl::Buffer buffer(16, nullptr, GL_DYNAMIC_STORAGE_BIT, "buffer");
     const GLuint bufferId = buffer.id();
-    gl::Buffer other = gl::Buffer::create(16, nullptr, GL_DYNAMIC_STORAGE_BIT, "other");
+    gl::Buffer other(16, nullptr, GL_DYNAMIC_STORAGE_BIT, "other");
     const GLuint otherId = other.id();
     other = std::move(buffer);  // the old name of `other` is released on assignment
     EXPECT_FALSE(glIsBuffer(otherId));
@@ -46,7 +48,7 @@ TEST_F(GpuTest, MoveTransfersOwnershipAndDestructionDeletes) {
 }
 
 TEST_F(GpuTest, ObjectsCarryDebugLabels) {
-    gl::Texture t = gl::Texture::create2D(GL_R8, 2, 2, 1, "irradiance 0");
+    gl::Texture t({.internalFormat = GL_R8, .width = 2, .height = 2}, "irradiance 0");
     char label[64] = {};
     GLsizei length = 0;
     glGetObjectLabel(GL_TEXTURE, t.id(), sizeof label, &length, label);
@@ -84,7 +86,7 @@ TEST_F(GpuTest, CompileErrorThrowsWithFileNameAndDriverLog) {
     std::ofstream(dir / "blur" / "separable.frag") << "out vec4 c;\nvoid main() {\n  c = vec4(undefinedThing);\n}\n";
     gl::ShaderLibrary lib(dir);
     try {
-        gl::Program::build(lib, {.label = "broken", .vertex = "common/fullscreen.vert", .fragment = "blur/separable.frag"});
+        gl::Program(lib, {.label = "broken", .vertex = "common/fullscreen.vert", .fragment = "blur/separable.frag"});
         FAIL() << "a broken shader built";
     } catch (const Error& e) {
         const std::string msg = e.what();
@@ -103,8 +105,8 @@ TEST_F(GpuTest, CompileErrorInAnIncludeNamesTheIncludedFile) {
     }
     gl::ShaderLibrary lib(dir);
     try {
-        gl::Program::build(lib, {.label = "broken", .vertex = "irradiance/uv_space.vert",
-                                 .fragment = "irradiance/irradiance.frag"});
+        gl::Program(lib, {.label = "broken", .vertex = "irradiance/uv_space.vert",
+                          .fragment = "irradiance/irradiance.frag"});
         FAIL() << "a broken include built";
     } catch (const Error& e) {
         const std::string msg = e.what();
@@ -113,24 +115,92 @@ TEST_F(GpuTest, CompileErrorInAnIncludeNamesTheIncludedFile) {
     }
 }
 
-TEST_F(GpuTest, SetSceneMatchesAFreshRenderer) {
-    // Renderer::setScene re-uploads or reallocates only what changed; the frame it then
-    // renders must equal a renderer built from the edited scene.
+TEST_F(GpuTest, FramebufferIsCheckedWhenBuiltAndRefusesFeedback) {
+    gl::Texture colour({.internalFormat = GL_RGBA16F, .width = 8, .height = 8}, "colour");
+    gl::Texture other({.internalFormat = GL_RGBA16F, .width = 8, .height = 8}, "other");
+    gl::Framebuffer fb({{GL_COLOR_ATTACHMENT0, &colour}}, "test target");
+    EXPECT_EQ(fb.width(), 8);
+    EXPECT_NO_THROW(fb.checkNotSampling({&other}));
+    EXPECT_THROW(fb.checkNotSampling({&other, &colour}), Error);
+    // A depth texture as a colour attachment is incomplete: refused when built, by label.
+    gl::Texture depth({.internalFormat = GL_DEPTH_COMPONENT32F, .width = 8, .height = 8}, "depth");
+    try {
+        gl::Framebuffer bad({{GL_COLOR_ATTACHMENT0, &depth}}, "bad target");
+        FAIL() << "an incomplete framebuffer was built";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("bad target"), std::string::npos) << e.what();
+    }
+    glGetError();  // the incomplete attachment may leave an error behind
+}
+
+TEST_F(GpuTest, UnknownUniformNameIsAnErrorUnderStrictChecks) {
+    ASSERT_TRUE(gl::strictUniformChecks()) << "the GPU tests run with strict uniform checks (GpuFixture.h)";
+    gl::Program p(library(), {.label = "output", .vertex = "common/fullscreen.vert", .fragment = "output/output.frag"});
+    EXPECT_TRUE(p.declaredUniforms().contains("uExposureScale"));
+    EXPECT_NO_THROW(p.set("uExposureScale", 1.0f));
+    try {
+        p.set("uExposureScael", 1.0f);
+        FAIL() << "a misspelt uniform was accepted";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("uExposureScael"), std::string::npos) << e.what();
+    }
+}
+
+// Renderer::setScene re-uploads or reallocates only what changed; each path must render
+// what a renderer built from the edited scene renders, and must not rebuild more than it needs.
+struct SceneEdit {
+    const char* name;
+    const char* key;        // JSON pointer into the scene document
+    nlohmann::json value;
+    bool keepsUvTargets;    // the UV targets (and so the stretch chain) survive the edit
+    bool keepsScreenTargets;
+};
+
+class SetScenePath : public GpuTest, public ::testing::WithParamInterface<SceneEdit> {};
+
+TEST_P(SetScenePath, MatchesAFreshRenderer) {
+    const SceneEdit& e = GetParam();
     auto doc = test::flatPlaneScene(16, 32);
     doc["materials"]["skin"]["profile"] = "gpu-gems-3";
     Renderer edited(parseScene(doc, {}), library());
     edited.render();
-    doc["materials"]["skin"]["albedo"] = {0.2, 0.7, 0.4};   // re-upload
-    doc["render"]["irradiance_size"] = 64;                  // new UV targets
-    doc["lights"][0]["intensity"] = 1.5;                    // per frame
-    doc["render"]["width"] = 24;                            // new screen targets
+    const uint64_t uvBefore = edited.uvTargets(0)->generation;
+    const uint64_t screenBefore = edited.screen().generation;
+    doc[nlohmann::json::json_pointer(e.key)] = e.value;
     const Scene scene = parseScene(doc, {});
     edited.setScene(scene);
     edited.render();
+    EXPECT_EQ(edited.uvTargets(0)->generation == uvBefore, e.keepsUvTargets);
+    EXPECT_EQ(edited.screen().generation == screenBefore, e.keepsScreenTargets);
     Renderer fresh(scene, library());
     fresh.render();
     const io::ImageF a = edited.readRadiance(), b = fresh.readRadiance();
-    ASSERT_EQ(a.width, 24);
     ASSERT_EQ(a.pixels.size(), b.pixels.size());
     for (size_t i = 0; i < a.pixels.size(); ++i) ASSERT_FLOAT_EQ(a.pixels[i], b.pixels[i]) << i;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Edits, SetScenePath,
+    ::testing::Values(SceneEdit{"light_intensity", "/lights/0/intensity", 1.5, true, true},
+                      SceneEdit{"mix", "/materials/skin/mix", 0.9, true, true},
+                      SceneEdit{"output_width", "/render/width", 24, true, false},
+                      SceneEdit{"irradiance_size", "/render/irradiance_size", 64, false, true},
+                      SceneEdit{"profile", "/materials/skin/profile", "gdc-2007", false, true},
+                      SceneEdit{"seams", "/render/seams", "dilate", false, true},
+                      SceneEdit{"albedo_reupload", "/materials/skin/albedo", {0.2, 0.7, 0.4}, false, false}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+TEST_F(GpuTest, FailedSetSceneKeepsThePreviousScene) {
+    auto doc = test::flatPlaneScene(16, 32);
+    doc["materials"]["skin"]["profile"] = {{"gaussians", {{{"variance_mm2", 1.0}, {"weights", {1, 1, 1}}}}}};
+    Renderer r(parseScene(doc, {}), library());
+    r.render();
+    const io::ImageF before = r.readRadiance();
+    auto bad = doc;
+    bad["render"]["view"] = "blur:5";  // the profile has one blurred level
+    EXPECT_THROW(r.setScene(parseScene(bad, {})), Error);
+    EXPECT_EQ(r.scene().render.view, "final");
+    r.render();
+    const io::ImageF after = r.readRadiance();
+    for (size_t i = 0; i < before.pixels.size(); ++i) ASSERT_FLOAT_EQ(before.pixels[i], after.pixels[i]) << i;
 }

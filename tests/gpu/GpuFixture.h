@@ -8,7 +8,8 @@
 #include <memory>
 #include <string>
 
-#include "core/Renderer.h"
+#include "core/render/Renderer.h"
+#include "core/gl/Program.h"
 #include "core/gl/ShaderLibrary.h"
 #include "core/io/Image.h"
 #include "core/scene/SceneLoader.h"
@@ -22,6 +23,7 @@ protected:
     static void SetUpTestSuite() {
         if (!sContext) sContext = platform::createHeadlessContext();
         sContext->makeCurrent();
+        gl::setStrictUniformChecks(true);  // a misspelt uniform fails the test that sets it
     }
     static gl::ShaderLibrary& library() {
         static gl::ShaderLibrary lib;

@@ -1,7 +1,9 @@
 #pragma once
 // Move-only ownership of one OpenGL object name (after Magnum's GL wrappers): the
 // empty state holds 0, moving transfers the name, destruction deletes it. Only this
-// layer calls glCreate*/glDelete* (STYLE §1). Destructors never fail.
+// layer calls glCreate*/glDelete*. Destructors never fail. The typed wrappers (one
+// header each: Texture, Buffer, Framebuffer, Program, VertexArray, Sampler, Query) are
+// built by their constructors; a default-constructed wrapper is empty.
 #include <epoxy/gl.h>
 
 #include <string_view>
@@ -16,7 +18,6 @@ template <void (*Delete)(GLuint)>
 class Object {
 public:
     Object() = default;
-    explicit Object(GLuint id) : mId(id) {}
     ~Object() { reset(); }
     Object(const Object&) = delete;
     Object& operator=(const Object&) = delete;
@@ -36,6 +37,10 @@ public:
         if (mId) Delete(mId);
         mId = 0;
     }
+
+protected:
+    // Takes ownership of a name the derived constructor created.
+    explicit Object(GLuint id) : mId(id) {}
 
 private:
     GLuint mId = 0;

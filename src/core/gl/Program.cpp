@@ -2,12 +2,18 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include <regex>
+
 #include "core/Error.h"
 
 namespace dermis::gl {
 
 namespace {
-using ShaderObject = Object<detail::deleteShader>;
+// A compiled shader stage, owned until the program links.
+class ShaderObject : public Object<detail::deleteShader> {
+public:
+    explicit ShaderObject(GLuint id) : Object(id) {}
+};
 
 std::string oneLine(std::string s) {
     while (!s.empty() && (s.back() == '\n' || s.back() == ' ' || s.back() == '\0')) s.pop_back();
@@ -16,10 +22,25 @@ std::string oneLine(std::string s) {
     return s;
 }
 
+#ifdef NDEBUG
+bool gStrictUniforms = false;
+#else
+bool gStrictUniforms = true;
+#endif
+
+// `uniform [type] name[...];` declarations, including those behind a layout qualifier.
+void collectUniforms(const std::string& text, std::unordered_set<std::string>& names) {
+    static const std::regex kUniform(R"(\buniform\s+\w+\s+(\w+)\s*(\[[^\]]*\])?\s*;)");
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), kUniform); it != std::sregex_iterator(); ++it)
+        names.insert((*it)[1].str());
+}
+
 ShaderObject compile(const ShaderLibrary& lib, GLenum stage, const std::string& path,
-                     const std::vector<std::string>& defines, const std::string& label) {
+                     const std::vector<std::string>& defines, const std::string& label,
+                     std::unordered_set<std::string>& uniforms) {
     ExpandedSource src = lib.expand(path, defines);
-    ShaderObject shader{glCreateShader(stage)};
+    collectUniforms(src.text, uniforms);
+    ShaderObject shader(glCreateShader(stage));
     const char* text = src.text.c_str();
     glShaderSource(shader.id(), 1, &text, nullptr);
     glCompileShader(shader.id());
@@ -38,17 +59,20 @@ ShaderObject compile(const ShaderLibrary& lib, GLenum stage, const std::string& 
 }
 }  // namespace
 
-Program Program::build(const ShaderLibrary& library, const ProgramDesc& desc) {
-    Program p{};
-    static_cast<Object&>(p) = Object(glCreateProgram());
-    p.mLabel = desc.label;
+void setStrictUniformChecks(bool on) { gStrictUniforms = on; }
+bool strictUniformChecks() { return gStrictUniforms; }
+
+Program::Program(const ShaderLibrary& library, const ProgramDesc& desc)
+    : Object(glCreateProgram()), mLabel(desc.label) {
+    Program& p = *this;
     std::vector<ShaderObject> shaders;
     if (!desc.compute.empty()) {
-        shaders.push_back(compile(library, GL_COMPUTE_SHADER, desc.compute, desc.defines, desc.label));
+        shaders.push_back(compile(library, GL_COMPUTE_SHADER, desc.compute, desc.defines, desc.label, mDeclared));
     } else {
-        shaders.push_back(compile(library, GL_VERTEX_SHADER, desc.vertex, desc.defines, desc.label));
+        shaders.push_back(compile(library, GL_VERTEX_SHADER, desc.vertex, desc.defines, desc.label, mDeclared));
         if (!desc.fragment.empty())
-            shaders.push_back(compile(library, GL_FRAGMENT_SHADER, desc.fragment, desc.defines, desc.label));
+            shaders.push_back(
+                compile(library, GL_FRAGMENT_SHADER, desc.fragment, desc.defines, desc.label, mDeclared));
     }
     for (auto& s : shaders) glAttachShader(p.id(), s.id());
     glLinkProgram(p.id());
@@ -64,12 +88,13 @@ Program Program::build(const ShaderLibrary& library, const ProgramDesc& desc) {
                     desc.compute.empty() ? desc.vertex : desc.compute, desc.fragment, oneLine(log));
     }
     setLabel(GL_PROGRAM, p.id(), desc.label);
-    return p;
 }
 
 GLint Program::location(const char* name) const {
     auto it = mLocations.find(name);
     if (it != mLocations.end()) return it->second;
+    if (gStrictUniforms && !mDeclared.contains(name))
+        throw Error("program '{}': sets uniform '{}', which none of its shaders declares", mLabel, name);
     GLint loc = glGetUniformLocation(id(), name);
     mLocations.emplace(name, loc);
     return loc;

@@ -1,6 +1,9 @@
 #pragma once
 // A linked GLSL program built from ShaderLibrary sources. Compile and link errors throw
-// dermis::Error with the shader's file name and the driver log (STYLE §7).
+// dermis::Error with the shader's file name and the driver log. Setting a uniform that
+// none of the program's shaders declares is a programming error: with strict uniform
+// checks on (debug builds, and the GPU tests) it throws naming the program and the name;
+// a declared uniform the compiler optimised away is silently skipped.
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -12,6 +15,7 @@
 #include <vector>
 
 #include "core/gl/Object.h"
+#include <unordered_set>
 #include "core/gl/ShaderLibrary.h"
 
 namespace dermis::gl {
@@ -24,13 +28,20 @@ struct ProgramDesc {
     std::vector<std::string> defines;
 };
 
+// Strict uniform checks: on by default in builds without NDEBUG.
+void setStrictUniformChecks(bool on);
+bool strictUniformChecks();
+
 class Program : public Object<detail::deleteProgram> {
 public:
     Program() = default;
-    static Program build(const ShaderLibrary& library, const ProgramDesc& desc);
+    Program(const ShaderLibrary& library, const ProgramDesc& desc);
     void use() const { glUseProgram(id()); }
-    // -1 when the uniform is absent or optimised away (setting it is then a no-op).
+    // -1 when the uniform is optimised away (setting it is then a no-op); see above for
+    // names no shader declares.
     GLint location(const char* name) const;
+    // Names declared with `uniform` in the program's expanded sources.
+    const std::unordered_set<std::string>& declaredUniforms() const { return mDeclared; }
     void set(const char* name, int v) const { glProgramUniform1i(id(), location(name), v); }
     void set(const char* name, float v) const { glProgramUniform1f(id(), location(name), v); }
     void set(const char* name, const glm::vec2& v) const;
@@ -45,6 +56,7 @@ public:
 
 private:
     std::string mLabel;
+    std::unordered_set<std::string> mDeclared;
     mutable std::unordered_map<std::string, GLint> mLocations;
 };
 

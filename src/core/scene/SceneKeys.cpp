@@ -4,6 +4,7 @@
 // describeSceneKeys() and the table in docs/scene-format.md all come from here; a test
 // keeps the document equal to describeSceneKeys(KeyListFormat::Markdown).
 #include "core/scene/SceneKeys.h"
+#include "core/scene/View.h"
 
 #include <fmt/format.h>
 
@@ -605,9 +606,6 @@ const EnumTable<Tonemap> kTonemaps{
 const EnumTable<ProfileKind> kProfilePresets{{"gpu-gems-3", ProfileKind::GpuGems3},
                                              {"gdc-2007", ProfileKind::Gdc2007},
                                              {"none", ProfileKind::None}};
-// render.view, besides "blur:K" (DESIGN §5.1).
-const std::vector<std::string> kViews{
-    "final", "irradiance", "stretch", "diffuse", "specular", "transmission", "r", "g", "b"};
 
 // --- the schemas, leaves first -------------------------------------------------------------
 
@@ -882,7 +880,7 @@ const Schema<DetailTileDesc>& detailTileSchema() {
 const Schema<DetailDesc>& detailSchema() {
     static const Schema<DetailDesc> s{
         {
-            array("tiles", &DetailDesc::tiles, &detailTileSchema, 0, 4, "SPEC §7",
+            array("tiles", &DetailDesc::tiles, &detailTileSchema, 0, static_cast<size_t>(kMaxDetailTiles), "SPEC §7",
                   "Procedural pore tiles whose heights are summed before one normal is derived; "
                   "empty: no detail bumps. The talk used four."),
             number("strength", &DetailDesc::strength, above(0), "heights per UV unit", "SPEC §7",
@@ -981,17 +979,6 @@ const Schema<MaterialDesc>& materialSchema() {
     return s;
 }
 
-bool isView(const std::string& v) {
-    if (std::find(kViews.begin(), kViews.end(), v) != kViews.end()) return true;
-    // blur:K, K = 1 … kMaxProfileGaussians: level K of the hierarchy (SPEC §1.3 numbering);
-    // the renderer checks K against the profile it has.
-    if (!v.starts_with("blur:") || v.size() < 6 || v.size() > 7) return false;
-    const std::string k = v.substr(5);
-    if (!std::all_of(k.begin(), k.end(), [](char ch) { return ch >= '0' && ch <= '9'; }))
-        return false;
-    const int level = std::stoi(k);
-    return k[0] != '0' && level >= 1 && level <= kMaxProfileGaussians;
-}
 
 const Schema<RenderDesc>& renderSchema() {
     static const Schema<RenderDesc> s = [] {
@@ -1023,20 +1010,14 @@ const Schema<RenderDesc>& renderSchema() {
                             "Tone curve after exposure (PNG only)."),
             },
             {}};
-        static const std::string views = fmt::format(
-            "one of: final, irradiance, stretch, blur:K (K = 1 to {}), diffuse, specular, "
-            "transmission, r, g, b",
-            kMaxProfileGaussians);
+        static const std::string views = "one of: " + viewGrammar();
         auto view = field<RenderDesc>(
             "view", "string", "—", views, "DESIGN §5.1",
             "What to output: the final image or an intermediate (--view overrides it).");
         view.read = [](const ParseContext& c, const json& j, const std::string& p, RenderDesc& d) {
             const std::string v = readString(c, j, p);
-            if (!isView(v)) {
-                auto names = kViews;
-                names.push_back("blur:1");
-                c.fail(p, unknownValue(v, names, views));
-            }
+            std::string why;
+            if (!parseView(v, &why)) c.fail(p, why);
             d.view = v;
         };
         view.write = [](const RenderDesc& d, const WriteOptions&) -> std::optional<json> {

@@ -17,15 +17,13 @@
 #include <string>
 #include <vector>
 
+#include "core/scene/Limits.h"
 #include "core/scene/SceneDesc.h"
 
 namespace dermis {
 
-// Sane upper bounds for input checking; the renderer checks its own GL limits later.
-constexpr int kMaxTextureSizeTexels = 16384;  // width, height, irradiance_size, shadow_size
-constexpr int kMaxSceneLights = 8;             // MAX_LIGHTS in shaders/common/lights.glsl
-constexpr int kMaxSpecularLobes = 8;
-constexpr int kMaxProfileGaussians = 16;  // one blur level each (SPEC §1.2 step 4)
+// The counts and sizes scene keys accept (kMaxSceneLights, kMaxProfileGaussians, ...) are
+// in core/scene/Limits.h, shared with the shaders; the renderer checks the GL limits later.
 
 // Reads, overrides, validates and resolves a scene file. Errors: "<file>: cannot open
 // scene file", "<file>: not valid JSON: <parser message>", and the key errors above.

@@ -1,0 +1,45 @@
+#pragma once
+// A 2D or 2D-array texture with immutable storage (glTextureStorage*, DSA), labelled.
+#include <glm/vec2.hpp>
+
+#include <string_view>
+#include <vector>
+
+#include "core/gl/Object.h"
+
+namespace dermis::gl {
+
+struct TextureDesc {
+    GLenum internalFormat = GL_RGBA8;
+    int width = 1, height = 1;
+    int layers = 0;  // 0: GL_TEXTURE_2D; ≥ 1: GL_TEXTURE_2D_ARRAY with that many layers
+    int levels = 1;  // mip levels (1 = none)
+};
+
+class Texture : public Object<detail::deleteTexture> {
+public:
+    Texture() = default;
+    // Linear filtering (trilinear with mips), clamp to edge.
+    Texture(const TextureDesc& desc, std::string_view label);
+    int width() const { return mDesc.width; }
+    int height() const { return mDesc.height; }
+    GLenum format() const { return mDesc.internalFormat; }
+    glm::ivec2 size() const { return {mDesc.width, mDesc.height}; }
+    int layers() const { return mDesc.layers == 0 ? 1 : mDesc.layers; }
+    bool isArray() const { return mDesc.layers > 0; }
+    // Uploads level 0 (of one layer) from tightly packed rows (bottom row first, GL convention).
+    void upload(GLenum format, GLenum type, const void* pixels, int layer = -1);
+    void generateMipmaps();
+    void setFilter(GLenum minFilter, GLenum magFilter);
+    void setWrap(GLenum wrap);
+    // Reads level 0 (or one layer) back as floats, `channels` per texel, bottom row first.
+    std::vector<float> readFloat(int channels, int layer = -1) const;
+
+private:
+    TextureDesc mDesc;
+};
+
+// Mip levels of a full chain for a w × h image.
+int fullMipLevels(int width, int height);
+
+}  // namespace dermis::gl

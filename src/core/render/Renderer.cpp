@@ -1,0 +1,315 @@
+#include "core/render/Renderer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "core/Error.h"
+#include "core/gl/Debug.h"
+#include "core/physics/SphericalHarmonics.h"
+#include "core/render/Camera.h"
+
+namespace dermis {
+
+Renderer::Renderer(const Scene& scene, const gl::ShaderLibrary& library) : Renderer(scene, SceneAssets{}, library) {}
+
+Renderer::Renderer(const Scene& scene, SceneAssets assets, const gl::ShaderLibrary& library)
+    : mScene(scene),
+      mAssets(std::move(assets)),
+      mLibrary(library),
+      mTables(LookupTables::compute()),
+      mShadowPass(library),
+      mStretchPass(library),
+      mIrradiancePass(library),
+      mSeamDilatePass(library),
+      mBlurChain(library),
+      mCompositePass(library),
+      mOutputPass(library) {
+    apply(Scene{}, true);
+}
+
+void Renderer::loadEnvironment() {
+    mEnvironmentSh = {};
+    if (mScene.environment.empty()) return;
+    const io::ImageF& map = mAssets.environments.at(mScene.environment);
+    std::vector<float> rgb(size_t(map.width) * map.height * 3);
+    for (size_t i = 0; i < size_t(map.width) * map.height; ++i)
+        for (int c = 0; c < 3; ++c) rgb[i * 3 + c] = map.pixels[i * map.channels + c];
+    const auto sh = physics::projectEquirect(rgb, map.width, map.height,
+                                             {.rotationYDeg = mScene.environmentRotationDeg}, mScene.environment);
+    mEnvironmentSh = physics::shaderCoefficients(sh);
+    for (auto& k : mEnvironmentSh) k *= mScene.environmentIntensity;
+}
+
+void Renderer::uploadScene() {
+    loadEnvironment();
+    mGpu = GpuScene::upload(mScene, mAssets);
+    mScreen.allocate(mScene.render.width, mScene.render.height, mScene.render.gamma);
+    allocateUvTargets();
+}
+
+UvPlan Renderer::planFor(const GpuObject& obj) const {
+    const physics::GaussianSum profile = mScene.materials.at(obj.material).profile.gaussians();
+    UvPlan p;
+    if (profile.terms.empty()) return p;
+    // Terms narrower than half a texel are below what the texture resolves: they read
+    // the unblurred level 0 (the book's σ = 0.08 mm term at 1024², SPEC §2.8).
+    const double texelsPerMm = obj.uvTexelsPerUnit * mScene.render.irradianceSize / mScene.unitsMm;
+    const double halfTexelMm = 0.5 / std::max(texelsPerMm, 1e-9);
+    p.plan = physics::planLevels(profile, halfTexelMm * halfTexelMm);
+    p.passes = physics::scheduleBlurPasses(p.plan, texelsPerMm);
+    const physics::GaussianSum white = profile.normalizedToWhite();
+    p.levelWeights.assign(p.plan.steps.size(), glm::vec3(0.0f));
+    for (size_t i = 0; i < white.terms.size(); ++i)
+        p.levelWeights[p.plan.termLevel[i]] += glm::vec3(white.terms[i].weightsRgb);
+    p.dilationReachMm = 3.0 * std::sqrt(white.terms.back().varianceMm2);
+    DERMIS_ASSERT(p.levelCount() <= kMaxIrradianceLevels);
+    return p;
+}
+
+void Renderer::checkView() const {
+    if (!mView.isUvSpace()) return;
+    const UvTargets* uv = mUv.empty() ? nullptr : mUv[0].get();
+    if (!uv)
+        throw Error("render.view: '{}' shows a UV-space texture of the first object, whose profile is \"none\"",
+                    mView.name());
+    const int levels = uv->plan.levelCount();
+    if (mView.irradianceLevel() >= levels)
+        throw Error("render.view: blur:{} does not exist; the first object's profile has levels 0..{} "
+                    "(blur:1 to blur:{})",
+                    mView.level, levels - 1, levels - 1);
+}
+
+void Renderer::allocateUvTargets() {
+    const auto start = std::chrono::steady_clock::now();
+    const bool dilate = mScene.render.seams == SeamMode::Dilate;
+    checkTextureSize(mScene.render.irradianceSize, "render.irradiance_size");
+    // Plans first (CPU only), so the memory budget and the view are checked before any
+    // allocation.
+    std::vector<UvPlan> plans;
+    uint64_t bytes = 0;
+    int diffusing = 0;
+    for (const auto& obj : mGpu.objects) {
+        plans.push_back(planFor(obj));
+        if (plans.back().levelCount() == 0) continue;
+        ++diffusing;
+        bytes += UvTargets::bytesFor(mScene.render.irradianceSize, plans.back().levelCount(), dilate);
+    }
+    if (bytes > kMaxUvTargetBytes)
+        throw Error("render.irradiance_size: {} diffusing objects at {}² need {:.1f} GiB of UV-space targets, over "
+                    "the {} GiB budget; lower render.irradiance_size or give fewer objects a profile",
+                    diffusing, mScene.render.irradianceSize, double(bytes) / double(1u << 30),
+                    kMaxUvTargetBytes >> 30);
+    mUv.clear();
+    for (size_t i = 0; i < mGpu.objects.size(); ++i) {
+        if (plans[i].levelCount() == 0) {
+            mUv.push_back(nullptr);
+            continue;
+        }
+        auto t = std::make_unique<UvTargets>();
+        t->allocate(mScene.render.irradianceSize, plans[i], dilate);
+        mUv.push_back(std::move(t));
+    }
+    if (glGetError() == GL_OUT_OF_MEMORY)
+        throw Error("render.irradiance_size: the GL implementation ran out of memory allocating {:.1f} GiB of "
+                    "UV-space targets",
+                    double(bytes) / double(1u << 30));
+    checkView();
+    // Once per rigid layout: coverage, stretch level 0 (dilated past the borders with
+    // seams = "dilate") and the blurred stretch chain (SPEC §3.4).
+    for (size_t i = 0; i < mGpu.objects.size(); ++i) {
+        UvTargets* uv = mUv[i].get();
+        if (!uv) continue;
+        mStretchPass.run(mGpu.objects[i], mScene.unitsMm, dilate, *uv);
+        if (dilate) mSeamDilatePass.run(uv->stretchScratch, *uv, uv->stretchFb[0]);
+        mBlurChain.runStretchChain(*uv, !dilate);
+    }
+    glFinish();
+    mLayoutMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+void Renderer::setScene(const Scene& scene) { setScene(scene, SceneAssets{}); }
+
+void Renderer::setScene(const Scene& scene, SceneAssets extraAssets) {
+    for (auto& [k, v] : extraAssets.meshes) mAssets.meshes.insert_or_assign(k, std::move(v));
+    for (auto& [k, v] : extraAssets.images) mAssets.images.insert_or_assign(k, std::move(v));
+    for (auto& [k, v] : extraAssets.environments) mAssets.environments.insert_or_assign(k, std::move(v));
+    Scene old = std::move(mScene);
+    mScene = scene;
+    try {
+        apply(old, false);
+    } catch (...) {
+        // Back to the previous scene, so the renderer keeps rendering what it rendered.
+        mScene = std::move(old);
+        try {
+            apply(Scene{}, true);
+        } catch (...) {
+        }
+        throw;
+    }
+}
+
+void Renderer::apply(const Scene& old, bool first) {
+    std::string why;
+    const auto view = parseView(mScene.render.view, &why);
+    if (!view) throw Error("render.view: {}", why);
+    if (mScene.objects.empty()) throw Error("scene has no objects to render");
+    completeSceneAssets(mScene, mAssets);
+    mView = *view;
+    checkTextureSize(mScene.render.shadowSize, "render.shadow_size");
+    const Scene& scene = mScene;
+    bool reupload = first || old.render.gamma != scene.render.gamma || old.objects.size() != scene.objects.size();
+    for (size_t i = 0; !reupload && i < scene.objects.size(); ++i) {
+        const auto& a = old.objects[i];
+        const auto& b = scene.objects[i];
+        reupload = a.mesh != b.mesh || a.flipV != b.flipV || a.material != b.material ||
+                   a.transform.translate != b.transform.translate || a.transform.rotateDeg != b.transform.rotateDeg ||
+                   a.transform.scale != b.transform.scale;
+    }
+    for (const auto& [name, m] : scene.materials) {
+        if (reupload) break;
+        auto it = old.materials.find(name);
+        reupload = it == old.materials.end() || it->second.albedoMap != m.albedoMap || it->second.albedo != m.albedo ||
+                   it->second.normalMap != m.normalMap || it->second.specularMap != m.specularMap ||
+                   it->second.aoMap != m.aoMap || it->second.roughnessMap != m.roughnessMap ||
+                   it->second.detail.tiles.size() != m.detail.tiles.size() ||
+                   it->second.detail.tileSizeTexels != m.detail.tileSizeTexels || it->second.detail.seed != m.detail.seed;
+    }
+    if (reupload) {
+        uploadScene();
+        return;
+    }
+    if (old.environment != scene.environment || old.environmentIntensity != scene.environmentIntensity ||
+        old.environmentRotationDeg != scene.environmentRotationDeg)
+        loadEnvironment();
+    if (old.render.width != scene.render.width || old.render.height != scene.render.height)
+        mScreen.allocate(scene.render.width, scene.render.height, scene.render.gamma);
+    bool uvChanged = old.render.irradianceSize != scene.render.irradianceSize ||
+                     old.render.seams != scene.render.seams || old.unitsMm != scene.unitsMm;
+    for (const auto& obj : mGpu.objects) {
+        if (uvChanged) break;
+        const auto ga = old.materials.at(obj.material).profile.gaussians();
+        const auto gb = scene.materials.at(obj.material).profile.gaussians();
+        uvChanged = ga.terms.size() != gb.terms.size();
+        for (size_t i = 0; !uvChanged && i < ga.terms.size(); ++i)
+            uvChanged = ga.terms[i].varianceMm2 != gb.terms[i].varianceMm2 ||
+                        ga.terms[i].weightsRgb != gb.terms[i].weightsRgb;
+    }
+    if (uvChanged)
+        allocateUvTargets();
+    else
+        checkView();
+}
+
+const UvTargets* Renderer::uvTargets(size_t object) const {
+    return object < mUv.size() ? mUv[object].get() : nullptr;
+}
+
+void Renderer::render(PassTimer* timer) {
+    if (timer) timer->newFrame();
+    const RenderDesc& render = mScene.render;
+
+    // 1 Shadows.
+    FrameLighting lighting;
+    lighting.scene = &mScene;
+    lighting.environmentSh = &mEnvironmentSh;
+    const int shadowed = static_cast<int>(
+        std::count_if(mScene.lights.begin(), mScene.lights.end(), [](const LightDesc& l) { return l.shadow; }));
+    if (shadowed > 0) {
+        ScopedPassTime t(timer, "shadow");
+        mShadows.ensure(render.shadowSize, shadowed);
+        lighting.shadows = mShadowPass.run(mScene, mGpu, mShadows);
+        lighting.shadowMaps = &mShadows.maps;
+    }
+
+    // 2–3 Texture-space diffusion per object.
+    std::vector<CompositePass::ObjectInputs> inputs;
+    for (size_t i = 0; i < mGpu.objects.size(); ++i) {
+        const GpuObject& obj = mGpu.objects[i];
+        const MaterialDesc& material = mScene.materials.at(obj.material);
+        const GpuMaterial& gpuMaterial = mGpu.materials.at(obj.material);
+        CompositePass::ObjectInputs in{&obj, &gpuMaterial, &material, nullptr};
+        if (UvTargets* uv = mUv[i].get()) {
+            // Clear colour for seams = "clear-color": a typical lit-skin value, the mean
+            // albedo^mix under half the directional light plus the ambient (SPEC §3.5 option 1).
+            glm::vec3 typical = mScene.ambient;
+            for (const auto& l : mScene.lights)
+                if (l.type == LightType::Directional) typical += 0.5f * l.color * l.intensity;
+            const glm::vec3 clear = typical * glm::pow(gpuMaterial.meanAlbedo, glm::vec3(material.mix));
+            {
+                ScopedPassTime t(timer, "irradiance");
+                mIrradiancePass.run(obj, gpuMaterial, material, lighting, mTables, render, clear, *uv);
+                if (render.seams == SeamMode::Dilate) mSeamDilatePass.run(uv->irradianceRaw, *uv, uv->irradianceFb[0]);
+            }
+            {
+                ScopedPassTime t(timer, "blur chain");
+                mBlurChain.runIrradianceChain(*uv, render);
+            }
+            in.uv = uv;
+        }
+        inputs.push_back(in);
+    }
+
+    // 4 Composite (or a UV-space texture for the intermediate views; checkView made sure
+    // it exists).
+    {
+        ScopedPassTime t(timer, "composite");
+        if (mView.isUvSpace()) {
+            const UvTargets& uv = *mUv[0];
+            if (mView.kind == View::Kind::Stretch) {
+                // Raw texels/mm in the EXR; scaled so the mean shows mid-grey in the PNG.
+                const float s =
+                    0.18f / std::max(0.5f * (uv.meanStretchTexelsPerMm.x + uv.meanStretchTexelsPerMm.y), 1e-6f);
+                mOutputPass.showTexture(uv.stretch[0], glm::vec4(s, s, 0, 1), mScreen);
+            } else {
+                mOutputPass.showTexture(uv.irradiance[mView.irradianceLevel()], glm::vec4(1.0f), mScreen);
+            }
+        } else {
+            const float aspect = float(render.width) / float(render.height);
+            const CameraMatrices camera = cameraMatrices(mScene.camera, aspect, mGpu.boundsMinWorld, mGpu.boundsMaxWorld);
+            static constexpr CompositeView kViews[] = {CompositeView::Final, CompositeView::Diffuse,
+                                                       CompositeView::Specular, CompositeView::R,
+                                                       CompositeView::G, CompositeView::B};
+            mCompositePass.run(inputs, camera, lighting, mTables, render, kViews[static_cast<int>(mView.kind)],
+                               mScreen);
+        }
+    }
+
+    // 5 Output.
+    {
+        ScopedPassTime t(timer, "output");
+        mOutputPass.run(render, mScreen);
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+io::Image8 Renderer::readOutput8() const {
+    io::Image8 img;
+    img.width = mScreen.width;
+    img.height = mScreen.height;
+    img.channels = 4;
+    std::vector<uint8_t> gl(size_t(img.width) * img.height * 4);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    // glGetTextureImage returns an sRGB texture's stored (encoded) bytes.
+    glGetTextureImage(mScreen.output.id(), 0, GL_RGBA, GL_UNSIGNED_BYTE, static_cast<GLsizei>(gl.size()), gl.data());
+    img.pixels.resize(gl.size());
+    const size_t row = size_t(img.width) * 4;
+    for (int y = 0; y < img.height; ++y)
+        std::copy_n(&gl[size_t(img.height - 1 - y) * row], row, &img.pixels[size_t(y) * row]);
+    return img;
+}
+
+io::ImageF Renderer::readRadiance() const {
+    io::ImageF img;
+    img.width = mScreen.width;
+    img.height = mScreen.height;
+    img.channels = 4;
+    const std::vector<float> gl = mScreen.hdr.readFloat(4);
+    img.pixels.resize(gl.size());
+    const size_t row = size_t(img.width) * 4;
+    for (int y = 0; y < img.height; ++y)
+        std::copy_n(&gl[size_t(img.height - 1 - y) * row], row, &img.pixels[size_t(y) * row]);
+    return img;
+}
+
+}  // namespace dermis

@@ -1,0 +1,101 @@
+#pragma once
+// The frame, top to bottom (docs/architecture.md). The renderer orders the passes and
+// owns the targets between them; passes do not call each other.
+//   set up (setScene)   assets uploaded; per diffusing object its level plan, UV targets,
+//                       and, once per rigid layout: StretchPass → [SeamDilatePass] →
+//                       BlurChainPass::runStretchChain (coverage, stretch levels)
+//   1 ShadowPass        light-space depth per shadowed light
+//   2 IrradiancePass    mesh rasterised at its UVs → irradiance level 0
+//     SeamDilatePass    (seams = "dilate") raw irradiance pushed past the chart borders
+//   3 BlurChainPass     levels 1..k, separable, stretch-corrected; the diffusion Σ w ⊙ level
+//   4 CompositePass     diffusion × post-scatter albedo + specular on screen → HDR
+//   5 OutputPass        exposure / tone curve → sRGB
+// Everything that can fail with the scene (assets, views, GL limits, memory, a mesh
+// that covers no texel) fails in the constructor or setScene, never in render().
+// The renderer needs a current OpenGL 4.5 core context and never creates one.
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "core/gl/ShaderLibrary.h"
+#include "core/io/Image.h"
+#include "core/render/GpuScene.h"
+#include "core/render/PassTimer.h"
+#include "core/render/ShaderUniforms.h"
+#include "core/render/Targets.h"
+#include "core/render/passes/BlurChainPass.h"
+#include "core/render/passes/CompositePass.h"
+#include "core/render/passes/IrradiancePass.h"
+#include "core/render/passes/OutputPass.h"
+#include "core/render/passes/SeamDilatePass.h"
+#include "core/render/passes/ShadowPass.h"
+#include "core/render/passes/StretchPass.h"
+#include "core/scene/SceneAssets.h"
+#include "core/scene/SceneDesc.h"
+#include "core/scene/View.h"
+
+namespace dermis {
+
+// GPU memory the UV-space targets of all objects together may take (render.irradiance_size
+// × the diffusing objects × their levels); a scene beyond it is refused before allocation.
+inline constexpr uint64_t kMaxUvTargetBytes = uint64_t(4) << 30;
+
+class Renderer {
+public:
+    // Loads the scene's assets from files, uploads them and builds every program (shader
+    // errors throw here, never mid-frame).
+    Renderer(const Scene& scene, const gl::ShaderLibrary& library);
+    // As above with assets the caller already holds (meshes, images in memory, keyed by
+    // the names the scene uses); whatever they lack is loaded from files.
+    Renderer(const Scene& scene, SceneAssets assets, const gl::ShaderLibrary& library);
+    // Takes edited settings; re-uploads or reallocates only what the change needs. On an
+    // error the previous scene stays in effect.
+    void setScene(const Scene& scene);
+    void setScene(const Scene& scene, SceneAssets extraAssets);
+    const Scene& scene() const { return mScene; }
+    const SceneAssets& assets() const { return mAssets; }
+
+    // Renders one frame into the output target. With a timer, every pass is timed.
+    void render(PassTimer* timer = nullptr);
+
+    // The last frame: sRGB-encoded 8-bit (what PNG stores) and linear radiance before
+    // exposure and tone mapping (what EXR stores). Row 0 = top.
+    io::Image8 readOutput8() const;
+    io::ImageF readRadiance() const;
+    const gl::Texture& outputTexture() const { return mScreen.output; }
+    const ScreenTargets& screen() const { return mScreen; }
+    // UV-space targets of object i (null when its profile is "none").
+    const UvTargets* uvTargets(size_t object) const;
+    // CPU milliseconds the last setScene spent on per-layout work (stretch chains).
+    double layoutMs() const { return mLayoutMs; }
+
+private:
+    void apply(const Scene& old, bool first);
+    void uploadScene();
+    void allocateUvTargets();
+    void checkView() const;
+    void loadEnvironment();
+    UvPlan planFor(const GpuObject& object) const;
+
+    Scene mScene;
+    SceneAssets mAssets;
+    View mView;
+    const gl::ShaderLibrary& mLibrary;
+    LookupTables mTables;
+    ShadowPass mShadowPass;
+    StretchPass mStretchPass;
+    IrradiancePass mIrradiancePass;
+    SeamDilatePass mSeamDilatePass;
+    BlurChainPass mBlurChain;
+    CompositePass mCompositePass;
+    OutputPass mOutputPass;
+    GpuScene mGpu;
+    ShadowTargets mShadows;
+    std::array<glm::vec3, 9> mEnvironmentSh{};  // × environment_intensity; zeros: none
+    std::vector<std::unique_ptr<UvTargets>> mUv;  // per object; null for profile "none"
+    ScreenTargets mScreen;
+    double mLayoutMs = 0.0;
+};
+
+}  // namespace dermis

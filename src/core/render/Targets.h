@@ -1,0 +1,87 @@
+#pragma once
+// The textures that flow between passes, and one framebuffer per texture a pass writes
+// (built and checked complete when the targets are allocated, never re-attached per
+// draw). Passes do not own these; the renderer does, so resizing happens in one place
+// and any pass can be tested against any target. Sizes are checked against the GL limits.
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include <cstdint>
+#include <vector>
+
+#include "core/gl/Framebuffer.h"
+#include "core/gl/Texture.h"
+#include "core/physics/BlurSchedule.h"
+
+namespace dermis {
+
+// What the level hierarchy of one object needs: from its profile and texel size.
+struct UvPlan {
+    physics::LevelPlan plan;               // which level each profile term reads
+    std::vector<physics::BlurPass> passes; // the separable passes that build levels 1..k
+    // Per level, the sum of the profile weights w_i/Σw (per channel, technique §4.3 step 2)
+    // of the terms that read it: what the level adds to the diffusion.
+    std::vector<glm::vec3> levelWeights;
+    double dilationReachMm = 0.0;          // 3σ of the widest term (seams = "dilate")
+    int levelCount() const { return static_cast<int>(plan.steps.size()); }  // steps[0] = level 0
+};
+
+// Per object: its UV-space targets (texture-space diffusion is per character).
+struct UvTargets {
+    int sizeTexels = 0;
+    UvPlan plan;
+    gl::Texture coverage;                 // R8: 1 inside the UV charts (static per layout)
+    gl::Texture nearestCovered;           // RGBA16F: uv of nearest covered texel, b = within reach
+    std::vector<gl::Texture> stretch;     // RG16F per level: texels per mm along U, V
+    gl::Texture stretchScratch;           // RG16F: U-pass output; undilated stretch with "dilate"
+    gl::Texture irradianceRaw;            // RGBA16F, only for seams = "dilate"
+    std::vector<gl::Texture> irradiance;  // RGBA16F per level; 0 = unblurred
+    gl::Texture scratch;                  // RGBA16F, the U pass output
+    gl::Texture diffusion;                // RGBA16F: Σ_levels weight ⊙ level, what the composite reads
+    glm::vec2 meanStretchTexelsPerMm{0.0f};  // over covered texels (uniform-blur mode)
+    uint64_t generation = 0;              // distinct for every allocate() in the process
+
+    // One framebuffer per written texture. The stretch pass writes stretch (level 0, or the
+    // scratch when it is dilated afterwards) and coverage together.
+    gl::Framebuffer stretchAndCoverageFb;
+    std::vector<gl::Framebuffer> stretchFb;
+    gl::Framebuffer stretchScratchFb;
+    gl::Framebuffer irradianceRawFb;
+    std::vector<gl::Framebuffer> irradianceFb;
+    // Level k (k ≥ 1) and, as a second draw buffer blended additively, the diffusion:
+    // the last pass of each level adds weight ⊙ level in the same draw.
+    std::vector<gl::Framebuffer> irradianceAndDiffusionFb;
+    gl::Framebuffer scratchFb;
+    gl::Framebuffer diffusionFb;
+
+    // GPU bytes allocate() takes for this size, level count and seam mode.
+    static uint64_t bytesFor(int size, int levelCount, bool dilate);
+    void allocate(int size, const UvPlan& plan, bool dilate);
+};
+
+// The shadow maps: one DEPTH32F layer per shadowed light, a framebuffer per layer.
+struct ShadowTargets {
+    gl::Texture maps;
+    std::vector<gl::Framebuffer> layerFb;
+    // (Re)allocates when the size or layer count changed; no-op otherwise.
+    void ensure(int size, int layers);
+};
+
+struct ScreenTargets {
+    int width = 0, height = 0;
+    gl::Texture hdr;       // RGBA16F linear radiance (EXR output reads this)
+    gl::Texture depth;     // DEPTH32F
+    gl::Texture output;    // SRGB8_ALPHA8 (RGBA8 with render.gamma off)
+    gl::Framebuffer hdrFb;        // hdr + depth (composite)
+    gl::Framebuffer hdrColourFb;  // hdr alone (UV-space texture views)
+    gl::Framebuffer outputFb;
+    bool gamma = true;
+    uint64_t generation = 0;  // distinct for every allocate() in the process
+    void allocate(int w, int h, bool gammaOn);
+};
+
+// Throws dermis::Error "<what>: N is outside this OpenGL implementation's texture size
+// range [1, M]" when needed.
+void checkTextureSize(int size, const char* what);
+
+}  // namespace dermis

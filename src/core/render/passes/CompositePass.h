@@ -1,0 +1,35 @@
+#pragma once
+// Pass 4: the composite (technique §4.3 final combination, §5), the mesh on screen:
+//   in:  per object its diffusion (Σ_levels weight ⊙ level, UV space), coverage and
+//        nearest-covered map (seam renormalisation), its material, the frame's lighting
+//   out: diffusion × albedo^(1−mix) × ρdt(N·V) + KSK specular + rim → linear HDR
+//        (RGBA16F) and depth; with profile "none" the dry baseline albedo·E per pixel
+#include <vector>
+
+#include "core/gl/Program.h"
+#include "core/render/Camera.h"
+#include "core/render/GpuScene.h"
+#include "core/render/ShaderUniforms.h"
+#include "core/render/Targets.h"
+
+namespace dermis {
+
+enum class CompositeView { Final = 0, Diffuse = 1, Specular = 2, R = 3, G = 4, B = 5 };
+
+class CompositePass {
+public:
+    explicit CompositePass(const gl::ShaderLibrary& library);
+    struct ObjectInputs {
+        const GpuObject* object;
+        const GpuMaterial* gpuMaterial;
+        const MaterialDesc* material;
+        const UvTargets* uv;           // null: profile "none" (per-pixel diffuse)
+    };
+    void run(const std::vector<ObjectInputs>& objects, const CameraMatrices& camera, const FrameLighting& lighting,
+             const LookupTables& tables, const RenderDesc& render, CompositeView view, ScreenTargets& screen);
+
+private:
+    gl::Program mComposite;
+};
+
+}  // namespace dermis

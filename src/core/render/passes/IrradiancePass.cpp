@@ -1,0 +1,39 @@
+#include "core/render/passes/IrradiancePass.h"
+
+#include "core/gl/Debug.h"
+
+namespace dermis {
+
+IrradiancePass::IrradiancePass(const gl::ShaderLibrary& library)
+    : mIrradiance(library, {.label = "irradiance", .vertex = "irradiance/uv_space.vert",
+                            .fragment = "irradiance/irradiance.frag"}),
+      mMaterialSampler(GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, GL_REPEAT, "uv-space material") {}
+
+void IrradiancePass::run(const GpuObject& object, const GpuMaterial& gpuMaterial, const MaterialDesc& material,
+                         const FrameLighting& lighting, const LookupTables& tables, const RenderDesc& render,
+                         const glm::vec3& clearColor, UvTargets& t) {
+    gl::DebugGroup group("irradiance");
+    const bool dilate = render.seams == SeamMode::Dilate;
+    const gl::Framebuffer& target = dilate ? t.irradianceRawFb : t.irradianceFb[0];
+    target.bind();
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_BLEND);
+    const glm::vec3 c = render.seams == SeamMode::ClearColor ? clearColor : glm::vec3(0.0f);
+    const float clear[4] = {c.r, c.g, c.b, 0.0f};
+    glClearNamedFramebufferfv(target.id(), GL_COLOR, 0, clear);
+    mIrradiance.use();
+    mIrradiance.set("uModel", object.model);
+    mIrradiance.set("uNormalMatrix", object.normalMatrix);
+    applyMaterial(mIrradiance, gpuMaterial, material, tables, render);
+    lighting.apply(mIrradiance);
+    // One fragment per texel: an anisotropic footprint would blur the maps by up to a
+    // texel before the diffusion even starts, so the material maps use an isotropic sampler.
+    static constexpr GLuint kMaterialUnits[] = {DERMIS_UNIT_ALBEDO, DERMIS_UNIT_NORMAL, DERMIS_UNIT_SPECULAR,
+                                                DERMIS_UNIT_AO, DERMIS_UNIT_ROUGHNESS};
+    for (GLuint unit : kMaterialUnits) glBindSampler(unit, mMaterialSampler.id());
+    object.mesh.draw();
+    for (GLuint unit : kMaterialUnits) glBindSampler(unit, 0);
+}
+
+}  // namespace dermis

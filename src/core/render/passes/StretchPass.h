@@ -1,0 +1,31 @@
+#pragma once
+// The stretch pass (technique §3.3), once per rigid mesh and irradiance size:
+//   in:  the mesh rasterised at its UVs (GpuObject), units_mm
+//   out: stretch level 0, S = 1/|∂P/∂x_tex| in texels per mm along U and V (RG16F; into
+//        the stretch scratch when it is dilated afterwards), the chart coverage mask,
+//        the mean stretch over the charts (for the uniform-blur comparison) and the
+//        nearest-covered-texel map (seam dilation, the composite's sliver fallback)
+// Throws dermis::Error when the mesh covers no texel of its UV space.
+#include <vector>
+
+#include "core/gl/Program.h"
+#include "core/render/GpuScene.h"
+#include "core/render/Targets.h"
+
+namespace dermis {
+
+class StretchPass {
+public:
+    explicit StretchPass(const gl::ShaderLibrary& library);
+    void run(const GpuObject& object, double unitsMm, bool dilated, UvTargets& targets);
+
+private:
+    gl::Program mStretch;
+};
+
+// Nearest covered texel for every texel of a coverage mask (exact Euclidean distance
+// transform, Felzenszwalb & Huttenlocher), as RGBA: uv of that texel's centre, b = 1 when
+// it lies within `reachTexels`. Row 0 = GL's bottom row. Exposed for tests.
+std::vector<float> computeNearestCovered(const std::vector<float>& coverage, int size, double reachTexels);
+
+}  // namespace dermis
