@@ -9,7 +9,7 @@
 #include <cstdlib>
 #include <fstream>
 
-#include "core/Renderer.h"
+#include "core/render/Renderer.h"
 #include "core/io/Image.h"
 #include "core/scene/SceneLoader.h"
 #include "platform/GlContext.h"
@@ -25,6 +25,7 @@ struct GoldenCase {
     const char* name;
     const char* scene;   // relative to the source tree
     std::vector<std::string> overrides;
+    bool needsAssets = true;  // false: renders on a clone without the demo assets
 };
 
 struct Comparison {
@@ -66,7 +67,7 @@ protected:
 
 TEST_P(Golden, MatchesReference) {
     const GoldenCase& c = GetParam();
-    if (!test::findAssetDir("lee-perry-smith/LeePerrySmith.glb"))
+    if (c.needsAssets && !test::findAssetDir("lee-perry-smith/LeePerrySmith.glb"))
         GTEST_SKIP() << "demo assets not found on DERMIS_ASSET_PATH (set it to ../shared/assets or run scripts/fetch-assets)";
     sContext->makeCurrent();
     Scene scene = loadScene(std::filesystem::path(DERMIS_SOURCE_DIR) / c.scene, c.overrides);
@@ -113,5 +114,10 @@ INSTANTIATE_TEST_SUITE_P(
                     "materials.skin.profile=none"}},
         GoldenCase{"head_irradiance", "scenes/head.json",
                    {"render.width=256", "render.height=256", "render.irradiance_size=256", "render.shadow_size=512",
-                    "render.view=irradiance"}}),
+                    "render.view=irradiance"}},
+        // The whole pipeline (shadows, stretch, the blur chain, KSK, output) on the built-in
+        // procedural scene, which needs no assets: the end-to-end check of a bare clone.
+        GoldenCase{"procedural_default", "scenes/procedural.json",
+                   {"render.width=192", "render.height=192", "render.irradiance_size=256", "render.shadow_size=512"},
+                   false}),
     [](const auto& info) { return std::string(info.param.name); });
