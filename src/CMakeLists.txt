@@ -23,7 +23,6 @@ function(dermis_core_library name)
 endfunction()
 
 dermis_core_library(physics)
-target_sources(dermis_physics PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/core/Error.h")
 
 dermis_core_library(io)
 target_link_libraries(dermis_io PUBLIC dermis_physics

@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Each folder is one executable with one CTest label (DESIGN §7):
+# Each folder is one executable with one CTest label (docs/architecture.md §Tests):
 #   unit   no GL context         gpu   EGL on llvmpipe vs CPU references
 #   golden scene → image → diff  cli   the dermis executable's exit codes and messages
 set(DERMIS_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -1,4 +1,4 @@
-// Seam dilation (SPEC §3.5 option 5): texels outside the charts take the value of the
+// Seam dilation (technique §3.5 option 5): texels outside the charts take the value of the
 // nearest covered texel within the widest kernel's reach (a nearest-texel map computed
 // once per UV layout on the CPU); farther texels stay empty.
 in vec2 vUv;

@@ -1,7 +1,7 @@
-// One direction of one blur step (SPEC §2.8, §3.1–3.2): 7 taps spaced by
+// One direction of one blur step (technique §2.8, §3.1–3.2): 7 taps spaced by
 // Δσ [mm] · S [texels/mm] / size, where S is the stretch at this texel along the blur
 // direction. Taps are bilinear (fractional positions). With uUseMask, taps that land
-// outside the UV charts are rejected and the remaining weights renormalised (SPEC §3.5):
+// outside the UV charts are rejected and the remaining weights renormalised (technique §3.5):
 // a normalised convolution Σ w·src / Σ w·mask, exact because texels outside the charts
 // hold 0 in every masked level (this pass writes 0 there).
 in vec2 vUv;
@@ -11,7 +11,7 @@ layout(binding = DERMIS_UNIT_STRETCH) uniform sampler2D uStretch;     // RG = te
 layout(binding = DERMIS_UNIT_BLUR_COVERAGE) uniform sampler2D uCoverage;    // 1 inside the charts
 uniform vec2 uDirection;            // (1,0) for the U pass, (0,1) for the V pass
 uniform float uDeltaSigmaMm;        // incremental standard deviation of this step
-uniform float uSpacingScale;        // 1/sqrt(kernel variance in spacing²), SPEC §3.1
+uniform float uSpacingScale;        // 1/sqrt(kernel variance in spacing²), technique §3.1
 uniform vec2 uUniformStretch;       // used instead of the map when uUseStretchMap == 0
 uniform int uUseStretchMap;
 uniform int uUseMask;

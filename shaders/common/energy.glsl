@@ -1,4 +1,4 @@
-// Energy conservation (SPEC §4.4): light entering the skin is scaled by
+// Energy conservation (technique §4.4): light entering the skin is scaled by
 // ρdt = max(1 − ρs·T(N·L, m), 0) and light leaving by the same table at N·V. T is the
 // hemispherical integral of the KSK specular with ρs = 1 (π × the directional albedo,
 // matching our π-scaled BRDF), tabulated on the CPU (physics/Luts) over x = cosθ, y = m.

@@ -1,4 +1,4 @@
-// Subsurface irradiance at a surface point (SPEC §4.2): Σ_L C_L·s_L·max(N·L,0)·ρdt(N·L)
+// Subsurface irradiance at a surface point (technique §4.2): Σ_L C_L·s_L·max(N·L,0)·ρdt(N·L)
 // plus (ambient + environment) × AO. Shared by the UV-space irradiance pass and the composite's
 // "profile: none" path, so both compute exactly the same light.
 #include "common/lights.glsl"
@@ -16,7 +16,7 @@ vec3 surfaceIrradiance(vec3 posWorld, vec3 N, vec3 geomNormalWorld, vec2 uv, flo
         float s = shadowFactor(i, posWorld, geomNormalWorld, L);
         sum += E * s * NdotL * rhoDt(NdotL, rhoS, roughnessScale);
     }
-    // Ambient and environment light have no single direction: AO, not ρdt (SPEC §4.2, §7).
+    // Ambient and environment light have no single direction: AO, not ρdt (technique §4.2, §7).
     float ao = texture(uAoMap, uv).r;
     return sum + (uAmbient + shIrradiance(N)) * ao;
 }

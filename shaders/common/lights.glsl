@@ -1,4 +1,4 @@
-// Punctual lights (DESIGN §5.2 conventions). Colour is premultiplied by intensity:
+// Punctual lights (docs/scene-format.md conventions). Colour is premultiplied by intensity:
 // a directional light delivers irradiance uLightColor on a surface facing it, a point
 // or spot light uLightColor / d² at distance d (scene units).
 #include "common/limits.h"

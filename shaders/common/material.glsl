@@ -1,4 +1,4 @@
-// Material maps (DESIGN §6): albedo is sampled from an sRGB texture, so the hardware
+// Material maps (docs/scene-format.md §Conventions): albedo is sampled from an sRGB texture, so the hardware
 // decodes it to linear (unless render.gamma is off: then the texture is plain RGBA8
 // and the encoded value is used as if linear, the talk's "no gamma" comparison).
 // Normal, specular and AO maps are linear data, never decoded.
@@ -9,10 +9,10 @@ layout(binding = DERMIS_UNIT_SPECULAR) uniform sampler2D uSpecularMap;
 layout(binding = DERMIS_UNIT_AO) uniform sampler2D uAoMap;
 layout(binding = DERMIS_UNIT_ROUGHNESS) uniform sampler2D uRoughnessMap;  // multiplies every lobe's m (white 1×1 when absent)
 uniform vec3 uAlbedoFactor;   // multiplies the map (white 1×1 when the material has none)
-uniform float uMix;           // pre-scatter exponent (SPEC §4.3)
+uniform float uMix;           // pre-scatter exponent (technique §4.3)
 uniform int uHasNormalMap;
 
-// Tileable detail bumps (SPEC §7): heights of up to DERMIS_MAX_DETAIL_TILES procedural tiles are summed at
+// Tileable detail bumps (technique §7): heights of up to DERMIS_MAX_DETAIL_TILES procedural tiles are summed at
 // uv, uv + ddx(uv) and uv + ddy(uv), and one normal is derived from the sum:
 // n = normalize(h_c − h_o, s·(h_c − h_u), |ddx uv|·K), s = |ddx uv| / |ddy uv| — never an
 // average of per-tile normals. In the UV-space pass the derivatives are one texel along
@@ -48,7 +48,7 @@ vec3 albedoAt(vec2 uv) { return texture(uAlbedoMap, uv).rgb * uAlbedoFactor; }
 
 // albedo^e per channel, with albedo^0 = 1 for every albedo, 0 included: GLSL leaves
 // pow(0, 0) undefined (drivers return 0 or NaN), and real albedo maps hold exact zeros.
-// Used for the pre-scatter (e = mix) and post-scatter (e = 1 − mix) factors (SPEC §4.3).
+// Used for the pre-scatter (e = mix) and post-scatter (e = 1 − mix) factors (technique §4.3).
 vec3 albedoPower(vec3 albedo, float e) {
     if (e <= 0.0) return vec3(1.0);
     if (e == 1.0) return albedo;

@@ -1,4 +1,4 @@
-// Diffuse environment irradiance from order-2 spherical harmonics (SPEC §7 "Environment
+// Diffuse environment irradiance from order-2 spherical harmonics (technique §7 "Environment
 // light"; Ramamoorthi & Hanrahan 2001; docs/environment.md). The CPU side is
 // physics/SphericalHarmonics: upload shaderCoefficients(projectEquirect(map, ...)) here.
 // The result is physical irradiance E(n) = ∫ L(ω) max(n·ω, 0) dω (a uniform environment

@@ -1,4 +1,4 @@
-// Surface reflection (SPEC §5): Kelemen/Szirmay-Kalos with a Beckmann distribution
+// Surface reflection (technique §5): Kelemen/Szirmay-Kalos with a Beckmann distribution
 // written without 1/π and Schlick Fresnel on the half vector; white, never blurred.
 #define SPEC_KSK 0
 #define SPEC_BLINN_PHONG 1
@@ -11,10 +11,10 @@ uniform int uLobeCount;
 uniform vec2 uLobes[MAX_LOBES];   // (weight, roughness m); Blinn-Phong/Phong: (weight, exponent)
 uniform float uRhoS;              // ρs, multiplied by the specular map
 uniform float uF0;                // Fresnel reflectance at normal incidence
-uniform int uBeckmannFromLut;     // 1: P_H from the 512² texture (SPEC §5.2)
+uniform int uBeckmannFromLut;     // 1: P_H from the 512² texture (technique §5.2)
 layout(binding = DERMIS_UNIT_BECKMANN_LUT) uniform sampler2D uBeckmannLut;
 
-// P_H(c, m) = exp(−tan²α/m²) / (m² c⁴), c = N·H (SPEC §5.1).
+// P_H(c, m) = exp(−tan²α/m²) / (m² c⁴), c = N·H (technique §5.1).
 float beckmannPH(float cosNH, float m) {
     if (cosNH <= 0.0) return 0.0;
     if (uBeckmannFromLut != 0) {

@@ -1,4 +1,4 @@
-// Final pass (SPEC §4.3 "final combination", §5): the diffusion (the weighted sum of the
+// Final pass (technique §4.3 "final combination", §5): the diffusion (the weighted sum of the
 // irradiance levels, renormalised to white) at this fragment's UV, times albedo^(1−mix), times the
 // exit energy term ρdt(N·V), plus unblurred white specular. With "profile: none" the
 // diffuse is the dry baseline albedo·E evaluated per pixel.
@@ -63,7 +63,7 @@ void main() {
     } else {
         diffuse = surfaceIrradiance(vPosWorld, N, geomN, vUv, rhoS, roughnessScale) * albedo;
     }
-    diffuse *= rhoDt(max(dot(N, V), 0.0), rhoS, roughnessScale);  // energy leaving the skin (SPEC §4.4)
+    diffuse *= rhoDt(max(dot(N, V), 0.0), rhoS, roughnessScale);  // energy leaving the skin (technique §4.4)
 
     vec3 specular = vec3(0.0);
     for (int i = 0; i < uLightCount; ++i) {
@@ -74,7 +74,7 @@ void main() {
         float s = shadowFactor(i, vPosWorld, geomN, L);
         specular += E * s * rhoS * NdotL * specularBrdf(N, V, L, roughnessScale);
     }
-    // Optional rim light (SPEC §7): white unless coloured, occluded like ambient light.
+    // Optional rim light (technique §7): white unless coloured, occluded like ambient light.
     vec3 rim = uRimColor * pow(1.0 - clamp(dot(N, V), 0.0, 1.0), uRimPower) * texture(uAoMap, vUv).r;
     specular += rim;
 

@@ -1,5 +1,5 @@
-// UV-space irradiance (SPEC §4.2): RGB = subsurface irradiance × albedo^mix (pre-scatter),
-// A = 1 (reserved for the translucent-shadow-map thickness, SPEC §6.3).
+// UV-space irradiance (technique §4.2): RGB = subsurface irradiance × albedo^mix (pre-scatter),
+// A = 1 (reserved for the translucent-shadow-map thickness, technique §6.3).
 #include "common/material.glsl"
 #include "common/specular.glsl"
 #include "common/energy.glsl"

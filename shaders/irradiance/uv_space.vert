@@ -1,4 +1,4 @@
-// Rasterise the mesh at its texture coordinates (SPEC §4.1): clip = 2·uv − 1, with the
+// Rasterise the mesh at its texture coordinates (technique §4.1): clip = 2·uv − 1, with the
 // true world-space position, normal and tangent passed on for lighting.
 #include "common/mesh_inputs.glsl"
 out vec3 vPosWorld;

@@ -1,4 +1,4 @@
-// Output (DESIGN §3 pass 5): exposure and an optional tone curve on the linear HDR
+// Output (docs/architecture.md pass 5): exposure and an optional tone curve on the linear HDR
 // image; the sRGB framebuffer encodes once on write (or, with render.gamma off, the
 // value is written as is: the talk's "no gamma correction" comparison).
 in vec2 vUv;

@@ -1,7 +1,7 @@
-// Stretch map (SPEC §3.3): S = 1/|∂P_world/∂x_tex| along U and V. The UV-space render
+// Stretch map (technique §3.3): S = 1/|∂P_world/∂x_tex| along U and V. The UV-space render
 // has one fragment per texel, so dFdx/dFdy of the world position are the world distance
 // between neighbouring texels; dividing by units_mm gives texels per millimetre. The
-// coverage target marks texels inside the UV charts (for seam handling, SPEC §3.5).
+// coverage target marks texels inside the UV charts (for seam handling, technique §3.5).
 in vec3 vPosWorld;
 in vec3 vNormalWorld;
 in vec4 vTangentWorld;

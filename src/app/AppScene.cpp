@@ -8,7 +8,7 @@
 #include <filesystem>
 
 #include "DefaultScenes.h"  // generated: kHeadSceneJson (scenes/head.json)
-#include "core/Error.h"
+#include "core/physics/Error.h"
 #include "core/scene/SceneLoader.h"
 
 namespace dermis::app {

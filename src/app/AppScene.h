@@ -6,7 +6,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "core/Error.h"
+#include "core/physics/Error.h"
 #include "core/scene/SceneDesc.h"
 
 namespace dermis::app {

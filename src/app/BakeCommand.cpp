@@ -13,7 +13,7 @@
 
 #include "app/Commands.h"
 #include "app/OutputFile.h"
-#include "core/Error.h"
+#include "core/physics/Error.h"
 #include "core/scene/SceneAssets.h"
 #include "core/bake/AoBaker.h"
 #include "core/io/Image.h"

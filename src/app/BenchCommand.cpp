@@ -1,4 +1,4 @@
-// dermis bench: per-pass timings over N frames after a warm-up (DESIGN §5.1).
+// dermis bench: per-pass timings over N frames after a warm-up (README §Commands).
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -9,7 +9,7 @@
 #include "app/AppScene.h"
 #include "app/Commands.h"
 #include "app/OutputFile.h"
-#include "core/Error.h"
+#include "core/physics/Error.h"
 #include "core/render/Renderer.h"
 #include "core/io/Image.h"
 #include "platform/GlContext.h"

@@ -1,5 +1,5 @@
 // dermis fit: a sum of Gaussians fitted to a physically based diffusion profile (dipole,
-// multipole or layered; SPEC §2.2–§2.3, §2.6), printed as a table and written as a scene
+// multipole or layered; technique §2.2–§2.3, §2.6), printed as a table and written as a scene
 // profile object (`materials.X.profile`) and/or a plot. docs/profiles.md explains it.
 #include <fmt/format.h>
 
@@ -20,7 +20,7 @@
 #include "app/Commands.h"
 #include "app/OutputFile.h"
 #include "app/FitPlot.h"
-#include "core/Error.h"
+#include "core/physics/Error.h"
 #include "core/io/Image.h"
 #include "core/io/JsonDepth.h"
 #include "core/io/MessageText.h"
@@ -394,7 +394,7 @@ double roundSignificant(double v, int digits) {
     return std::stod(fmt::format("{:.{}g}", v, digits));
 }
 
-// The scene-file profile object (DESIGN §5.2, `materials.X.profile`).
+// The scene-file profile object (docs/scene-format.md, `materials.X.profile`).
 json profileJson(const GaussianSum& sum) {
     json terms = json::array();
     for (const auto& t : sum.terms) {
@@ -579,9 +579,9 @@ void registerFitCommand(CLI::App& root, CommandAction& action) {
         "fit",
         "Fit a sum of Gaussians (shared variances, per-channel weights) to a diffusion profile "
         "from\n"
-        "physics: the dipole (SPEC 2.2), the multipole of a slab (SPEC 2.3) or a stack of layers\n"
-        "combined by Kubelka-Munk in the frequency domain (SPEC 2.3). Minimises the radially\n"
-        "weighted squared error (SPEC 2.6) by variable projection (non-negative least squares for\n"
+        "physics: the dipole (technique §2.2), the multipole of a slab (technique §2.3) or a stack of layers\n"
+        "combined by Kubelka-Munk in the frequency domain (technique §2.3). Minimises the radially\n"
+        "weighted squared error (technique §2.6) by variable projection (non-negative least squares for\n"
         "the weights, Levenberg-Marquardt on log-variances from several geometric ladders). "
         "Prints\n"
         "the terms, the relative RMS error per channel and R_d; --json writes the profile object "
@@ -641,11 +641,11 @@ void registerFitCommand(CLI::App& root, CommandAction& action) {
     cmd->add_flag(
         "--match-rd", o->matchRd,
         "Constrain each channel's sum of weights to the model's total diffuse reflectance R_d\n"
-        "(the unconstrained fit loses the tail beyond --range; SPEC 2.6)");
+        "(the unconstrained fit loses the tail beyond --range; technique §2.6)");
     cmd->add_option(
            "--fit-channel", o->fitChannels,
            "Channels whose error drives the variances: rgb (joint, each channel's error\n"
-           "relative to its own profile) or a subset such as r (SPEC 2.6: fit red, then NNLS\n"
+           "relative to its own profile) or a subset such as r (technique §2.6: fit red, then NNLS\n"
            "weights for green and blue)")
         ->default_val("rgb");
     cmd->add_option("--max-iterations", o->maxIterations,
@@ -655,7 +655,7 @@ void registerFitCommand(CLI::App& root, CommandAction& action) {
         "--json", o->jsonOut,
         "Write the profile object {\"gaussians\": [{\"variance_mm2\": v, \"weights\": [r,g,b]},\n"
         "...]} for materials.NAME.profile in a scene (the renderer renormalises each channel\n"
-        "to sum 1, SPEC 4.3)");
+        "to sum 1, technique §4.3)");
     cmd->add_option(
         "--plot", o->plotOut,
         "Write a plot of r R(r) and log10 R(r), target and fit per channel: FILE.png or\n"

@@ -12,7 +12,7 @@
 #include <glm/vec2.hpp>
 #include <span>
 
-#include "core/Error.h"
+#include "core/physics/Error.h"
 
 namespace dermis::app {
 

@@ -1,6 +1,6 @@
 #pragma once
 // The `dermis fit --plot` figure: target and fitted profile per channel, as r·R(r)
-// (SPEC §2.1: the radially weighted plot, whose area shows the total response) and as
+// (technique §2.1: the radially weighted plot, whose area shows the total response) and as
 // log10 R(r) (which shows the tails). Written as SVG (vector, text as text) or PNG
 // (rasterised here with a built-in 5×7 pixel font, so nothing beyond io::writePng).
 #include <filesystem>

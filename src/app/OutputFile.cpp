@@ -2,7 +2,7 @@
 
 #include <cctype>
 
-#include "core/Error.h"
+#include "core/physics/Error.h"
 
 namespace dermis::app {
 

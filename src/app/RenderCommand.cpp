@@ -1,5 +1,5 @@
 // dermis render: scene file → PNG (sRGB) or EXR (linear radiance before exposure and
-// tone mapping), headless (DESIGN §5.1).
+// tone mapping), headless (README §Commands).
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -8,7 +8,7 @@
 #include "app/AppScene.h"
 #include "app/Commands.h"
 #include "app/OutputFile.h"
-#include "core/Error.h"
+#include "core/physics/Error.h"
 #include "core/render/Renderer.h"
 #include "core/scene/View.h"
 #include "core/io/Image.h"

@@ -3,7 +3,7 @@
 #include <exception>
 
 #include "app/Commands.h"
-#include "core/Error.h"
+#include "core/physics/Error.h"
 #include "core/io/MessageText.h"
 
 namespace dermis::app {

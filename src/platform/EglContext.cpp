@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "core/Error.h"
+#include "core/physics/Error.h"
 #include "platform/GlContext.h"
 
 namespace dermis::platform {

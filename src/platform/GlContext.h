@@ -1,6 +1,6 @@
 #pragma once
 // OpenGL 4.5 core contexts for the apps and tests. The core library never creates a
-// context (DESIGN §3); dermis::platform does: EGL headless (Mesa surfaceless, NVIDIA
+// context (docs/architecture.md); dermis::platform does: EGL headless (Mesa surfaceless, NVIDIA
 // device platform) for render/bench/tests, GLFW windows for the viewer.
 #include <memory>
 #include <string>

@@ -3,7 +3,7 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
-#include "core/Error.h"
+#include "core/physics/Error.h"
 #include "platform/GlfwWindow.h"
 
 namespace dermis::platform {

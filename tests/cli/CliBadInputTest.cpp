@@ -1,4 +1,4 @@
-// Bad inputs (DESIGN §5.1): every one gets a one-line message on stderr that names the
+// Bad inputs (README §Commands): every one gets a one-line message on stderr that names the
 // file and the problem and a non-zero exit, never a crash, never a half-written output.
 // Each check goes through expectBadInput (CliTestUtil.h), which also fails when the run
 // leaves anything behind in the test's folder (the output, a temporary).
@@ -42,7 +42,7 @@ std::string objText(const std::string& v0, bool uvs, bool normals, const std::st
     return s;
 }
 
-// Usage errors are CLI11's (its own message and exit code, DESIGN §5.1 leaves them to
+// Usage errors are CLI11's (its own message and exit code, README §Commands leaves them to
 // the parser): still non-zero, no crash, a message that names the option, no output.
 void expectUsageError(const fs::path& dir, const std::string& what, const std::string& args,
                       const std::string& option, const fs::path& out) {

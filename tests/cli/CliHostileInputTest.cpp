@@ -1,4 +1,4 @@
-// Hostile inputs through the executable (DESIGN §5.1): each ends in one line on stderr
+// Hostile inputs through the executable (README §Commands): each ends in one line on stderr
 // that names the file and the problem, exit code 1, nothing written; or, where the input
 // is legal, it works. Inputs are made here, small (a claim of 2^28 vertices is a
 // 600-byte glTF whose accessor says so); every check runs in well under two seconds.

@@ -1,5 +1,5 @@
 // `dermis render` / `dermis bench` / help: the happy paths of the command-line contract
-// (DESIGN §5.1). Every render is 16×16 with a 32² irradiance and 64² shadow targets.
+// (README §Commands). Every render is 16×16 with a 32² irradiance and 64² shadow targets.
 #include "CliTestUtil.h"
 #include "core/io/Image.h"
 

@@ -1,6 +1,6 @@
 #pragma once
 // Shared helpers of the `cli` suite: tiny scenes, file writers and the bad-input
-// contract check (DESIGN §5.1: non-zero exit, one line on stderr that names the file
+// contract check (README §Commands: non-zero exit, one line on stderr that names the file
 // and the problem, never a crash, never a partial file left where the output should be).
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

@@ -1,4 +1,4 @@
-// Golden renders (DESIGN §7): small renders of real scenes compared with stored
+// Golden renders (docs/architecture.md §Tests): small renders of real scenes compared with stored
 // references under the tolerances in tolerances.json, each with its reason. On failure
 // the actual and the diff images are written and their paths printed.
 // Regenerate with scripts/update-goldens (DERMIS_UPDATE_GOLDENS=1).

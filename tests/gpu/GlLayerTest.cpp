@@ -3,7 +3,7 @@
 #include <type_traits>
 
 #include "GpuFixture.h"
-#include "core/Error.h"
+#include "core/physics/Error.h"
 #include "core/gl/Program.h"
 #include "core/gl/Buffer.h"
 #include "core/gl/Framebuffer.h"

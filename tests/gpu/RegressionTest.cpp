@@ -9,7 +9,7 @@
 #include <numbers>
 
 #include "GpuFixture.h"
-#include "core/Error.h"
+#include "core/physics/Error.h"
 #include "shaders/common/limits.h"
 
 using namespace dermis;
@@ -277,7 +277,7 @@ TEST_F(GpuTest, MeshCoveringNoTexelIsRefusedWhenSceneIsSet) {
     EXPECT_THROW(Renderer(parseScene(doc, {}), library()), Error);
 }
 
-// ---- the GPU blur against the CPU reference (DESIGN §7) --------------------------------
+// ---- the GPU blur against the CPU reference (docs/architecture.md §Tests) --------------------------------
 
 // One separable step of BlurChainPass on an irregular image and an irregular chart mask,
 // against physics::blurSeparable (the sampling model written out on the CPU): equal to

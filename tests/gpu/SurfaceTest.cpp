@@ -48,7 +48,7 @@ TEST_F(GpuTest, KskSpecularMatchesTheFormula) {
     for (const auto& [lightDeg, viewDeg] : std::vector<std::pair<double, double>>{
              {0, 0}, {30, 30}, {45, 10}, {60, 60}, {75, 80}, {20, 70}}) {
         const glm::dvec3 N{0, 0, 1}, L = dirInXz(lightDeg), V = dirInXz(-viewDeg);
-        // Radiance = E·ρs·max(N·L, 0)·P_H(N·H)·F(V·H)/|L+V|² (SPEC §5.1), E = 1.
+        // Radiance = E·ρs·max(N·L, 0)·P_H(N·H)·F(V·H)/|L+V|² (technique §5.1), E = 1.
         const double expected = rhoS * std::max(glm::dot(N, L), 0.0) * physics::kskSpecular(N, V, L, m, f0);
         const glm::vec3 got = centreRadiance(library(), lightDeg, viewDeg, spec);
         const double rel = std::abs(got.x - expected) / std::max(expected, 1e-6);
@@ -86,7 +86,7 @@ TEST_F(GpuTest, EnergyConservationDarkensGrazingDiffuse) {
         const glm::vec3 white(1.0f);
         const float off = centreRadiance(library(), lightDeg, viewDeg, spec, "diffuse", false, white).x;
         const float on = centreRadiance(library(), lightDeg, viewDeg, spec, "diffuse", true, white).x;
-        // In: ρdt(N·L); out: ρdt(N·V) (SPEC §4.4), T from the 64² table (≤ 0.15 % off).
+        // In: ρdt(N·L); out: ρdt(N·V) (technique §4.4), T from the 64² table (≤ 0.15 % off).
         const double expected = physics::rhoDtExact(std::cos(lightDeg * std::numbers::pi / 180), m, rhoS, f0) *
                                 physics::rhoDtExact(std::cos(viewDeg * std::numbers::pi / 180), m, rhoS, f0);
         std::printf("[ measure  ] light %2.0f° view %2.0f°: diffuse on/off = %.4f (expected %.4f)\n", lightDeg, viewDeg,

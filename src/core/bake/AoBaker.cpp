@@ -18,7 +18,7 @@
 #include <thread>
 #include <vector>
 
-#include "core/Error.h"
+#include "core/physics/Error.h"
 
 namespace dermis::bake {
 

@@ -30,7 +30,7 @@
 //     chart borders do not pull in the background. Texels farther out stay 1.
 //
 // Rays are traced with Embree 3 (any-hit occlusion queries); hits on back faces count.
-// All failures are dermis::Error naming the mesh (STYLE §7): no triangles, indices out of
+// All failures are dermis::Error naming the mesh: no triangles, indices out of
 // range, non-finite positions or a bounding-box diagonal ≥ 1e30 (float rays would
 // overflow), options out of range, no texel centre inside any UV triangle, Embree errors.
 // Meshes without UVs are rejected by io::loadMesh already.

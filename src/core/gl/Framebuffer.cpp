@@ -1,6 +1,6 @@
 #include "core/gl/Framebuffer.h"
 
-#include "core/Error.h"
+#include "core/physics/Error.h"
 
 namespace dermis::gl {
 

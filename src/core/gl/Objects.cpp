@@ -1,5 +1,5 @@
 // The small wrappers (vertex array, sampler, query) and the label helper.
-#include "core/Error.h"
+#include "core/physics/Error.h"
 #include "core/gl/Debug.h"
 #include "core/gl/Query.h"
 #include "core/gl/Sampler.h"

@@ -4,7 +4,7 @@
 #include <regex>
 #include <sstream>
 
-#include "core/Error.h"
+#include "core/physics/Error.h"
 
 namespace dermis::gl {
 

@@ -1,6 +1,6 @@
 #include "core/gl/Texture.h"
 
-#include "core/Error.h"
+#include "core/physics/Error.h"
 
 namespace dermis::gl {
 

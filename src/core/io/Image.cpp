@@ -24,7 +24,7 @@
 #include <string>
 #include <utility>
 
-#include "core/Error.h"
+#include "core/physics/Error.h"
 #include "core/io/MessageText.h"
 
 namespace dermis::io {

@@ -5,11 +5,11 @@
 // and EXR store first, and what the glTF UV convention samples at v = 0), channels
 // interleaved, no padding between rows. Textures are uploaded in this order.
 //
-// Errors (STYLE §7): every loader and writer throws dermis::Error with one line that
+// Errors: every loader and writer throws dermis::Error with one line that
 // names the file and the problem ("face.png: cannot decode image (truncated or
 // corrupt: bad zlib header)"). Writers are atomic: they write a temporary file in the
 // destination folder and rename it over the destination, so a failed write never leaves
-// a partial file where the output should be (DESIGN §5.1).
+// a partial file where the output should be (README §Commands).
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>

@@ -9,7 +9,7 @@
 
 #include <string>
 
-#include "core/Error.h"
+#include "core/physics/Error.h"
 
 namespace dermis::io {
 

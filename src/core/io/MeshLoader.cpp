@@ -26,7 +26,7 @@
 #include <unordered_map>
 #include <utility>
 
-#include "core/Error.h"
+#include "core/physics/Error.h"
 #include "core/io/Image.h"
 #include "core/io/JsonDepth.h"
 #include "core/io/MessageText.h"

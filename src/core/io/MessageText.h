@@ -1,5 +1,5 @@
 #pragma once
-// Text quoted in dermis::Error messages, which are one line (DESIGN §5.1): file names
+// Text quoted in dermis::Error messages, which are one line (README §Commands): file names
 // and input (a value, a token from a file) with their control characters escaped, and
 // input clipped so that a hostile file cannot turn one message into a megabyte.
 #include <cstddef>

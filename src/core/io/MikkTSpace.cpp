@@ -15,7 +15,7 @@
 #include <optional>
 #include <unordered_map>
 
-#include "core/Error.h"
+#include "core/physics/Error.h"
 
 namespace dermis::io {
 namespace {

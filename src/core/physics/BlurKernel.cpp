@@ -5,7 +5,7 @@
 #include <numbers>
 #include <type_traits>
 
-#include "core/Error.h"
+#include "core/physics/Error.h"
 
 namespace dermis::physics {
 
@@ -22,7 +22,7 @@ const std::array<double, kTapCount>& cachedWeights() {
         std::array<double, kTapCount> w{};
         double sum = 0.0;
         for (int i = 0; i <= 3; ++i) {
-            // A unit Gaussian integrated over the unit bin around tap i (SPEC §3.1);
+            // A unit Gaussian integrated over the unit bin around tap i (technique §3.1);
             // mirrored so the kernel is exactly symmetric (no drift of the centroid).
             w[3 + i] = w[3 - i] = phi(i + 0.5) - phi(i - 0.5);
         }
@@ -53,7 +53,7 @@ T blurSample(int i, int count, const Read& at, const Mask& maskAt, bool masked,
         const double frac = x - base;
         const int i0 = std::clamp(static_cast<int>(base), 0, count - 1);
         const int i1 = std::clamp(static_cast<int>(base) + 1, 0, count - 1);
-        // Normalised convolution (SPEC §3.5 option 3): src·mask and mask are sampled with
+        // Normalised convolution (technique §3.5 option 3): src·mask and mask are sampled with
         // the same weights, and the result divided by the mask's share.
         const double a = w[j + 3] * (1.0 - frac) * (masked ? maskAt(i0) : 1.0);
         const double b = w[j + 3] * frac * (masked ? maskAt(i1) : 1.0);
@@ -106,7 +106,7 @@ BlurStep makeStep(int level, double varianceMm2, double previousVarianceMm2) {
     const double delta = varianceMm2 - previousVarianceMm2;
     // Sorted terms make delta ≥ 0; checked by the callers, asserted here.
     DERMIS_ASSERT(delta >= 0.0);
-    const double deltaSigmaMm = std::sqrt(delta);  // variances add (SPEC §2.5)
+    const double deltaSigmaMm = std::sqrt(delta);  // variances add (technique §2.5)
     return {level, varianceMm2, delta, deltaSigmaMm, deltaSigmaMm * kSpacingCompensation};
 }
 
@@ -154,7 +154,7 @@ LevelPlan planLevels(const GaussianSum& profile, double unblurredVarianceMm2) {
     checkSorted(profile, "blur levels");
     size_t firstBlurred = 0;
     double level0Mm2 = 0.0;
-    // Terms narrower than a texel are the raw irradiance (SPEC §2.8, §10 "talk table").
+    // Terms narrower than a texel are the raw irradiance (technique §2.8, §10 "talk table").
     while (firstBlurred < profile.terms.size() &&
            profile.terms[firstBlurred].varianceMm2 <= unblurredVarianceMm2) {
         level0Mm2 = profile.terms[firstBlurred].varianceMm2;
@@ -177,7 +177,7 @@ double tapSpacingTexels(double spacingMm, double stretchTexelsPerMm) {
 }
 
 double tapSpacingUv(double spacingMm, double stretchTexelsPerMm, int textureSizeTexels) {
-    return spacingMm * stretchTexelsPerMm / textureSizeTexels;  // SPEC §3.2
+    return spacingMm * stretchTexelsPerMm / textureSizeTexels;  // technique §3.2
 }
 
 std::vector<glm::vec4> blurPass(const std::vector<glm::vec4>& src, int w, int h, BlurAxis axis,
@@ -198,7 +198,7 @@ std::vector<glm::vec4> blurPass(const std::vector<glm::vec4>& src, int w, int h,
 std::vector<glm::vec4> blurSeparable(const std::vector<glm::vec4>& src, int w, int h,
                                      double spacingTexelsU, double spacingTexelsV,
                                      const std::vector<float>* mask) {
-    // A 2D Gaussian is g(x)·g(y): a U pass then a V pass (SPEC §2.5).
+    // A 2D Gaussian is g(x)·g(y): a U pass then a V pass (technique §2.5).
     return blurPass(blurPass(src, w, h, BlurAxis::U, spacingTexelsU, mask), w, h, BlurAxis::V,
                     spacingTexelsV, mask);
 }

@@ -1,5 +1,5 @@
 #pragma once
-// The CPU side of the separable blur chain (SPEC §2.5, §2.8, §3.1–§3.3, §3.5): the
+// The CPU side of the separable blur chain (technique §2.5, §2.8, §3.1–§3.3, §3.5): the
 // seven-tap kernel, the per-level blur increments of a Gaussian-sum profile, the unit
 // bookkeeping from stretch to tap spacing, and a CPU reference of the blur passes that
 // the GPU tests compare the GL passes against.
@@ -15,7 +15,7 @@
 
 namespace dermis::physics {
 
-// --- The seven-tap kernel (SPEC §3.1) ---------------------------------------------------
+// --- The seven-tap kernel (technique §3.1) ---------------------------------------------------
 
 // Number of taps per pass: offsets −3 … +3 tap spacings.
 inline constexpr int kTapCount = 7;
@@ -31,27 +31,27 @@ inline constexpr std::array<float, kTapCount> kSevenTapWeights{0.006f, 0.061f, 0
 std::array<double, kTapCount> sevenTapWeights();
 
 // Σ_i w_i i² for sevenTapWeights(): the discrete kernel's variance in units of
-// spacing², 1.07633 (1.07583 before renormalisation; the "1.08" of SPEC §3.1).
+// spacing², 1.07633 (1.07583 before renormalisation; the "1.08" of technique §3.1).
 double sevenTapVarianceSpacing2();
 
 // Multiply the tap spacing by this to make the seven-tap kernel's variance exactly the
-// target σ² instead of ≈ 1.08 σ² (SPEC §3.1): 1/√sevenTapVarianceSpacing2() = 0.96389.
+// target σ² instead of ≈ 1.08 σ² (technique §3.1): 1/√sevenTapVarianceSpacing2() = 0.96389.
 // A literal so it is usable in constant expressions; BlurKernelTest checks it against
 // the formula to 1e-12.
 inline constexpr double kSpacingCompensation = 0.96389028502423124;
 
-// --- Blur levels of a profile (SPEC §2.5, §2.8) ------------------------------------------
+// --- Blur levels of a profile (technique §2.5, §2.8) ------------------------------------------
 
 // One level of the blur hierarchy. Level 0 is the raw irradiance; level i > 0 is made
 // from level i − 1 by a U and a V pass with standard deviation deltaSigmaMm, because
-// variances add (SPEC §2.5).
+// variances add (technique §2.5).
 struct BlurStep {
     int level = 0;
     double varianceMm2 = 0.0;       // total variance of this level, mm²
     double deltaVarianceMm2 = 0.0;  // v_i − v_(i−1), mm² (0 for level 0)
     double deltaSigmaMm = 0.0;      // √(v_i − v_(i−1)), mm: the σ of this level's blur
     // deltaSigmaMm · kSpacingCompensation: the tap spacing in mm that gives the seven-tap
-    // kernel exactly deltaVarianceMm2 (SPEC §3.1). The shader multiplies it by the
+    // kernel exactly deltaVarianceMm2 (technique §3.1). The shader multiplies it by the
     // stretch S [texels/mm] and divides by the texture size (tapSpacingUv).
     double tapSpacingMm = 0.0;
 };
@@ -65,7 +65,7 @@ struct LevelPlan {
 // Every term gets a blurred level of its own (terms with equal variance share one);
 // level 0, the raw irradiance, is taken to have variance firstLevelVarianceMm2 already
 // (0: point-sampled lighting). For the book table and 0 this gives Δσ = 0.080, 0.2049,
-// 0.3723, 0.6164, 1.1929, 2.3281 mm (SPEC §2.8). Throws dermis::Error if the terms are
+// 0.3723, 0.6164, 1.1929, 2.3281 mm (technique §2.8). Throws dermis::Error if the terms are
 // not sorted by variance or a term's variance is below firstLevelVarianceMm2.
 std::vector<BlurStep> computeBlurSteps(const GaussianSum& profile,
                                        double firstLevelVarianceMm2 = 0.0);
@@ -73,12 +73,12 @@ std::vector<BlurStep> computeBlurSteps(const GaussianSum& profile,
 // Like computeBlurSteps, but terms with variance ≤ unblurredVarianceMm2 (narrower than a
 // texel: the caller decides, e.g. the variance of the texel footprint) are served by the
 // raw irradiance, level 0, without a blur. Level 0 then stands for the widest of those
-// terms (its variance is theirs, so the next level blurs by the remainder, as in SPEC
+// terms (its variance is theirs, so the next level blurs by the remainder, as in technique
 // §2.8's book column: 1 → 2 is √(0.0484 − 0.0064) = 0.2049 mm). With no such term,
 // level 0 has variance 0. Same errors as computeBlurSteps.
 LevelPlan planLevels(const GaussianSum& profile, double unblurredVarianceMm2);
 
-// --- Unit bookkeeping (SPEC §3.2, §3.3) -------------------------------------------------
+// --- Unit bookkeeping (technique §3.2, §3.3) -------------------------------------------------
 
 // Stretch in texels/mm from the world distance between adjacent texels, |∂P/∂x_tex|
 // [world units/texel], and the model's scale [mm per world unit]:
@@ -87,7 +87,7 @@ double stretchTexelsPerMm(double worldUnitsPerTexel, double mmPerWorldUnit);
 
 // Stretch in texels/mm from a value stored in the stretch map as
 //     stored = storageScale · S_world [texels/world unit]
-// (the talk stores with storageScale = 0.001 to fit 8 bits, SPEC §3.3):
+// (the talk stores with storageScale = 0.001 to fit 8 bits, technique §3.3):
 //     S = stored / storageScale / mmPerWorldUnit.
 double stretchTexelsPerMmFromStored(double storedStretch, double storageScale,
                                     double mmPerWorldUnit);
@@ -95,7 +95,7 @@ double stretchTexelsPerMmFromStored(double storedStretch, double storageScale,
 // Tap spacing of one pass in texels: Δσ [mm] · S [texels/mm].
 double tapSpacingTexels(double spacingMm, double stretchTexelsPerMm);
 
-// Tap spacing of one pass in UV (SPEC §3.2): Δu = Δσ [mm] · S_U [texels/mm] / W [texels]
+// Tap spacing of one pass in UV (technique §3.2): Δu = Δσ [mm] · S_U [texels/mm] / W [texels]
 // (and Δv with S_V and H). Taps at u + j·Δu, j = −3 … 3.
 double tapSpacingUv(double spacingMm, double stretchTexelsPerMm, int textureSizeTexels);
 
@@ -107,7 +107,7 @@ double tapSpacingUv(double spacingMm, double stretchTexelsPerMm, int textureSize
 // ⌊x_j⌋ and ⌊x_j⌋ + 1 with indices clamped to [0, W − 1]. A tap offset along U at a
 // texel-centre row is exactly GL's bilinear lookup.
 //
-// Coverage mask (SPEC §3.5 option 3, "reject taps on no-object texels and renormalise"):
+// Coverage mask (technique §3.5 option 3, "reject taps on no-object texels and renormalise"):
 // with a mask (1 inside the charts, 0 outside, size w·h), each tap samples src·mask and
 // mask with the same interpolation and the result is Σ w_j (src·mask)(x_j) /
 // Σ w_j mask(x_j) — a normalised convolution. A tap that falls wholly outside gets weight
@@ -124,7 +124,7 @@ std::vector<glm::vec4> blurPass(const std::vector<glm::vec4>& src, int w, int h,
                                 double spacingTexels, const std::vector<float>* mask = nullptr);
 
 // One pass with a per-texel spacing in texels (w·h values, e.g. Δσ·S(uv) from a stretch
-// map): what the GL pass does with the stretch texture (SPEC §3.2, §3.4).
+// map): what the GL pass does with the stretch texture (technique §3.2, §3.4).
 std::vector<glm::vec4> blurPass(const std::vector<glm::vec4>& src, int w, int h, BlurAxis axis,
                                 const std::vector<float>& spacingTexels,
                                 const std::vector<float>* mask = nullptr);

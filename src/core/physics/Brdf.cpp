@@ -4,7 +4,7 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 
-#include "core/Error.h"
+#include "core/physics/Error.h"
 
 namespace dermis::physics {
 
@@ -16,12 +16,12 @@ double pow5(double x) {
 }
 
 // f_KSK with the Fresnel factor and roughness split out, so the multi-lobe sum can share
-// H, N·H, F and h·h between lobes (SPEC §5.4: "reusing H, N·H and F").
+// H, N·H, F and h·h between lobes (technique §5.4: "reusing H, N·H and F").
 struct HalfVector {
     bool valid = false;  // false: N·L ≤ 0 or L = −V
     double cosNH = 0.0;
     double fresnel = 0.0;
-    double hDotH = 0.0;  // |L + V|², unnormalised (SPEC §5.1)
+    double hDotH = 0.0;  // |L + V|², unnormalised (technique §5.1)
 };
 
 HalfVector halfVector(const glm::dvec3& N, const glm::dvec3& V, const glm::dvec3& L, double f0) {
@@ -47,13 +47,13 @@ double beckmannPH(double cosNH, double roughnessM) {
     const double c = std::min(cosNH, 1.0);
     const double c2 = c * c;
     const double m2 = roughnessM * roughnessM;
-    const double tan2 = (1.0 - c2) / c2;  // tan²α without a tan() near α = 90° (SPEC §5.1)
+    const double tan2 = (1.0 - c2) / c2;  // tan²α without a tan() near α = 90° (technique §5.1)
     return std::exp(-tan2 / m2) / (m2 * c2 * c2);
 }
 
 double fresnelSchlick(double cosVH, double f0) {
     const double e = pow5(1.0 - std::clamp(cosVH, 0.0, 1.0));
-    return f0 + (1.0 - f0) * e;  // = e + f0 (1 − e), the form in SPEC §5.1
+    return f0 + (1.0 - f0) * e;  // = e + f0 (1 − e), the form in technique §5.1
 }
 
 double f0FromIor(double ior) {

@@ -1,8 +1,8 @@
 #pragma once
-// Specular BRDFs of the skin renderer (SPEC §5), as plain functions so the shaders can
+// Specular BRDFs of the skin renderer (technique §5), as plain functions so the shaders can
 // be checked against them.
 //
-// Convention used by every function here (SPEC §4.4 "units caution", §5.1): a BRDF
+// Convention used by every function here (technique §4.4 "units caution", §5.1): a BRDF
 // factor f is returned such that the reflected radiance of a directional light of
 // irradiance E (measured facing the light) is
 //
@@ -18,48 +18,48 @@
 
 namespace dermis::physics {
 
-// Beckmann distribution without 1/π (SPEC §5.1):
+// Beckmann distribution without 1/π (technique §5.1):
 //     P_H(c, m) = exp(−tan²α / m²) / (m² c⁴),  c = N·H = cos α, tan²α = (1 − c²)/c².
 // cosNH ≤ 0 gives 0 (a half vector below the surface has no microfacets); cosNH > 1
 // (rounding) is treated as 1. roughnessM must be > 0; P_H(1, m) = 1/m².
 double beckmannPH(double cosNH, double roughnessM);
 
-// Schlick's Fresnel approximation on the half vector (SPEC §5.1):
+// Schlick's Fresnel approximation on the half vector (technique §5.1):
 //     F = f0 + (1 − f0)(1 − cosVH)⁵.   F(1) = f0, F(0) = 1. cosVH is clamped to [0, 1].
 double fresnelSchlick(double cosVH, double f0);
 
 // Normal-incidence reflectance of a dielectric of refractive index ior against air,
-// F0 = ((η − 1)/(η + 1))². Skin: η = 1.4 → 0.027777… (SPEC §5.1).
+// F0 = ((η − 1)/(η + 1))². Skin: η = 1.4 → 0.027777… (technique §5.1).
 double f0FromIor(double ior);
 
-// F0 of skin, η = 1.4 (SPEC §5.1); the chapter's listings round it to 0.028.
+// F0 of skin, η = 1.4 (technique §5.1); the chapter's listings round it to 0.028.
 inline constexpr double kSkinF0 = (0.4 / 2.4) * (0.4 / 2.4);
-// Average facial roughness (SPEC §5.3, the talk).
+// Average facial roughness (technique §5.3, the talk).
 inline constexpr double kSkinRoughnessM = 0.3;
 
-// Kelemen/Szirmay-Kalos specular (SPEC §5.1):
+// Kelemen/Szirmay-Kalos specular (technique §5.1):
 //     f_KSK = max(P_H(N·H, m) · F(V·H) / (h·h), 0),  h = L + V unnormalised, H = h/|h|.
 // h·h = 4(L·H)² stands in for Cook–Torrance's geometry and 1/(4 N·L N·V) terms.
 // Returns 0 when N·L ≤ 0 or L = −V. At N = V = L: f = f0 / (4 m²).
 double kskSpecular(const glm::dvec3& N, const glm::dvec3& V, const glm::dvec3& L, double roughnessM,
                    double f0);
 
-// One KSK lobe of a multi-lobe specular (SPEC §5.4).
+// One KSK lobe of a multi-lobe specular (technique §5.4).
 struct Lobe {
     double weight = 1.0;      // relative shape weight, dimensionless, ≥ 0
     double roughnessM = 0.3;  // Beckmann m, (0, 1]
 };
 
-// The talk's four Adrianne lobes (SPEC §5.4). The weights sum to 1.1: they are shape
+// The talk's four Adrianne lobes (technique §5.4). The weights sum to 1.1: they are shape
 // weights, overall intensity comes from ρs; renormalise if ρs must keep its meaning.
 inline constexpr std::array<Lobe, 4> kAdrianneLobes{
     {{0.1, 0.05}, {0.2, 0.10}, {0.3, 0.20}, {0.5, 0.30}}};
 
-// Σ_j w_j · f_KSK(m_j) (SPEC §5.4). H, N·H and F are shared between lobes.
+// Σ_j w_j · f_KSK(m_j) (technique §5.4). H, N·H and F are shared between lobes.
 double kskSpecularLobes(const glm::dvec3& N, const glm::dvec3& V, const glm::dvec3& L,
                         std::span<const Lobe> lobes, double f0);
 
-// --- The talk's comparison models (SPEC §5.1 "why not Phong or Blinn-Phong") -----------
+// --- The talk's comparison models (technique §5.1 "why not Phong or Blinn-Phong") -----------
 //
 // Normalisation: both are scaled so that, with the exponents matched to a Beckmann m
 // below, their peak equals that of f_KSK with the Fresnel factor taken out (F = 1), and

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 
-#include "core/Error.h"
+#include "core/physics/Error.h"
 
 namespace dermis::physics {
 
@@ -90,7 +90,7 @@ double valueNoise(double u, double v, int cells, std::uint32_t seed, std::uint32
 
 glm::dvec3 normalFromHeights(double heightCentre, double heightOver, double heightUp, double aspect,
                              double footprintUv, double strengthK) {
-    // SPEC §7: n = normalize(h_c − h_o, s (h_c − h_u), |ddx uv| K).
+    // technique §7: n = normalize(h_c − h_o, s (h_c − h_u), |ddx uv| K).
     return glm::normalize(glm::dvec3(heightCentre - heightOver, aspect * (heightCentre - heightUp),
                                      footprintUv * strengthK));
 }

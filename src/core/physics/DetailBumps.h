@@ -1,5 +1,5 @@
 #pragma once
-// Tileable detail bumps (SPEC §7, after the GDC 2007 talk): heights from several small
+// Tileable detail bumps (technique §7, after the GDC 2007 talk): heights from several small
 // tiling height maps are added, then one normal is derived from the sum; the result is
 // combined with the base normal map in tangent space. Plus a procedural pore tile so the
 // feature runs without painted assets.
@@ -12,7 +12,7 @@
 
 namespace dermis::physics {
 
-// The talk's bump normal from three height samples (SPEC §7):
+// The talk's bump normal from three height samples (technique §7):
 //     n = normalize(h_c − h_o, s·(h_c − h_u), footprint · K)
 //   heightCentre  h_c, the summed tile heights at uv;
 //   heightOver    h_o, at uv + ddx(uv) (one pixel to the right);

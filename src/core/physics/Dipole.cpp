@@ -45,7 +45,7 @@ Dipole::Dipole(double sigmaAPerMm, double sigmaSPrimePerMm, double eta, const st
     detail::requirePositive(what, "sigma_a (mm^-1)", sigmaAPerMm);
     detail::requirePositive(what, "sigma_s_prime (mm^-1)", sigmaSPrimePerMm);
     detail::requireEtaAboveOne(what, "eta", eta);
-    // SPEC §2.2, term by term.
+    // technique §2.2, term by term.
     const double sigmaTPrime = sigmaAPerMm + sigmaSPrimePerMm;
     mAlbedo = sigmaSPrimePerMm / sigmaTPrime;
     mSigmaTrPerMm = std::sqrt(3.0 * sigmaAPerMm * sigmaTPrime);
@@ -55,7 +55,7 @@ Dipole::Dipole(double sigmaAPerMm, double sigmaSPrimePerMm, double eta, const st
 
 double Dipole::reflectance(double radiusMm) const {
     // The virtual source sits at −z_v above the surface; in the corrected form both
-    // terms are added with z_v > 0 (SPEC §2.2: no spurious extra σ in the second term).
+    // terms are added with z_v > 0 (technique §2.2: no spurious extra σ in the second term).
     return mAlbedo / (4.0 * std::numbers::pi) *
            (sourceFlux(mRealDepthMm, mSigmaTrPerMm, radiusMm) +
             sourceFlux(mVirtualHeightMm, mSigmaTrPerMm, radiusMm));

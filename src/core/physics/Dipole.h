@@ -1,7 +1,7 @@
 #pragma once
 // The corrected dipole diffusion profile of a semi-infinite, homogeneous, highly
 // scattering medium (Jensen et al. 2001 with the Jensen & Buhler 2002 correction;
-// SPEC §2.2), and the building blocks the multipole (SPEC §2.3) shares with it.
+// technique §2.2), and the building blocks the multipole (technique §2.3) shares with it.
 //
 // Units: lengths in mm, coefficients in mm⁻¹, profiles R(r) in mm⁻² (exitance per unit
 // incident power per unit area), frequencies k in rad/mm. Everything is per colour
@@ -17,13 +17,13 @@
 namespace dermis::physics {
 
 // Diffuse (hemispherically averaged) Fresnel reflectance F_dr of a boundary whose
-// inside/outside index ratio is eta (SPEC §2.2). eta ≥ 1: Jensen et al. 2001,
+// inside/outside index ratio is eta (technique §2.2). eta ≥ 1: Jensen et al. 2001,
 // −1.440/η² + 0.710/η + 0.668 + 0.0636η; eta < 1 (an interface to a denser layer below,
 // used by Layered): Egan & Hilgeman's fit −0.4399 + 0.7099/η − 0.3319/η² + 0.0636/η³.
 // Both give ≈ 0 at eta = 1 (index-matched). Precondition: eta finite and > 0.
 double diffuseFresnelReflectance(double eta);
 
-// Boundary mismatch factor A = (1 + F_dr)/(1 − F_dr) (SPEC §2.2): A ≈ 2.60 for η = 1.3,
+// Boundary mismatch factor A = (1 + F_dr)/(1 − F_dr) (technique §2.2): A ≈ 2.60 for η = 1.3,
 // ≈ 3.25 for η = 1.4, ≈ 1 for an index-matched boundary.
 double boundaryMismatch(double eta);
 
@@ -31,7 +31,7 @@ double boundaryMismatch(double eta);
 // (negative: above it), in the diffusion approximation:
 //   z (1 + σtr d) e^(−σtr d) / d³,  d = √(r² + z²).
 // Each real source or virtual image of the dipole and multipole contributes one such
-// term, times ±α′/4π (SPEC §2.2, §2.3).
+// term, times ±α′/4π (technique §2.2, §2.3).
 double sourceFlux(double zMm, double sigmaTrPerMm, double radiusMm);
 // Its Hankel transform (see the header comment): 2π sgn(z) e^(−|z| √(σtr² + k²)).
 // Derived from Sommerfeld's identity ∫ e^(−σ√(r²+z²))/√(r²+z²) J0(kr) r dr =
@@ -49,7 +49,7 @@ struct ScatteringMedium {
     void validate(const std::string& what) const;
 };
 
-// One channel of the dipole (SPEC §2.2). All distances mm.
+// One channel of the dipole (technique §2.2). All distances mm.
 class Dipole {
 public:
     // Throws dermis::Error (naming `what`) unless σa > 0, σs′ > 0 and η > 1, all finite.

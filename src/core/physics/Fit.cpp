@@ -555,7 +555,7 @@ FitResult fitGaussians(const FitTarget& target, const FitOptions& options) {
     const double hi = 2.0 * std::log(2.0 * options.rangeMm);
     const int k = options.count;
 
-    // Starting ladders (SPEC §2.6): geometric, centred on the profile's own moment
+    // Starting ladders (technique §2.6): geometric, centred on the profile's own moment
     // variance (and a quarter and four times it), ratios 2, 4 and 8; the notebook's
     // 0.04·2^i; and one ladder spanning every channel's scale.
     double vMin = 1e30, vMax = 0.0, logSum = 0.0;

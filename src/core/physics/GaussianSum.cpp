@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/Error.h"
+#include "core/physics/Error.h"
 
 namespace dermis::physics {
 
@@ -55,7 +55,7 @@ void GaussianSum::validate(const std::string& what) const {
 }
 
 GaussianSum gpuGems3SkinProfile() {
-    // SPEC §2.7, GPU Gems 3 table: variance (mm²), then weights R, G, B.
+    // technique §2.7, GPU Gems 3 table: variance (mm²), then weights R, G, B.
     return {{{0.0064, {0.233, 0.455, 0.649}},
              {0.0484, {0.100, 0.336, 0.344}},
              {0.187, {0.118, 0.198, 0.000}},
@@ -65,7 +65,7 @@ GaussianSum gpuGems3SkinProfile() {
 }
 
 GaussianSum gdc2007SkinProfile() {
-    // SPEC §2.7, talk table: "blur width" in mm is a standard deviation (v = width²).
+    // technique §2.7, talk table: "blur width" in mm is a standard deviation (v = width²).
     auto term = [](double widthMm, glm::dvec3 w) { return GaussianTerm{widthMm * widthMm, w}; };
     return {{term(0.042, {0.220, 0.437, 0.635}),
              term(0.220, {0.101, 0.355, 0.365}),

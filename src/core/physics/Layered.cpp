@@ -254,7 +254,7 @@ void LayeredProfile::combine(double freqPerMm, glm::dvec3& reflectance, glm::dve
         for (size_t i = n - 1; i-- > 0;) {
             const Multipole& down = mDown[i][c];
             const Multipole& up = mUp[i][c];
-            // Kubelka–Munk (SPEC §2.3): the geometric series of inter-reflections between
+            // Kubelka–Munk (technique §2.3): the geometric series of inter-reflections between
             // layer i (seen from below) and the stack under it, summed per frequency.
             const double tDown = down.transmittanceSpectrum(freqPerMm);
             const double denom = 1.0 - up.reflectanceSpectrum(freqPerMm) * r;

@@ -1,5 +1,5 @@
 #pragma once
-// Layered materials (Donner & Jensen 2005; SPEC §2.3): slabs stacked on each other,
+// Layered materials (Donner & Jensen 2005; technique §2.3): slabs stacked on each other,
 // combined by the Kubelka–Munk rule in the frequency domain, where the 2D convolutions
 // of radial profiles become products of their zero-order Hankel spectra (Dipole.h):
 //
@@ -8,7 +8,7 @@
 // applied from the bottom layer up. ⁺ is light going down (entering the slab through its
 // top face), ⁻ light coming back up from the layer below (a slab seen from its bottom
 // face, i.e. the multipole with its faces swapped). With equal faces R⁻ = R⁺ and
-// T⁻ = T⁺, which is SPEC §2.3's form. Each slab's spectra are the multipole's closed
+// T⁻ = T⁺, which is technique §2.3's form. Each slab's spectra are the multipole's closed
 // forms (Multipole.h), so the forward transform is exact; the way back to R(r) is a
 // numerical inverse Hankel transform of what the lower layers add (the top layer's own
 // R₁⁺(r) is added in closed form).

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/Error.h"
+#include "core/physics/Error.h"
 #include "core/physics/Brdf.h"
 
 namespace dermis::physics {
@@ -43,12 +43,12 @@ double sampleTable(const std::vector<float>& table, int size, double x, double y
 }
 
 double encodeBeckmann(double ph) {
-    return std::clamp(0.5 * std::pow(std::max(ph, 0.0), 0.1), 0.0, 1.0);  // SPEC §5.2
+    return std::clamp(0.5 * std::pow(std::max(ph, 0.0), 0.1), 0.0, 1.0);  // technique §5.2
 }
 
 double decodeBeckmannLut(double t) {
     return std::pow(2.0 * t, 10.0);
-}  // SPEC §5.2
+}  // technique §5.2
 
 std::vector<float> computeBeckmannLut(int size) {
     DERMIS_ASSERT(size > 0);
@@ -67,7 +67,7 @@ std::vector<float> computeBeckmannLut(int size) {
 double specularAlbedoT(double cosTheta, double roughnessM, double f0, int polarSteps,
                        int azimuthSteps) {
     DERMIS_ASSERT(roughnessM > 0.0 && polarSteps > 0 && azimuthSteps > 0);
-    // N = +z, the fixed direction V in the xz plane (SPEC §4.4 construction). The
+    // N = +z, the fixed direction V in the xz plane (technique §4.4 construction). The
     // integrand is mirror-symmetric in y, so φ runs over [0, π] and counts twice.
     const double c = std::clamp(cosTheta, 0.0, 1.0);
     const double sinTheta = std::sqrt(1.0 - c * c);
@@ -132,7 +132,7 @@ std::vector<float> computeRhoDtTable(int size, double f0, int polarSteps, int az
 double rhoDt(double cosTheta, double roughnessM, double rhoS, const std::vector<float>& table,
              int size) {
     const double t = sampleTable(table, size, std::clamp(cosTheta, 0.0, 1.0), roughnessM);
-    return std::max(1.0 - rhoS * t, 0.0);  // clamp: SPEC §4.4
+    return std::max(1.0 - rhoS * t, 0.0);  // clamp: technique §4.4
 }
 
 double rhoDtExact(double cosTheta, double roughnessM, double rhoS, double f0) {

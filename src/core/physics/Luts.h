@@ -1,5 +1,5 @@
 #pragma once
-// Look-up tables the shaders sample, computed on the CPU (SPEC §4.4, §5.2).
+// Look-up tables the shaders sample, computed on the CPU (technique §4.4, §5.2).
 //
 // Layout shared by every table here, chosen to match what GL does with a square texture
 // filled by drawing a screen-aligned quad and sampled with GL_LINEAR + CLAMP_TO_EDGE:
@@ -18,7 +18,7 @@ namespace dermis::physics {
 // and clamp-to-edge as above (double precision; GL's filter weights have fewer bits).
 double sampleTable(const std::vector<float>& table, int size, double x, double y);
 
-// --- Beckmann texture (SPEC §5.2) -----------------------------------------------------
+// --- Beckmann texture (technique §5.2) -----------------------------------------------------
 // Encoding t = 0.5 · P_H^0.1, clamped to [0, 1]: compresses P_H's range (up to 1/m²)
 // into 8 bits. t = 1 ⇔ P_H = 1024, so the peak saturates for m < 1/32.
 double encodeBeckmann(double ph);
@@ -28,12 +28,12 @@ double decodeBeckmannLut(double t);
 // the chapter. Row 0 is the smallest m.
 std::vector<float> computeBeckmannLut(int size = 512);
 
-// --- Specular albedo and the ρdt table (SPEC §4.4) ------------------------------------
+// --- Specular albedo and the ρdt table (technique §4.4) ------------------------------------
 // T_spec(c, m) = ∫_{Ω+} f_KSK(N, V, ω; m, f0) (N·ω) dω with ρs = 1, N = +z and the fixed
 // direction at polar angle arccos(c). f_KSK is symmetric in its two directions
 // (P_H(N·H), F(V·H) = F(L·H) and h·h are), so it does not matter whether the fixed one
-// is called V (the table's construction in SPEC §4.4) or L (the definition of ρdt(x, L)).
-// With the chapter's BRDF, T ≈ π·F0 at normal incidence (SPEC §4.4 units caution).
+// is called V (the table's construction in technique §4.4) or L (the definition of ρdt(x, L)).
+// With the chapter's BRDF, T ≈ π·F0 at normal incidence (technique §4.4 units caution).
 //
 // Quadrature: the integral is taken over the half vector H rather than ω. With
 // ω = 2(V·H)H − V, dω = 4(V·H) dω_H and h·h = 4(V·H)², and the substitution
@@ -51,14 +51,14 @@ double specularAlbedoT(double cosTheta, double roughnessM, double f0, int polarS
                        int azimuthSteps = 256);
 
 // T_spec tabulated over x = c ∈ [0, 1], y = m ∈ (0, 1] (texel centres, row 0 = smallest
-// m), for a shader that evaluates ρdt = 1 − ρs·T (SPEC §4.2, §4.3 step 5).
+// m), for a shader that evaluates ρdt = 1 − ρs·T (technique §4.2, §4.3 step 5).
 // 128² quadrature nodes per texel: a 64² table takes ≈ 1.2 s. At the default size and
 // f0 the values range from 0.0329 (c = m = 0.992) to 2.612 (c = 0.023, m = 0.0078).
 // Bilinear lookups reproduce T to 1.5e-3 absolute for c, m ≥ 0.1.
 std::vector<float> computeRhoDtTable(int size = 64, double f0 = 0.02778, int polarSteps = 128,
                                      int azimuthSteps = 128);
 
-// Energy-conservation factor (SPEC §4.4): ρdt = max(1 − ρs · T(cosθ, m), 0), T looked up
+// Energy-conservation factor (technique §4.4): ρdt = max(1 − ρs · T(cosθ, m), 0), T looked up
 // bilinearly in a table from computeRhoDtTable(size). This is the chapter's
 // normalisation (ρs absorbs the π of T); clamped at 0 because KSK is not energy-bounded
 // at grazing angles (T > 1 for small m).

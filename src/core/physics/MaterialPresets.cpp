@@ -4,7 +4,7 @@
 #include <cctype>
 #include <cmath>
 
-#include "core/Error.h"
+#include "core/physics/Error.h"
 
 namespace dermis::physics {
 
@@ -58,7 +58,7 @@ std::vector<MaterialPreset> makePresets() {
     notebook.medium.eta = 1.5;
     notebook.source =
         "Jensen et al. 2001 marble; eta = 1.5 as in FittingGaussiansToDipoles.nb "
-        "(SPEC 2.6)";
+        "(technique §2.6)";
     v.push_back(notebook);
 
     MaterialPreset skin;

@@ -4,7 +4,7 @@
 //  - the measured materials of Jensen, Marschner, Levoy & Hanrahan, "A Practical Model
 //    for Subsurface Light Transport", SIGGRAPH 2001 (its table of σs′ and σa in mm⁻¹ for
 //    R, G, B; η = 1.3 as used there), as dipoles;
-//  - "marble-notebook": the GPU Gems 3 notebook's worked example (SPEC §2.6, η = 1.5);
+//  - "marble-notebook": the GPU Gems 3 notebook's worked example (technique §2.6, η = 1.5);
 //  - "skin3": a three-layer skin (epidermis, upper dermis, bloody dermis after the
 //    structure Donner & Jensen 2005 and the talk describe), with coefficients from the
 //    spectral skin model of Donner & Jensen 2006 evaluated at 650/550/450 nm.

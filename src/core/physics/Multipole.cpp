@@ -39,7 +39,7 @@ Multipole::Multipole(double sigmaAPerMm, double sigmaSPrimePerMm, double thickne
     const double diffusionMm = 1.0 / (3.0 * sigmaTPrime);  // D
     const double zbTopMm = 2.0 * boundaryMismatch(etaTop) * diffusionMm;
 
-    if (mSemiInfinite) {  // the dipole (SPEC §2.2)
+    if (mSemiInfinite) {  // the dipole (technique §2.2)
         mPairs = 0;
         mZbTopMm = zbTopMm;
         mRealZ = {mRealDepthMm};

@@ -1,15 +1,15 @@
 #pragma once
 // The multipole diffusion profile of a slab of finite thickness (Donner & Jensen 2005;
-// SPEC §2.3): reflectance R(r) at the face the light enters and transmittance T(r) at
+// technique §2.3): reflectance R(r) at the face the light enters and transmittance T(r) at
 // the opposite face, from 2n+1 dipole pairs mirrored about the two extrapolated
 // boundaries. Units and the Hankel convention as in Dipole.h (mm, mm⁻¹, mm⁻², rad/mm).
 //
-// With faces of different index ratios (SPEC §2.3 note, DJ05): z_b differs per face,
+// With faces of different index ratios (technique §2.3 note, DJ05): z_b differs per face,
 // z_b,top = 2 A_top D, z_b,bottom = 2 A_bottom D, D = 1/(3σt′), ℓ = 1/σt′, and with the
 // period L = d + z_b,top + z_b,bottom the pair i = −n … n sits at
 //   z_r,i = 2iL + ℓ,   z_v,i = 2iL − ℓ − 2 z_b,top.
-// For equal faces L = d + 2z_b, which is SPEC §2.3's form; for n = 0 or d → ∞ the
-// reflectance is exactly the dipole of SPEC §2.2.
+// For equal faces L = d + 2z_b, which is technique §2.3's form; for n = 0 or d → ∞ the
+// reflectance is exactly the dipole of technique §2.2.
 #include <glm/vec3.hpp>
 #include <limits>
 #include <string>
@@ -23,7 +23,7 @@ inline constexpr double kSemiInfinite = std::numeric_limits<double>::infinity();
 
 // Number of dipole pairs (n: 2n+1 pairs). kAutoDipolePairs picks the smallest n whose
 // dropped images carry < 1e-9 of the flux (a geometric tail bound), at most
-// kMaxDipolePairs. "A few" (3–5, SPEC §2.3) suffices when σtr·d is large; weakly
+// kMaxDipolePairs. "A few" (3–5, technique §2.3) suffices when σtr·d is large; weakly
 // absorbing thin slabs need more, because the images' fields decay as e^(−2σtr i L).
 inline constexpr int kAutoDipolePairs = -1;
 inline constexpr int kMaxDipolePairs = 2000;

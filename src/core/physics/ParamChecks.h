@@ -1,10 +1,10 @@
 #pragma once
-// Input checks shared by the profile models (STYLE §8: bad input is a dermis::Error whose
+// Input checks shared by the profile models (bad input is a dermis::Error whose
 // one-line message names the object, the parameter and the value).
 #include <cmath>
 #include <string>
 
-#include "core/Error.h"
+#include "core/physics/Error.h"
 
 namespace dermis::physics::detail {
 
@@ -19,7 +19,7 @@ inline void requirePositive(const std::string& what, const std::string& param, d
         throw Error("{}: {} must be a finite number > 0, got {}", what, param, value);
 }
 
-// Largest index accepted: the F_dr polynomial fit (SPEC §2.2) is made for ordinary
+// Largest index accepted: the F_dr polynomial fit (technique §2.2) is made for ordinary
 // dielectrics and turns unphysical (F_dr → 1, A → ∞) near η ≈ 3.9.
 constexpr double kMaxEta = 3.0;
 

@@ -6,7 +6,7 @@
 #include <numbers>
 #include <vector>
 
-#include "core/Error.h"
+#include "core/physics/Error.h"
 #include "core/physics/ParamChecks.h"
 
 namespace dermis::physics {

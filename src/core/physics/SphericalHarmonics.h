@@ -1,5 +1,5 @@
 #pragma once
-// Diffuse environment light as order-2 spherical harmonics (SPEC §7 "Environment light";
+// Diffuse environment light as order-2 spherical harmonics (technique §7 "Environment light";
 // docs/environment.md): Ramamoorthi & Hanrahan 2001, "An Efficient Representation for
 // Irradiance Environment Maps". An equirectangular radiance map is projected onto the 9
 // real SH basis functions Y_lm (l ≤ 2); each band is multiplied by the clamped-cosine
@@ -11,7 +11,7 @@
 // Integration guide: load the map (io::loadImageF, 3 channels), `projectEquirect` once
 // at scene load, upload `shaderCoefficients(sh)` to `uniform vec3 uShIrradiance[9]` and
 // call `shIrradiance(N)` from shaders/common/sh_irradiance.glsl; multiply by the AO map
-// (SPEC §7: environment terms get AO, direct light does not).
+// (technique §7: environment terms get AO, direct light does not).
 //
 // Axes and the equirect convention (right-handed, +Y up, as the scene format):
 //   column u ∈ [0, 1) (u = (x + ½)/width at texel centres) → azimuth φ = 2π·u,

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <cstddef>
 
-#include "core/Error.h"
+#include "core/physics/Error.h"
 #include "core/io/Image.h"
 #include "core/gl/Debug.h"
 #include "core/physics/DetailBumps.h"
@@ -193,7 +193,7 @@ GpuScene GpuScene::upload(const Scene& scene, const SceneAssets& assets) {
                           ? imageTexture(image(desc.roughnessMap), GL_R8, name + " roughness")
                           : solidTexture(GL_R8, kWhite, name + " roughness");
         {
-            // Detail tiles: generated, not loaded (no licensed pore map exists, SPEC §7);
+            // Detail tiles: generated, not loaded (no licensed pore map exists, technique §7);
             // one layer per tile, mipmapped because they repeat many times per texture.
             const int n = std::max<int>(1, static_cast<int>(desc.detail.tiles.size()));
             const int size = desc.detail.tiles.empty() ? 1 : desc.detail.tileSizeTexels;

@@ -1,7 +1,7 @@
 #pragma once
 // Per-pass timing for `dermis bench` and the viewer. GL timer queries where the driver
 // implements them; where they return 0 (llvmpipe), CPU time around glFinish, which
-// serialises the pipeline but measures the same work (DESIGN §5.1).
+// serialises the pipeline but measures the same work (README §Commands).
 #include <chrono>
 #include <map>
 #include <string>

@@ -4,7 +4,7 @@
 #include <chrono>
 #include <cmath>
 
-#include "core/Error.h"
+#include "core/physics/Error.h"
 #include "core/gl/Debug.h"
 #include "core/physics/SphericalHarmonics.h"
 #include "core/render/Camera.h"
@@ -53,7 +53,7 @@ UvPlan Renderer::planFor(const GpuObject& obj) const {
     UvPlan p;
     if (profile.terms.empty()) return p;
     // Terms narrower than half a texel are below what the texture resolves: they read
-    // the unblurred level 0 (the book's σ = 0.08 mm term at 1024², SPEC §2.8).
+    // the unblurred level 0 (the book's σ = 0.08 mm term at 1024², technique §2.8).
     const double texelsPerMm = obj.uvTexelsPerUnit * mScene.render.irradianceSize / mScene.unitsMm;
     const double halfTexelMm = 0.5 / std::max(texelsPerMm, 1e-9);
     p.plan = physics::planLevels(profile, halfTexelMm * halfTexelMm);
@@ -116,7 +116,7 @@ void Renderer::allocateUvTargets() {
                     double(bytes) / double(1u << 30));
     checkView();
     // Once per rigid layout: coverage, stretch level 0 (dilated past the borders with
-    // seams = "dilate") and the blurred stretch chain (SPEC §3.4).
+    // seams = "dilate") and the blurred stretch chain (technique §3.4).
     for (size_t i = 0; i < mGpu.objects.size(); ++i) {
         UvTargets* uv = mUv[i].get();
         if (!uv) continue;
@@ -231,7 +231,7 @@ void Renderer::render(PassTimer* timer) {
         CompositePass::ObjectInputs in{&obj, &gpuMaterial, &material, nullptr};
         if (UvTargets* uv = mUv[i].get()) {
             // Clear colour for seams = "clear-color": a typical lit-skin value, the mean
-            // albedo^mix under half the directional light plus the ambient (SPEC §3.5 option 1).
+            // albedo^mix under half the directional light plus the ambient (technique §3.5 option 1).
             glm::vec3 typical = mScene.ambient;
             for (const auto& l : mScene.lights)
                 if (l.type == LightType::Directional) typical += 0.5f * l.color * l.intensity;

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/Error.h"
+#include "core/physics/Error.h"
 #include "core/physics/Luts.h"
 
 namespace dermis {

@@ -24,7 +24,7 @@ struct ShadowView {
     float normalOffsetWorld = 0.0f;    // receiver offset, ≈ 1.5 shadow texels in world units
 };
 
-// The constant tables every lit pass samples (SPEC §4.4, §5.2).
+// The constant tables every lit pass samples (technique §4.4, §5.2).
 struct LookupTables {
     gl::Texture beckmann;   // R16F 512², t = 0.5·P_H^0.1
     gl::Texture rhoDt;      // R16F 64², T_spec(cosθ, m)

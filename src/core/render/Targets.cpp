@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <string>
 
-#include "core/Error.h"
+#include "core/physics/Error.h"
 
 namespace dermis {
 

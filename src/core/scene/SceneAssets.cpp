@@ -1,6 +1,6 @@
 #include "core/scene/SceneAssets.h"
 
-#include "core/Error.h"
+#include "core/physics/Error.h"
 #include "core/io/MeshLoader.h"
 
 namespace dermis {

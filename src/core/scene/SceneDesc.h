@@ -1,5 +1,5 @@
 #pragma once
-// The scene as plain data: what a scene file (docs/scene-format.md, DESIGN §5.2) says,
+// The scene as plain data: what a scene file (docs/scene-format.md, docs/scene-format.md) says,
 // after parsing, validation and --set overrides. The renderer, the viewer's panels and
 // the CLI all read and edit these structs; defaults here are the documented defaults.
 #include <glm/vec3.hpp>
@@ -69,7 +69,7 @@ struct ProfileDesc {
 enum class SpecularModel { Ksk, BlinnPhong, Phong, None };
 
 struct SpecularLobe {
-    float weight = 1.0f;     // relative lobe weight (SPEC §5.4)
+    float weight = 1.0f;     // relative lobe weight (technique §5.4)
     float roughness = 0.3f;  // Beckmann m, (0, 1]
 };
 
@@ -78,13 +78,13 @@ struct SpecularDesc {
     float rhoS = 0.18f;                 // specular intensity ρs, multiplied by the specular map
     float f0 = 0.02778f;                // Fresnel reflectance at normal incidence (IOR 1.4)
     std::vector<SpecularLobe> lobes{SpecularLobe{}};
-    // Beckmann term from the 512² lookup texture (SPEC §5.2). Off by default: the table
+    // Beckmann term from the 512² lookup texture (technique §5.2). Off by default: the table
     // under-reads the peak at N·H → 1 for small m (−54 % at m = 0.05, clamp-to-edge at the last
     // texel centre; physics/Luts.h), and evaluating P_H is as cheap on current GPUs.
     bool lut = false;
 };
 
-// Optional rim light (SPEC §7, talk "optional rim light"; the formula is ours, SPEC's
+// Optional rim light (technique §7, talk "optional rim light"; the formula is ours, technique §7's
 // [D] suggestion): C·I·(1 − N·V)^power, white by default, added in the final pass and
 // scaled by the AO map. Off while intensity is 0.
 struct RimDesc {
@@ -93,7 +93,7 @@ struct RimDesc {
     float power = 4.0f;                 // ≥ 1: higher is a thinner rim
 };
 
-// Tileable detail bumps (SPEC §7, the talk): heights of several small tiling height maps
+// Tileable detail bumps (technique §7, the talk): heights of several small tiling height maps
 // are summed and one normal is derived from the sum (never averaged normals), then
 // combined with the base normal map. The tiles are procedural pore fields
 // (physics/DetailBumps.h), one per entry, each with its own seed. Off without tiles.
@@ -115,7 +115,7 @@ struct MaterialDesc {
     std::string specularMap;            // ρs multiplier map (linear, grey)
     std::string aoMap;                  // ambient occlusion (linear, grey)
     std::string roughnessMap;           // multiplies every lobe's roughness m (linear, grey)
-    float mix = 0.5f;                   // pre-scatter exponent, [0, 1] (SPEC §4.3)
+    float mix = 0.5f;                   // pre-scatter exponent, [0, 1] (technique §4.3)
     ProfileDesc profile;
     SpecularDesc specular;
     RimDesc rim;
@@ -130,10 +130,10 @@ struct RenderDesc {
     int height = 1024;
     int irradianceSize = 1024;          // texels per side of the UV-space targets
     int shadowSize = 2048;              // texels per side of each shadow map
-    bool stretchCorrection = true;      // SPEC §3.3; false: one average stretch everywhere
-    bool energyConservation = true;     // SPEC §4.4
-    bool gamma = true;                  // SPEC §7; false: no linearisation, no encoding
-    SeamMode seams = SeamMode::Mask;    // SPEC §3.5
+    bool stretchCorrection = true;      // technique §3.3; false: one average stretch everywhere
+    bool energyConservation = true;     // technique §4.4
+    bool gamma = true;                  // technique §7; false: no linearisation, no encoding
+    SeamMode seams = SeamMode::Mask;    // technique §3.5
     float exposure = 0.0f;              // EV stops applied before tone mapping (PNG only)
     Tonemap tonemap = Tonemap::None;
     std::string view = "final";         // final|irradiance|stretch|blur:K|diffuse|specular|transmission|r|g|b

@@ -1,4 +1,4 @@
-// The scene file's keys as one table (STYLE principle 6). Each key is a Field: its name,
+// The scene file's keys as one table (parsing, validation and docs cannot drift apart). Each key is a Field: its name,
 // its documentation (type, unit, range, source, meaning) and how it is read, validated
 // and written. Parsing, the unknown-key check with its suggestions, sceneToJson(),
 // describeSceneKeys() and the table in docs/scene-format.md all come from here; a test
@@ -17,7 +17,7 @@
 #include <limits>
 #include <map>
 
-#include "core/Error.h"
+#include "core/physics/Error.h"
 #include "core/io/MessageText.h"
 #include "core/scene/SceneLoader.h"
 #include "core/scene/Suggest.h"
@@ -612,17 +612,17 @@ const EnumTable<ProfileKind> kProfilePresets{{"gpu-gems-3", ProfileKind::GpuGems
 const Schema<CameraDesc>& cameraSchema() {
     static const Schema<CameraDesc> s{
         {
-            enumeration("projection", &CameraDesc::projection, kProjections, "DESIGN §5.2",
+            enumeration("projection", &CameraDesc::projection, kProjections, "dermis",
                         "Perspective (uses fov_y_deg) or orthographic (uses ortho_height)."),
-            vec3("eye", &CameraDesc::eye, VecKind::Point, "scene units", "DESIGN §5.2",
+            vec3("eye", &CameraDesc::eye, VecKind::Point, "scene units", "dermis",
                  "Camera position."),
-            vec3("target", &CameraDesc::target, VecKind::Point, "scene units", "DESIGN §5.2",
+            vec3("target", &CameraDesc::target, VecKind::Point, "scene units", "dermis",
                  "The point the camera looks at; must differ from eye."),
-            vec3("up", &CameraDesc::up, VecKind::NonZero, "—", "DESIGN §5.2",
+            vec3("up", &CameraDesc::up, VecKind::NonZero, "—", "dermis",
                  "Up direction of the image; must not be parallel to eye - target."),
-            number("fov_y_deg", &CameraDesc::fovYDeg, open(0, 180), "degrees", "DESIGN §5.2",
+            number("fov_y_deg", &CameraDesc::fovYDeg, open(0, 180), "degrees", "dermis",
                    "Full vertical field of view of the perspective camera."),
-            number("ortho_height", &CameraDesc::orthoHeight, above(0), "scene units", "DESIGN §5.2",
+            number("ortho_height", &CameraDesc::orthoHeight, above(0), "scene units", "dermis",
                    "Full visible height of the orthographic camera."),
         },
         [](const ParseContext& c, const json&, const std::string& p, CameraDesc& cam) {
@@ -641,25 +641,25 @@ const Schema<CameraDesc>& cameraSchema() {
 const Schema<LightDesc>& lightSchema() {
     static const Schema<LightDesc> s{
         {
-            enumeration("type", &LightDesc::type, kLightTypes, "DESIGN §5.2",
+            enumeration("type", &LightDesc::type, kLightTypes, "dermis",
                         "Light kind; the keys a kind does not use are kept but ignored."),
-            vec3("to_light", &LightDesc::toLight, VecKind::Direction, "—", "DESIGN §5.2",
+            vec3("to_light", &LightDesc::toLight, VecKind::Direction, "—", "dermis",
                  "Directional: from the surface toward the light."),
-            vec3("position", &LightDesc::position, VecKind::Point, "scene units", "DESIGN §5.2",
+            vec3("position", &LightDesc::position, VecKind::Point, "scene units", "dermis",
                  "Point and spot: light position."),
-            vec3("direction", &LightDesc::direction, VecKind::Direction, "—", "DESIGN §5.2",
+            vec3("direction", &LightDesc::direction, VecKind::Direction, "—", "dermis",
                  "Spot: the direction the spot points to."),
             number("inner_cone_deg", &LightDesc::innerConeDeg, closedOpen(0, 90), "degrees",
-                   "DESIGN §5.2",
+                   "dermis",
                    "Spot: full intensity inside this half-angle; <= outer_cone_deg."),
             number("outer_cone_deg", &LightDesc::outerConeDeg, open(0, 90), "degrees",
-                   "DESIGN §5.2", "Spot: no light outside this half-angle."),
-            vec3("color", &LightDesc::color, VecKind::Color, "linear RGB", "DESIGN §5.2",
+                   "dermis", "Spot: no light outside this half-angle."),
+            vec3("color", &LightDesc::color, VecKind::Color, "linear RGB", "dermis",
                  "Light colour C."),
-            number("intensity", &LightDesc::intensity, atLeast(0), "—", "DESIGN §5.2",
+            number("intensity", &LightDesc::intensity, atLeast(0), "—", "dermis",
                    "I: directional lights deliver irradiance C*I facing the light; point and "
                    "spot lights C*I/d^2 at d scene units."),
-            boolean("shadow", &LightDesc::shadow, "SPEC §7",
+            boolean("shadow", &LightDesc::shadow, "technique §7",
                     "Cast shadows (evaluated in the irradiance pass, so they are diffused)."),
         },
         [](const ParseContext& c, const json&, const std::string& p, LightDesc& l) {
@@ -676,15 +676,15 @@ const Schema<TransformDesc>& transformSchema() {
         Schema<TransformDesc> t{
             {
                 vec3("translate", &TransformDesc::translate, VecKind::Point, "scene units",
-                     "DESIGN §5.2", "Translation, applied after rotation and scale."),
+                     "dermis", "Translation, applied after rotation and scale."),
                 vec3("rotate_deg", &TransformDesc::rotateDeg, VecKind::Point, "degrees",
-                     "DESIGN §5.2", "Euler angles, applied X, then Y, then Z."),
+                     "dermis", "Euler angles, applied X, then Y, then Z."),
             },
             {}};
         // A number scales uniformly. Zero and negative scales are refused: a mirrored mesh
         // flips its winding and tangent frames, which the passes do not handle.
         auto f = field<TransformDesc>("scale", "number or [x, y, z]", "—", "each > 0",
-                                      "DESIGN §5.2", "Scale factors; a number scales uniformly.");
+                                      "dermis", "Scale factors; a number scales uniformly.");
         f.read = [](const ParseContext& c, const json& j, const std::string& p, TransformDesc& o) {
             if (j.is_number())
                 o.scale = glm::vec3(static_cast<float>(readNumber(c, j, p, above(0))));
@@ -708,18 +708,18 @@ const Schema<ObjectDesc>& objectSchema() {
     static const Schema<ObjectDesc> s = [] {
         Schema<ObjectDesc> o{{
                                  asset("mesh", &ObjectDesc::mesh, AssetRule{false, true, nullptr},
-                                       "file or builtin:NAME", "DESIGN §5.2",
+                                       "file or builtin:NAME", "dermis",
                                        "Mesh with UVs (.glb, .gltf, .obj), or a procedural mesh "
                                        "such as builtin:plane."),
                                  object("transform", &ObjectDesc::transform, &transformSchema,
-                                        "DESIGN §5.2", "Object to scene transform."),
+                                        "dermis", "Object to scene transform."),
                                  boolean("flip_v", &ObjectDesc::flipV, "src/core/scene/Mesh.h",
                                          "The mesh's UVs have v = 0 at the bottom of its images "
                                          "(OpenGL convention); flip v on load."),
                              },
                              {}};
         o.fields[0].required = true;
-        auto m = field<ObjectDesc>("material", "string", "—", "a key of materials", "DESIGN §5.2",
+        auto m = field<ObjectDesc>("material", "string", "—", "a key of materials", "dermis",
                                    "Name of the material the object uses.");
         m.read = [](const ParseContext& c, const json& j, const std::string& p, ObjectDesc& d) {
             d.material = readString(c, j, p);
@@ -739,10 +739,10 @@ const Schema<physics::GaussianTerm>& gaussianTermSchema() {
         Schema<physics::GaussianTerm> g{
             {
                 number("variance_mm2", &physics::GaussianTerm::varianceMm2, above(0), "mm²",
-                       "SPEC §2.5", "Variance v of this Gaussian; sigma = sqrt(v)."),
+                       "technique §2.5", "Variance v of this Gaussian; sigma = sqrt(v)."),
                 vec3("weights", &physics::GaussianTerm::weightsRgb, VecKind::Color, "—",
-                     "SPEC §2.7",
-                     "Per-channel weights; each channel is renormalised to sum 1 (SPEC §4.3), so "
+                     "technique §2.7",
+                     "Per-channel weights; each channel is renormalised to sum 1 (technique §4.3), so "
                      "each channel needs a weight > 0 in some term."),
             },
             {}};
@@ -762,7 +762,7 @@ const Schema<ProfileDesc>& profileObjectSchema() {
             }};
         auto f = field<ProfileDesc>(
             "gaussians", "array of objects", "—",
-            fmt::format("1 to {} elements", kMaxProfileGaussians), "SPEC §2.7",
+            fmt::format("1 to {} elements", kMaxProfileGaussians), "technique §2.7",
             "A custom sum of Gaussians, one blur level each; sorted by variance on load.");
         f.required = true;
         f.read = [](const ParseContext& c, const json& j, const std::string& path, ProfileDesc& d) {
@@ -804,9 +804,9 @@ const Schema<ProfileDesc>& profileObjectSchema() {
 const Schema<SpecularLobe>& lobeSchema() {
     static const Schema<SpecularLobe> s{
         {
-            number("weight", &SpecularLobe::weight, atLeast(0), "—", "SPEC §5.4",
+            number("weight", &SpecularLobe::weight, atLeast(0), "—", "technique §5.4",
                    "Relative lobe weight; the talk's four lobes sum to 1.1."),
-            number("roughness", &SpecularLobe::roughness, openClosed(0, 1), "—", "SPEC §5.3",
+            number("roughness", &SpecularLobe::roughness, openClosed(0, 1), "—", "technique §5.3",
                    "Beckmann roughness m (skin average 0.3)."),
         },
         {}};
@@ -817,17 +817,17 @@ const Schema<SpecularDesc>& specularSchema() {
     static const Schema<SpecularDesc> s = [] {
         Schema<SpecularDesc> sp{
             {
-                enumeration("model", &SpecularDesc::model, kSpecularModels, "SPEC §5.1",
+                enumeration("model", &SpecularDesc::model, kSpecularModels, "technique §5.1",
                             "Specular BRDF: Kelemen/Szirmay-Kalos with Beckmann and Schlick, or a "
                             "comparison model, or none."),
-                number("rho_s", &SpecularDesc::rhoS, atLeast(0), "—", "SPEC §5.3",
+                number("rho_s", &SpecularDesc::rhoS, atLeast(0), "—", "technique §5.3",
                        "Specular intensity; multiplied by specular_map where one is given."),
-                number("f0", &SpecularDesc::f0, closed(0, 1), "—", "SPEC §5.1",
+                number("f0", &SpecularDesc::f0, closed(0, 1), "—", "technique §5.1",
                        "Fresnel reflectance at normal incidence; 0.02778 is IOR 1.4."),
             },
             {}};
         // ior is another way to write f0, so it is read but never written back.
-        auto ior = field<SpecularDesc>("ior", "number", "—", ">= 1", "SPEC §5.1",
+        auto ior = field<SpecularDesc>("ior", "number", "—", ">= 1", "technique §5.1",
                                        "Index of refraction; sets f0 = ((n-1)/(n+1))^2. Give "
                                        "f0 or ior, not both.");
         ior.defaultText = "1.4 (the f0 default)";
@@ -837,9 +837,9 @@ const Schema<SpecularDesc>& specularSchema() {
         };
         sp.fields.push_back(std::move(ior));
         sp.fields.push_back(array("lobes", &SpecularDesc::lobes, &lobeSchema, 1,
-                                  static_cast<size_t>(kMaxSpecularLobes), "SPEC §5.4",
+                                  static_cast<size_t>(kMaxSpecularLobes), "technique §5.4",
                                   "KSK lobes summed as sum_j w_j KSK(m_j); the talk used four."));
-        sp.fields.push_back(boolean("lut", &SpecularDesc::lut, "SPEC §5.2",
+        sp.fields.push_back(boolean("lut", &SpecularDesc::lut, "technique §5.2",
                                     "Beckmann term from the 512² lookup texture; false: "
                                     "evaluated analytically."));
         sp.check = [](const ParseContext& c, const json& j, const std::string& p, SpecularDesc&) {
@@ -854,11 +854,11 @@ const Schema<SpecularDesc>& specularSchema() {
 const Schema<RimDesc>& rimSchema() {
     static const Schema<RimDesc> s{
         {
-            number("intensity", &RimDesc::intensity, atLeast(0), "—", "SPEC §7",
+            number("intensity", &RimDesc::intensity, atLeast(0), "—", "technique §7",
                    "Rim light strength; 0 turns it off. Radiance C·I·(1 − N·V)^power, "
                    "scaled by the AO map."),
-            vec3("color", &RimDesc::color, VecKind::Color, "linear RGB", "SPEC §7", "Rim light colour."),
-            number("power", &RimDesc::power, atLeast(1), "—", "SPEC §7",
+            vec3("color", &RimDesc::color, VecKind::Color, "linear RGB", "technique §7", "Rim light colour."),
+            number("power", &RimDesc::power, atLeast(1), "—", "technique §7",
                    "Falloff exponent of (1 − N·V): higher is a thinner rim."),
         },
         {}};
@@ -868,9 +868,9 @@ const Schema<RimDesc>& rimSchema() {
 const Schema<DetailTileDesc>& detailTileSchema() {
     static const Schema<DetailTileDesc> s{
         {
-            number("scale", &DetailTileDesc::scale, above(0), "repeats per UV unit", "SPEC §7",
+            number("scale", &DetailTileDesc::scale, above(0), "repeats per UV unit", "technique §7",
                    "How many times the tile repeats across the texture."),
-            number("weight", &DetailTileDesc::weight, atLeast(0), "—", "SPEC §7",
+            number("weight", &DetailTileDesc::weight, atLeast(0), "—", "technique §7",
                    "Weight of this tile's height in the sum."),
         },
         {}};
@@ -880,10 +880,10 @@ const Schema<DetailTileDesc>& detailTileSchema() {
 const Schema<DetailDesc>& detailSchema() {
     static const Schema<DetailDesc> s{
         {
-            array("tiles", &DetailDesc::tiles, &detailTileSchema, 0, static_cast<size_t>(kMaxDetailTiles), "SPEC §7",
+            array("tiles", &DetailDesc::tiles, &detailTileSchema, 0, static_cast<size_t>(kMaxDetailTiles), "technique §7",
                   "Procedural pore tiles whose heights are summed before one normal is derived; "
                   "empty: no detail bumps. The talk used four."),
-            number("strength", &DetailDesc::strength, above(0), "heights per UV unit", "SPEC §7",
+            number("strength", &DetailDesc::strength, above(0), "heights per UV unit", "technique §7",
                    "K of the talk's normal (h_c − h_o, s·(h_c − h_u), |ddx uv|·K): larger is flatter."),
             integer("seed", &DetailDesc::seed, closed(0, 1000000), "—", "physics/DetailBumps.h",
                     "Pattern of the first tile; tile i uses seed + i."),
@@ -899,7 +899,7 @@ const Schema<MaterialDesc>& materialSchema() {
         Schema<MaterialDesc> m;
         auto albedo = field<MaterialDesc>(
             "albedo", "file or [r, g, b]", "sRGB file or linear RGB", "a file, or each in [0, 1]",
-            "SPEC §4.3", "Diffuse colour: an sRGB colour map, or a linear constant.");
+            "technique §4.3", "Diffuse colour: an sRGB colour map, or a linear constant.");
         albedo.read = [](const ParseContext& c, const json& j, const std::string& p,
                          MaterialDesc& d) {
             if (j.is_string()) {
@@ -918,22 +918,22 @@ const Schema<MaterialDesc>& materialSchema() {
         };
         m.fields.push_back(std::move(albedo));
         m.fields.push_back(asset("normal_map", &MaterialDesc::normalMap, AssetRule{}, "\"\": none",
-                                 "SPEC §7", "Tangent-space normal map (linear); needs tangents."));
+                                 "technique §7", "Tangent-space normal map (linear); needs tangents."));
         m.fields.push_back(asset("specular_map", &MaterialDesc::specularMap, AssetRule{},
-                                 "\"\": none", "SPEC §5.3", "Grey rho_s multiplier map (linear)."));
+                                 "\"\": none", "technique §5.3", "Grey rho_s multiplier map (linear)."));
         m.fields.push_back(
-            asset("ao_map", &MaterialDesc::aoMap, AssetRule{}, "\"\": none", "SPEC §7",
+            asset("ao_map", &MaterialDesc::aoMap, AssetRule{}, "\"\": none", "technique §7",
                   "Ambient occlusion (linear); scales ambient and environment light only."));
         m.fields.push_back(asset("roughness_map", &MaterialDesc::roughnessMap, AssetRule{},
-                                 "\"\": none", "SPEC §5.3",
+                                 "\"\": none", "technique §5.3",
                                  "Grey map (linear) multiplying every lobe's roughness m, e.g. "
                                  "painted per facial region (Weyrich et al. 2006)."));
-        m.fields.push_back(number("mix", &MaterialDesc::mix, closed(0, 1), "—", "SPEC §4.3",
+        m.fields.push_back(number("mix", &MaterialDesc::mix, closed(0, 1), "—", "technique §4.3",
                                   "Pre-scatter exponent: albedo^mix before the blurs, "
                                   "albedo^(1-mix) after (0 post-scatter, 1 pre-scatter)."));
         auto profile = field<MaterialDesc>(
             "profile", "string or object", "—",
-            "one of: " + enumNames(kProfilePresets) + "; or {\"gaussians\": [...]}", "SPEC §2.7",
+            "one of: " + enumNames(kProfilePresets) + "; or {\"gaussians\": [...]}", "technique §2.7",
             "Diffusion profile: a preset table or a custom sum of Gaussians; none: no "
             "subsurface blur.");
         profile.read = [](const ParseContext& c, const json& j, const std::string& p,
@@ -968,11 +968,11 @@ const Schema<MaterialDesc>& materialSchema() {
             describeSchema(profileObjectSchema(), ProfileDesc{ProfileKind::Custom, {}}, p, out);
         };
         m.fields.push_back(std::move(profile));
-        m.fields.push_back(object("specular", &MaterialDesc::specular, &specularSchema, "SPEC §5",
+        m.fields.push_back(object("specular", &MaterialDesc::specular, &specularSchema, "technique §5",
                                   "Surface reflection, never blurred."));
-        m.fields.push_back(object("rim", &MaterialDesc::rim, &rimSchema, "SPEC §7",
+        m.fields.push_back(object("rim", &MaterialDesc::rim, &rimSchema, "technique §7",
                                   "Optional rim light, off by default."));
-        m.fields.push_back(object("detail", &MaterialDesc::detail, &detailSchema, "SPEC §7",
+        m.fields.push_back(object("detail", &MaterialDesc::detail, &detailSchema, "technique §7",
                                   "Tileable detail bumps (summed heights, one normal), off by default."));
         return m;
     }();
@@ -984,35 +984,35 @@ const Schema<RenderDesc>& renderSchema() {
     static const Schema<RenderDesc> s = [] {
         Schema<RenderDesc> r{
             {
-                integer("width", &RenderDesc::width, kTextureSize, "pixels", "DESIGN §5.1",
+                integer("width", &RenderDesc::width, kTextureSize, "pixels", "dermis",
                         "Output image width (--width overrides it)."),
-                integer("height", &RenderDesc::height, kTextureSize, "pixels", "DESIGN §5.1",
+                integer("height", &RenderDesc::height, kTextureSize, "pixels", "dermis",
                         "Output image height (--height overrides it)."),
                 integer("irradiance_size", &RenderDesc::irradianceSize, kTextureSize, "texels",
-                        "SPEC §1.3",
+                        "technique §1.3",
                         "Side of the square UV-space irradiance, stretch and blur targets."),
-                integer("shadow_size", &RenderDesc::shadowSize, kTextureSize, "texels", "SPEC §7",
+                integer("shadow_size", &RenderDesc::shadowSize, kTextureSize, "texels", "technique §7",
                         "Side of each light's shadow map."),
                 boolean(
-                    "stretch_correction", &RenderDesc::stretchCorrection, "SPEC §3.3",
+                    "stretch_correction", &RenderDesc::stretchCorrection, "technique §3.3",
                     "Scale blur taps by the stretch map; false: one average stretch everywhere."),
-                boolean("energy_conservation", &RenderDesc::energyConservation, "SPEC §4.4",
+                boolean("energy_conservation", &RenderDesc::energyConservation, "technique §4.4",
                         "Weight diffuse light by rho_dt, the energy the specular did not reflect."),
                 boolean(
-                    "gamma", &RenderDesc::gamma, "SPEC §7",
+                    "gamma", &RenderDesc::gamma, "technique §7",
                     "Linearise sRGB maps and encode the output; false: neither (for comparisons)."),
-                enumeration("seams", &RenderDesc::seams, kSeamModes, "SPEC §3.5",
+                enumeration("seams", &RenderDesc::seams, kSeamModes, "technique §3.5",
                             "How UV seams are kept out of the blurs."),
                 number(
-                    "exposure", &RenderDesc::exposure, anyValue(), "EV stops", "DESIGN §5.1",
+                    "exposure", &RenderDesc::exposure, anyValue(), "EV stops", "dermis",
                     "Scales radiance by 2^exposure before tone mapping (PNG only; EXR is linear)."),
-                enumeration("tonemap", &RenderDesc::tonemap, kTonemaps, "DESIGN §5.1",
+                enumeration("tonemap", &RenderDesc::tonemap, kTonemaps, "dermis",
                             "Tone curve after exposure (PNG only)."),
             },
             {}};
         static const std::string views = "one of: " + viewGrammar();
         auto view = field<RenderDesc>(
-            "view", "string", "—", views, "DESIGN §5.1",
+            "view", "string", "—", views, "dermis",
             "What to output: the final image or an intermediate (--view overrides it).");
         view.read = [](const ParseContext& c, const json& j, const std::string& p, RenderDesc& d) {
             const std::string v = readString(c, j, p);
@@ -1025,7 +1025,7 @@ const Schema<RenderDesc>& renderSchema() {
         };
         r.fields.push_back(std::move(view));
         r.fields.push_back(vec3("background", &RenderDesc::background, VecKind::Color, "linear RGB",
-                                "DESIGN §3", "Radiance behind the objects."));
+                                "dermis", "Radiance behind the objects."));
         return r;
     }();
     return s;
@@ -1035,25 +1035,25 @@ const Schema<Scene>& sceneSchema() {
     static const Schema<Scene> s = [] {
         Schema<Scene> sc{
             {
-                number("units_mm", &Scene::unitsMm, above(0), "mm per scene unit", "DESIGN §6",
+                number("units_mm", &Scene::unitsMm, above(0), "mm per scene unit", "dermis",
                        "Millimetres per scene unit: converts mesh lengths for the profile's mm² "
                        "variances."),
-                object("camera", &Scene::camera, &cameraSchema, "DESIGN §5.2", "The view."),
+                object("camera", &Scene::camera, &cameraSchema, "dermis", "The view."),
                 array("lights", &Scene::lights, &lightSchema, 0,
-                      static_cast<size_t>(kMaxSceneLights), "DESIGN §5.2",
+                      static_cast<size_t>(kMaxSceneLights), "dermis",
                       "Direct lights; their irradiance is summed in one irradiance pass."),
-                vec3("ambient", &Scene::ambient, VecKind::Color, "linear RGB irradiance", "SPEC §7",
+                vec3("ambient", &Scene::ambient, VecKind::Color, "linear RGB irradiance", "technique §7",
                      "Constant irradiance from all directions, times the AO map."),
                 asset("environment", &Scene::environment, AssetRule{true, false, ".hdr"},
-                      "an .hdr file; \"\": none", "SPEC §7",
+                      "an .hdr file; \"\": none", "technique §7",
                       "Equirectangular HDR environment for diffuse light, times the AO map."),
                 number("environment_intensity", &Scene::environmentIntensity, atLeast(0), "—",
-                       "SPEC §7", "Scale of the environment's radiance."),
+                       "technique §7", "Scale of the environment's radiance."),
                 number("environment_rotation_deg", &Scene::environmentRotationDeg, closed(-360, 360),
                        "degrees", "docs/environment.md",
                        "Turns the environment about +Y (counter-clockwise seen from above); at 0 "
                        "the image centre faces -Z."),
-                array("objects", &Scene::objects, &objectSchema, 0, SIZE_MAX, "DESIGN §5.2",
+                array("objects", &Scene::objects, &objectSchema, 0, SIZE_MAX, "dermis",
                       "The meshes to render."),
             },
             {}};
@@ -1062,7 +1062,7 @@ const Schema<Scene>& sceneSchema() {
         sc.fields[7].defaultText = "[] (parses; dermis render needs one)";
 
         auto materials = field<Scene>("materials", "object", "—", "NAME: material object",
-                                      "DESIGN §5.2", "Materials by name; objects refer to them.");
+                                      "dermis", "Materials by name; objects refer to them.");
         materials.defaultText = "{\"skin\": defaults below} when empty or absent";
         materials.read = [](const ParseContext& c, const json& j, const std::string& p, Scene& d) {
             if (!j.is_object())
@@ -1086,7 +1086,7 @@ const Schema<Scene>& sceneSchema() {
             describeSchema(materialSchema(), MaterialDesc{}, p + ".NAME", out);
         };
         sc.fields.push_back(std::move(materials));
-        sc.fields.push_back(object("render", &Scene::render, &renderSchema, "DESIGN §5.2",
+        sc.fields.push_back(object("render", &Scene::render, &renderSchema, "dermis",
                                    "Output and technique switches."));
 
         sc.check = [](const ParseContext& c, const json&, const std::string&, Scene& d) {

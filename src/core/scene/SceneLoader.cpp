@@ -1,4 +1,4 @@
-// Scene files: reading, --set overrides and the asset search (DESIGN §5.2). The keys
+// Scene files: reading, --set overrides and the asset search (docs/scene-format.md). The keys
 // themselves, their checks and their documentation are in SceneKeys.cpp.
 #include "core/scene/SceneLoader.h"
 
@@ -11,7 +11,7 @@
 #include <set>
 #include <sstream>
 
-#include "core/Error.h"
+#include "core/physics/Error.h"
 #include "core/io/Image.h"
 #include "core/io/JsonDepth.h"
 #include "core/io/MessageText.h"

@@ -1,5 +1,5 @@
 #pragma once
-// Scene files (DESIGN §5.2, docs/scene-format.md): JSON in, a validated `Scene` out.
+// Scene files (docs/scene-format.md, docs/scene-format.md): JSON in, a validated `Scene` out.
 //
 //   Scene s = loadScene("scenes/head.json", {"materials.skin.mix=1", "render.width=512"});
 //
@@ -10,8 +10,7 @@
 //
 // One table of keys (SceneKeys.cpp) drives parsing, validation, the "did you mean"
 // suggestions, sceneToJson(), describeSceneKeys() and the key table in
-// docs/scene-format.md (a unit test compares the two), so the words never drift
-// (STYLE principle 6).
+// docs/scene-format.md (a unit test compares the two), so the words never drift.
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -41,7 +40,7 @@ Scene parseScene(const nlohmann::json& doc, const std::filesystem::path& sourceF
 Scene parseSceneText(const std::string& text, const std::filesystem::path& sourceFile,
                      const std::vector<std::string>& overrides = {});
 
-// Applies one `key.path=value` assignment to `doc` (DESIGN §5.2 `--set`):
+// Applies one `key.path=value` assignment to `doc` (docs/scene-format.md `--set`):
 //  - the value is parsed as JSON when it parses (numbers, true/false, [1,0,0], {...},
 //    "quoted"), else it is taken as a string (`materials.skin.profile=none`);
 //  - array elements are addressed by index, `lights.0.intensity=2` or `lights[0].intensity=2`;
@@ -69,7 +68,7 @@ std::vector<std::filesystem::path> assetSearchPath();
 nlohmann::json sceneToJson(const Scene& scene, const std::filesystem::path& relativeTo = {});
 
 // One documented key, e.g. {"materials.NAME.mix", "number", "—", "[0, 1]", "0.5",
-// "SPEC §4.3", "pre-scatter exponent ..."}. Paths use `[]` for array elements and `NAME`
+// "technique §4.3", "pre-scatter exponent ..."}. Paths use `[]` for array elements and `NAME`
 // for the user's material names.
 struct SceneKeyDoc {
     std::string path;
@@ -78,7 +77,7 @@ struct SceneKeyDoc {
     std::string range;
     std::string defaultValue;     // "required", a value as JSON, or prose
     bool defaultIsValue = false;  // defaultValue is JSON (shown as code in the docs)
-    std::string source;           // the SPEC/DESIGN section the key comes from
+    std::string source;           // the technique section the key comes from, or "dermis"
     std::string meaning;
 };
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "core/Error.h"
+#include "core/physics/Error.h"
 #include "core/bake/AoBaker.h"
 #include "core/io/MeshLoader.h"
 #include "support/TestSupport.h"

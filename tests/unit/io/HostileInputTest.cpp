@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "core/Error.h"
+#include "core/physics/Error.h"
 #include "core/io/Image.h"
 #include "core/io/MeshLoader.h"
 #include "support/TestSupport.h"

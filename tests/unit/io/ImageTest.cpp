@@ -13,7 +13,7 @@
 #include <random>
 #include <string>
 
-#include "core/Error.h"
+#include "core/physics/Error.h"
 #include "core/io/Image.h"
 #include "support/TestSupport.h"
 

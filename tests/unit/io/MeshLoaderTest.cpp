@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "core/Error.h"
+#include "core/physics/Error.h"
 #include "core/io/MeshLoader.h"
 #include "support/TestSupport.h"
 
@@ -547,7 +547,7 @@ TEST(DemoAssets, LeePerrySmithHead) {
     std::printf("[ timing ] LeePerrySmith.glb loaded in %.1f ms\n", millisecondsSince(start));
     EXPECT_EQ(head.vertices.size(), 9279u);
     EXPECT_EQ(head.indices.size(), 17684u * 3u);
-    // DESIGN §8: about 8.6 x 7.9 x 5.2 scene units.
+    // README §Credits: about 8.6 x 7.9 x 5.2 scene units.
     const glm::vec3 extent = head.boundsMax - head.boundsMin;
     EXPECT_NEAR(extent.x, 8.6f, 0.2f);
     EXPECT_NEAR(extent.y, 7.9f, 0.2f);
@@ -592,10 +592,11 @@ TEST(DemoAssets, SuzanneTangentsAgreeInDirection) {
     // Suzanne ships tangents; the generated ones must point the same way. Their sign
     // differs everywhere, and that is the file's quirk, not ours: every Suzanne triangle
     // has a mirrored UV chart in glTF's v-down convention, yet the file says w = +1
-    // throughout. Its tangents were made by MikkTSpace on the v-down UVs as stored,
-    // which flips w against the glTF convention (green = toward the image's top row;
-    // MikkTSpace must be fed 1 − v, see KhronosGroup/glTF-Sample-Models#174). Suzanne
-    // has no normal map, so nobody sees it. The loader keeps given tangents as they are.
+    // throughout. Its tangents are not MikkTSpace's (all three corners of 3934 of its
+    // 3936 triangles share one tangent: a per-face frame, MikkTSpaceTest.cpp) and were
+    // computed on the v-down UVs as stored, which flips w against the glTF convention
+    // (green = toward the image's top row; see KhronosGroup/glTF-Sample-Models#174).
+    // Suzanne has no normal map, so nobody sees it. The loader keeps given tangents.
     const auto assets = dermis::test::findAssetDir("suzanne/Suzanne.gltf");
     if (!assets) GTEST_SKIP() << "demo assets not found (set DERMIS_ASSET_PATH)";
     const Mesh given = loadMesh(*assets / "suzanne/Suzanne.gltf");

@@ -4,7 +4,7 @@
 #include <numeric>
 #include <vector>
 
-#include "core/Error.h"
+#include "core/physics/Error.h"
 #include "core/physics/BlurKernel.h"
 
 using namespace dermis::physics;
@@ -33,7 +33,7 @@ Moments moments(const std::vector<double>& signal) {
 TEST(SevenTap, WeightsAreBinnedGaussianSummingToOne) {
     const auto w = sevenTapWeights();
     EXPECT_NEAR(std::accumulate(w.begin(), w.end(), 0.0), 1.0, 1e-15);
-    // Symmetric, and the printed weights rounded (SPEC §3.1), whose sum is 1.001.
+    // Symmetric, and the printed weights rounded (technique §3.1), whose sum is 1.001.
     for (int i = 0; i < 3; ++i) EXPECT_DOUBLE_EQ(w[i], w[6 - i]);
     for (int i = 0; i < kTapCount; ++i) EXPECT_NEAR(w[i], kSevenTapWeights[i], 6e-4) << i;
     EXPECT_NEAR(std::accumulate(kSevenTapWeights.begin(), kSevenTapWeights.end(), 0.0), 1.001,
@@ -43,7 +43,7 @@ TEST(SevenTap, WeightsAreBinnedGaussianSummingToOne) {
 }
 
 TEST(SevenTap, VarianceAndCompensation) {
-    // ≈ 1.08 spacing² (SPEC §3.1); exactly Σ w i².
+    // ≈ 1.08 spacing² (technique §3.1); exactly Σ w i².
     EXPECT_NEAR(sevenTapVarianceSpacing2(), 1.07633, 1e-5);
     EXPECT_NEAR(kSpacingCompensation, 1.0 / std::sqrt(sevenTapVarianceSpacing2()), 1e-12);
     // With the spacing scaled by the compensation, the kernel's variance is the target.
@@ -57,7 +57,7 @@ TEST(SevenTap, VarianceAndCompensation) {
 }
 
 TEST(BlurLevels, BookTableIncrements) {
-    // SPEC §2.8, book column: irradiance → 1 is 0.080, then 0.2049 … 2.3281 mm.
+    // technique §2.8, book column: irradiance → 1 is 0.080, then 0.2049 … 2.3281 mm.
     const auto steps = computeBlurSteps(gpuGems3SkinProfile());
     ASSERT_EQ(steps.size(), 7u);
     const double expected[7] = {0.0, 0.0800, 0.2049, 0.3723, 0.6164, 1.1929, 2.3281};
@@ -72,14 +72,14 @@ TEST(BlurLevels, BookTableIncrements) {
 }
 
 TEST(BlurLevels, NarrowTermServedByRawIrradiance) {
-    // σ₁ = 0.08 mm is below a texel at 1024² (SPEC §2.8): term 1 uses level 0.
+    // σ₁ = 0.08 mm is below a texel at 1024² (technique §2.8): term 1 uses level 0.
     const auto plan = planLevels(gpuGems3SkinProfile(), 0.01);
     ASSERT_EQ(plan.steps.size(), 6u);
     EXPECT_EQ(plan.termLevel, (std::vector<int>{0, 1, 2, 3, 4, 5}));
     EXPECT_DOUBLE_EQ(plan.steps[0].varianceMm2, 0.0064);
     const double expected[6] = {0.0, 0.2049, 0.3723, 0.6164, 1.1929, 2.3281};
     for (int i = 0; i < 6; ++i) EXPECT_NEAR(plan.steps[i].deltaSigmaMm, expected[i], 1e-4);
-    // The talk's table with its sub-texel first level (SPEC §2.8, talk column).
+    // The talk's table with its sub-texel first level (technique §2.8, talk column).
     const auto talk = planLevels(gdc2007SkinProfile(), 0.002);
     const double talkExpected[6] = {0.0, 0.2160, 0.3729, 0.6161, 1.1945, 2.3271};
     for (int i = 0; i < 6; ++i) EXPECT_NEAR(talk.steps[i].deltaSigmaMm, talkExpected[i], 1e-4);
@@ -111,7 +111,7 @@ TEST(StretchUnits, TexelsPerMmAndSpacing) {
     // The talk's stored form, 0.001 · texels per world unit, in a model of 1 unit = 10 mm.
     // S_world = 40 texels/unit → stored 0.04 → 4 texels/mm.
     EXPECT_NEAR(stretchTexelsPerMmFromStored(0.04, 0.001, 10.0), 4.0, 1e-12);
-    // SPEC §3.2: Δu = Δσ · S / W. 0.6164 mm at 4 texels/mm in 1024² → 2.4656 texels.
+    // technique §3.2: Δu = Δσ · S / W. 0.6164 mm at 4 texels/mm in 1024² → 2.4656 texels.
     EXPECT_NEAR(tapSpacingTexels(0.6164, 4.0), 2.4656, 1e-12);
     EXPECT_NEAR(tapSpacingUv(0.6164, 4.0, 1024), 2.4656 / 1024, 1e-15);
 }
@@ -173,7 +173,7 @@ TEST(BlurPass, FlatFieldStaysFlatAndEdgesClamp) {
 
 TEST(BlurPass, MaskKeepsConstantFieldConstantNextToEmptyTexels) {
     // Left half a chart of constant 0.8, right half empty (0) with mask 0: without the mask
-    // the border darkens (the dark seam of SPEC §3.5); with it the chart stays 0.8.
+    // the border darkens (the dark seam of technique §3.5); with it the chart stays 0.8.
     const int w = 32, h = 4;
     std::vector<glm::vec4> image(static_cast<size_t>(w) * h, glm::vec4(0.0f));
     std::vector<float> mask(image.size(), 0.0f);
@@ -199,7 +199,7 @@ TEST(BlurPass, MaskKeepsConstantFieldConstantNextToEmptyTexels) {
 }
 
 TEST(BlurPass, PerTexelSpacingFollowsStretch) {
-    // Spacing 0 (stretch painted black, SPEC §3.3) leaves a texel unblurred; elsewhere the
+    // Spacing 0 (stretch painted black, technique §3.3) leaves a texel unblurred; elsewhere the
     // per-texel form equals the uniform one.
     const int w = 24, h = 1;
     std::vector<glm::vec4> image(w, glm::vec4(0.0f));

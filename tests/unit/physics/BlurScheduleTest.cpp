@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "core/Error.h"
+#include "core/physics/Error.h"
 #include "core/physics/BlurSchedule.h"
 
 using namespace dermis::physics;

@@ -26,7 +26,7 @@ double deg(double degrees) {
 }  // namespace
 
 TEST(Beckmann, PeakIsOneOverMSquared) {
-    // c = 1: tan α = 0, P_H = 1/m² (SPEC §5.1, no 1/π).
+    // c = 1: tan α = 0, P_H = 1/m² (technique §5.1, no 1/π).
     for (double m : {0.05, 0.15, 0.3, 1.0}) EXPECT_NEAR(beckmannPH(1.0, m), 1.0 / (m * m), 1e-9);
 }
 
@@ -98,7 +98,7 @@ TEST(Ksk, ZeroBelowTheHorizonAndSymmetric) {
 
 TEST(Ksk, FresnelRiseAtGrazingMirror) {
     // In the mirror configuration the half vector is N, so P_H = 1/m² at every angle and
-    // the change is F(V·H)/(h·h): the grazing rise that Blinn-Phong lacks (SPEC §5.1).
+    // the change is F(V·H)/(h·h): the grazing rise that Blinn-Phong lacks (technique §5.1).
     const double m = 0.3, f0 = kSkinF0;
     const double at0 = kskSpecular(kNormal, kNormal, kNormal, m, f0);
     const glm::dvec3 V = direction(deg(80), 0.0), L = direction(deg(80), std::numbers::pi);
@@ -116,7 +116,7 @@ TEST(Ksk, LobesAreTheWeightedSum) {
     EXPECT_NEAR(kskSpecularLobes(kNormal, V, L, kAdrianneLobes, 0.028), expected, 1e-12);
     double weightSum = 0.0;
     for (const Lobe& lobe : kAdrianneLobes) weightSum += lobe.weight;
-    EXPECT_NEAR(weightSum, 1.1, 1e-12);  // SPEC §5.4
+    EXPECT_NEAR(weightSum, 1.1, 1e-12);  // technique §5.4
 }
 
 TEST(BlinnPhong, ExponentMatch) {
@@ -157,7 +157,7 @@ TEST(BlinnPhong, LobeShapeAndAlbedoCloseToBeckmannAtNormalIncidence) {
 
 TEST(BlinnPhong, NoGrazingRise) {
     // Mirror configuration at 80°: N·H = 1, so Blinn-Phong stays at its peak while KSK
-    // rises with Fresnel (SPEC §5.1 "why not Phong or Blinn-Phong").
+    // rises with Fresnel (technique §5.1 "why not Phong or Blinn-Phong").
     const double n = blinnPhongExponentForRoughness(0.3);
     const glm::dvec3 V = direction(deg(80), 0.0), L = direction(deg(80), std::numbers::pi);
     EXPECT_NEAR(blinnPhongSpecular(kNormal, V, L, n), (n + 2) / 8, 1e-9);

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/Error.h"
+#include "core/physics/Error.h"
 #include "core/physics/Dipole.h"
 
 using namespace dermis::physics;
@@ -19,7 +19,7 @@ double radialIntegral(F f, double rMax, double dr) {
 }  // namespace
 
 TEST(Dipole, BoundaryMismatchMatchesSpec) {
-    // SPEC §2.2: A ≈ 3.25 for η = 1.4 and ≈ 2.60 for η = 1.3.
+    // technique §2.2: A ≈ 3.25 for η = 1.4 and ≈ 2.60 for η = 1.3.
     EXPECT_NEAR(boundaryMismatch(1.4), 3.25, 0.005);
     EXPECT_NEAR(boundaryMismatch(1.3), 2.60, 0.005);
     // Index-matched: F_dr ≈ 0 from either side, A ≈ 1.
@@ -29,7 +29,7 @@ TEST(Dipole, BoundaryMismatchMatchesSpec) {
 }
 
 TEST(Dipole, MatchesIndependentValues) {
-    // Computed with an independent Python implementation of SPEC §2.2 (plain floats,
+    // Computed with an independent Python implementation of technique §2.2 (plain floats,
     // F_dr constants 1.440/0.710/0.668/0.0636): marble green (η 1.5, σa 0.0041,
     // σs′ 2.62) and skin1 red (η 1.3, σa 0.032, σs′ 0.74).
     const Dipole marble(0.0041, 2.62, 1.5);
@@ -53,7 +53,7 @@ TEST(Dipole, MatchesIndependentValues) {
 
 TEST(Dipole, TotalReflectanceIsTheIntegralOfTheProfile) {
     const Dipole marble(0.0041, 2.62, 1.5);
-    // SPEC §2.6: the marble green dipole's R_d is 0.791.
+    // technique §2.6: the marble green dipole's R_d is 0.791.
     EXPECT_NEAR(marble.totalReflectance(), 0.791, 0.0005);
     // Jensen 2001's closed form in α′ and A.
     const double alpha = marble.albedo(), a = boundaryMismatch(1.5);

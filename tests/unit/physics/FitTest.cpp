@@ -4,14 +4,14 @@
 #include <memory>
 #include <numbers>
 
-#include "core/Error.h"
+#include "core/physics/Error.h"
 #include "core/physics/Fit.h"
 #include "core/physics/MaterialPresets.h"
 
 using namespace dermis::physics;
 
 namespace {
-// The notebook's worked example (SPEC §2.6): marble green, η = 1.5, σa = 0.0041,
+// The notebook's worked example (technique §2.6): marble green, η = 1.5, σa = 0.0041,
 // σs′ = 2.62 mm⁻¹. The other channels carry the same values so a grey target fits the
 // green channel alone.
 ScatteringMedium marbleGreen() {
@@ -26,7 +26,7 @@ FitOptions greenOnly(int count) {
 }  // namespace
 
 TEST(GaussianSumEnergy, TotalReflectanceIsTheSumOfWeights) {
-    // R_d = ∫ 2πr Σ w G dr = Σ w (SPEC §2.5), numerically.
+    // R_d = ∫ 2πr Σ w G dr = Σ w (technique §2.5), numerically.
     const GaussianSum s{{{0.01, {0.2, 0.1, 0.0}}, {0.3, {0.3, 0.2, 0.1}}, {4.0, {0.1, 0.0, 0.05}}}};
     glm::dvec3 sum{0.0};
     const double dr = 0.0005;
@@ -64,7 +64,7 @@ TEST(Nnls, MatchesKnownSolutions) {
 
 TEST(Fit, NotebookMarbleFourGaussians) {
     const FitResult r = fitGaussians(dipoleTarget(marbleGreen(), "marble"), greenOnly(4));
-    // SPEC §2.6: 1.25 % (notebook), 1.2535 % (re-computed); required ≤ 1.3 %.
+    // technique §2.6: 1.25 % (notebook), 1.2535 % (re-computed); required ≤ 1.3 %.
     EXPECT_LE(r.relativeRmsError.y, 0.013);
     EXPECT_NEAR(r.relativeRmsError.y, 0.012535, 0.0001);
     // The notebook's fit: (0.0703, 0.0363), (0.1838, 0.1460), (0.2058, 0.9090), (0.2883, 6.9868).
@@ -74,7 +74,7 @@ TEST(Fit, NotebookMarbleFourGaussians) {
         EXPECT_NEAR(r.gaussians.terms[i].varianceMm2, v[i], 0.002 * v[i]) << "term " << i;
         EXPECT_NEAR(r.gaussians.terms[i].weightsRgb.y, w[i], 0.002 * w[i]) << "term " << i;
     }
-    // SPEC §2.6 caution: unconstrained Σw = 0.748 < R_d = 0.791.
+    // technique §2.6 caution: unconstrained Σw = 0.748 < R_d = 0.791.
     EXPECT_NEAR(r.fitTotalReflectance.y, 0.748, 0.001);
     EXPECT_NEAR(r.targetTotalReflectance.y, 0.791, 0.001);
 }
@@ -90,7 +90,7 @@ TEST(Fit, NotebookMarbleTwoGaussians) {
 }
 
 TEST(Fit, ErrorMeasureReproducesTheNotebookNumbers) {
-    // The SPEC §2.6 quality measure of the notebook's own printed fits.
+    // The technique §2.6 quality measure of the notebook's own printed fits.
     const FitTarget t = dipoleTarget(marbleGreen());
     const GaussianSum two{{{0.0722, glm::dvec3(0.2034)}, {1.0595, glm::dvec3(0.3756)}}};
     const GaussianSum four{{{0.0363, glm::dvec3(0.0703)},

@@ -15,7 +15,7 @@ TEST(GaussianSum, BookTableChannelsSumToOne) {
 }
 
 TEST(GaussianSum, GaussianHasUnitRadialIntegral) {
-    // ∫ 2πr G(v, r) dr = 1 (SPEC §2.5), by the midpoint rule out to 12σ.
+    // ∫ 2πr G(v, r) dr = 1 (technique §2.5), by the midpoint rule out to 12σ.
     for (double v : {0.0064, 0.187, 7.41}) {
         const double sigma = std::sqrt(v), dr = sigma / 2000.0;
         double sum = 0.0;

@@ -4,7 +4,7 @@
 #include <memory>
 #include <numbers>
 
-#include "core/Error.h"
+#include "core/physics/Error.h"
 #include "core/physics/Dipole.h"
 #include "core/physics/Layered.h"
 #include "core/physics/MaterialPresets.h"

@@ -56,7 +56,7 @@ TEST(BeckmannLut, EncodeDecodeRoundTrip) {
         EXPECT_NEAR(decodeBeckmannLut(encodeBeckmann(ph)) / ph, 1.0, 1e-12) << ph;
     EXPECT_DOUBLE_EQ(encodeBeckmann(1.0), 0.5);
     EXPECT_DOUBLE_EQ(encodeBeckmann(0.0), 0.0);
-    EXPECT_DOUBLE_EQ(encodeBeckmann(5000.0), 1.0);  // saturates above 1024 (SPEC §5.2)
+    EXPECT_DOUBLE_EQ(encodeBeckmann(5000.0), 1.0);  // saturates above 1024 (technique §5.2)
     EXPECT_DOUBLE_EQ(decodeBeckmannLut(1.0), 1024.0);
 }
 
@@ -138,7 +138,7 @@ TEST(SpecularAlbedo, AccurateNearGrazing) {
 }
 
 TEST(SpecularAlbedo, SpecTable) {
-    // SPEC §4.4's T_spec table (F0 = 0.028), printed to 3 decimals.
+    // technique §4.4's T_spec table (F0 = 0.028), printed to 3 decimals.
     const double roughness[3] = {0.15, 0.30, 0.45};
     const double cosines[5] = {1.0, 0.7, 0.4, 0.2, 0.1};
     const double spec[3][5] = {{0.086, 0.096, 0.292, 0.713, 1.072},
@@ -151,7 +151,7 @@ TEST(SpecularAlbedo, SpecTable) {
 }
 
 TEST(SpecularAlbedo, Limits) {
-    // Normal incidence, smooth: T → π·F0 (SPEC §4.4: T/π ≈ F0).
+    // Normal incidence, smooth: T → π·F0 (technique §4.4: T/π ≈ F0).
     EXPECT_NEAR(specularAlbedoT(1.0, 0.02, kSkinF0) / std::numbers::pi, kSkinF0, 2e-4);
     EXPECT_NEAR(specularAlbedoT(1.0, 0.3, kSkinF0) / std::numbers::pi, 0.0255, 5e-4);
     // Grazing, smooth: F → 1 and the whole lobe stays above the horizon: T → π.
@@ -204,11 +204,11 @@ TEST(RhoDtTable, BilinearLookupMatchesDirectEvaluation) {
 
 TEST(RhoDt, ClampedEnergyFactor) {
     const auto& table = rhoDtTable();
-    // Normal incidence, ρs = 0.18, m = 0.3: 1 − 0.18·0.080 (SPEC §4.4: "under 2 %").
+    // Normal incidence, ρs = 0.18, m = 0.3: 1 − 0.18·0.080 (technique §4.4: "under 2 %").
     const double normal = rhoDt(1.0, 0.3, 0.18, table, kTableSize);
     EXPECT_NEAR(normal, 1.0 - 0.18 * 0.0800, 2e-3);
     EXPECT_GT(normal, 0.98);
-    // Grazing darkening of 10–15 % for ρs ≈ 0.18 (SPEC §4.4).
+    // Grazing darkening of 10–15 % for ρs ≈ 0.18 (technique §4.4).
     EXPECT_NEAR(rhoDt(0.1, 0.3, 0.18, table, kTableSize), 1.0 - 0.18 * 0.762, 3e-3);
     // T > 1 at grazing for small m: the factor clamps at 0 instead of going negative.
     EXPECT_GT(specularAlbedoT(0.05, 0.05, kSkinF0), 1.0);

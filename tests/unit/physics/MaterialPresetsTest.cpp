@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "core/Error.h"
+#include "core/physics/Error.h"
 #include "core/physics/Dipole.h"
 #include "core/physics/Layered.h"
 #include "core/physics/MaterialPresets.h"
@@ -48,7 +48,7 @@ TEST(MaterialPresets, EveryPresetBuildsAPlausibleProfile) {
 }
 
 TEST(MaterialPresets, SkinEpidermisMatchesTheTalksScatteringDistance) {
-    // SPEC §1.1: the talk quotes a red distance between scattering events of 0.02083 mm.
+    // technique §1.1: the talk quotes a red distance between scattering events of 0.02083 mm.
     // With Henyey–Greenstein g ≈ 0.9 for skin, σs = σs′/(1 − g): the preset's epidermis
     // red σs′ gives 1/σs within 1 %.
     const std::vector<Layer> skin = threeLayerSkin();

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/Error.h"
+#include "core/physics/Error.h"
 #include "core/physics/Dipole.h"
 #include "core/physics/Multipole.h"
 
@@ -26,7 +26,7 @@ constexpr double kRadii[] = {0.0, 0.05, 0.3, 1.0, 2.5, 6.0, 15.0};
 }  // namespace
 
 TEST(Multipole, OnePairIsTheDipoleAtAnyThickness) {
-    // SPEC §2.3: for n = 0 the reflectance is exactly the dipole's.
+    // technique §2.3: for n = 0 the reflectance is exactly the dipole's.
     const Dipole dipole(0.032, 0.74, 1.3);
     for (double d : {2.0, 5.0, 40.0}) {
         const Multipole m(0.032, 0.74, d, 1.3, 1.3, 0);

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "core/Error.h"
+#include "core/physics/Error.h"
 #include "core/physics/SphericalHarmonics.h"
 
 using namespace dermis::physics;

@@ -1,4 +1,4 @@
-// Asset search order (DESIGN §5.2): absolute as is, then the scene's folder, then each
+// Asset search order (docs/scene-format.md): absolute as is, then the scene's folder, then each
 // DERMIS_ASSET_PATH folder in order.
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // The shipped scene files parse, and docs/scene-format.md documents exactly the keys the
-// parser accepts (STYLE principle 6: the words never drift).
+// parser accepts (one table: the words never drift).
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -108,7 +108,7 @@ TEST(SceneFiles, HeadSceneParses) {
     if (!assets) GTEST_SKIP() << "Lee Perry-Smith assets not found; set DERMIS_ASSET_PATH";
     AssetPathGuard env(assets->string());
     const Scene s = loadScene(kSourceDir / "scenes/head.json");
-    EXPECT_NEAR(s.unitsMm, 18.0, 0.5);  // DESIGN §8: 8.6 units ≈ 155 mm
+    EXPECT_NEAR(s.unitsMm, 18.0, 0.5);  // README §Credits: 8.6 units ≈ 155 mm
     ASSERT_EQ(s.objects.size(), 1u);
     // resolveAsset returns a lexically normal path; the asset folder may be given as
     // "checkout/../shared/assets", so compare the files, not the spellings.
@@ -120,7 +120,7 @@ TEST(SceneFiles, HeadSceneParses) {
     EXPECT_FALSE(skin.specularMap.empty());
     EXPECT_EQ(skin.profile.kind, ProfileKind::GpuGems3);
     EXPECT_FLOAT_EQ(skin.mix, 0.5f);
-    ASSERT_EQ(skin.specular.lobes.size(), 4u);  // SPEC §5.4, the talk's four lobes
+    ASSERT_EQ(skin.specular.lobes.size(), 4u);  // technique §5.4, the talk's four lobes
     EXPECT_FLOAT_EQ(skin.specular.lobes[3].roughness, 0.3f);
     EXPECT_FLOAT_EQ(skin.specular.lobes[3].weight, 0.5f);
     ASSERT_EQ(s.lights.size(), 2u);

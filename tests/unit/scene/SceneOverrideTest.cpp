@@ -1,4 +1,4 @@
-// --set key.path=value (DESIGN §5.2), applied to the JSON before validation.
+// --set key.path=value (docs/scene-format.md), applied to the JSON before validation.
 #include <gtest/gtest.h>
 
 #include "unit/scene/SceneTestSupport.h"

@@ -237,7 +237,7 @@ TEST(SceneParse, ProfilePresetsGiveTheirTables) {
 }
 
 TEST(SceneParse, IorAndSingleLobeDefaultsAreConsistent) {
-    // The f0 default is IOR 1.4 (SPEC §5.1): (0.4/2.4)² = 0.027778.
+    // The f0 default is IOR 1.4 (technique §5.1): (0.4/2.4)² = 0.027778.
     const Scene s = parseText(R"({"materials": {"skin": {"specular": {"ior": 1.4}}}})");
     EXPECT_NEAR(s.materials.at("skin").specular.f0, SpecularDesc{}.f0,
                 1e-5);  // the default is rounded

@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "core/Error.h"
+#include "core/physics/Error.h"
 #include "core/scene/SceneLoader.h"
 
 namespace dermis::test {

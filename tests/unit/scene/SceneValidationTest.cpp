@@ -30,7 +30,7 @@ TEST(SceneValidation, UnknownKeyFarFromAllListsTheKeys) {
 }
 
 TEST(SceneValidation, FeaturesThatDoNotExistYetAreUnknownKeys) {
-    // DESIGN §5.2 lists rim and translucency; until the renderer has them, accepting the
+    // docs/scene-format.md lists rim and translucency; until the renderer has them, accepting the
     // keys would promise something that does nothing.
     EXPECT_EQ(parseError(R"({"materials": {"skin": {"translucency": {}}}})")
                   .rfind("head.json: materials.skin.translucency: unknown key", 0),

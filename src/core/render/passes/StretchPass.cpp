@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/Error.h"
+#include "core/physics/Error.h"
 #include "core/gl/Debug.h"
 
 namespace dermis {

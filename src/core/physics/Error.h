@@ -1,5 +1,5 @@
 #pragma once
-// Error policy (STYLE §8, after Falcor): DERMIS_ASSERT for programmer mistakes,
+// Error policy (after Falcor): DERMIS_ASSERT for programmer mistakes,
 // dermis::Error for bad input or environment (asset loads, shader builds, context
 // creation), return values for failures that are expected.
 #include <fmt/format.h>
