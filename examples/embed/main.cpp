@@ -23,20 +23,31 @@ struct EglContext {
     EGLDisplay display = EGL_NO_DISPLAY;
     EGLContext context = EGL_NO_CONTEXT;
     EglContext() {
-        auto getPlatformDisplay =
-            reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
-        if (getPlatformDisplay) display = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+        auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
+            eglGetProcAddress("eglGetPlatformDisplayEXT"));
+        if (getPlatformDisplay)
+            display =
+                getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
         if (display == EGL_NO_DISPLAY) display = eglGetDisplay(EGL_DEFAULT_DISPLAY);
-        if (display == EGL_NO_DISPLAY || !eglInitialize(display, nullptr, nullptr)) throw std::runtime_error("no EGL display");
-        const EGLint configAttribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+        if (display == EGL_NO_DISPLAY || !eglInitialize(display, nullptr, nullptr))
+            throw std::runtime_error("no EGL display");
+        const EGLint configAttribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE,
+                                        EGL_OPENGL_BIT, EGL_NONE};
         EGLConfig config;
         EGLint count = 0;
         eglChooseConfig(display, configAttribs, &config, 1, &count);
         eglBindAPI(EGL_OPENGL_API);
-        const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, 5,
-                                         EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
-        context = eglCreateContext(display, count > 0 ? config : EGLConfig{}, EGL_NO_CONTEXT, contextAttribs);
-        if (context == EGL_NO_CONTEXT || !eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context))
+        const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                         4,
+                                         EGL_CONTEXT_MINOR_VERSION,
+                                         5,
+                                         EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                         EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                         EGL_NONE};
+        context = eglCreateContext(display, count > 0 ? config : EGLConfig{}, EGL_NO_CONTEXT,
+                                   contextAttribs);
+        if (context == EGL_NO_CONTEXT ||
+            !eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context))
             throw std::runtime_error("no OpenGL 4.5 core context");
     }
     ~EglContext() {
@@ -79,7 +90,8 @@ dermis::io::Image8 makeAlbedo() {
     for (int y = 0; y < size; ++y)
         for (int x = 0; x < size; ++x) {
             const bool freckle = std::sin(x * 0.9f) * std::sin(y * 0.7f) > 0.93f;
-            const uint8_t rgb[3] = {uint8_t(freckle ? 150 : 226), uint8_t(freckle ? 90 : 172), uint8_t(freckle ? 70 : 150)};
+            const uint8_t rgb[3] = {uint8_t(freckle ? 150 : 226), uint8_t(freckle ? 90 : 172),
+                                    uint8_t(freckle ? 70 : 150)};
             for (int c = 0; c < 3; ++c) img.pixels[(size_t(y) * size + x) * 3 + c] = rgb[c];
         }
     return img;
@@ -129,13 +141,15 @@ int main(int argc, char** argv) {
         glNamedFramebufferTexture(appFb, GL_COLOR_ATTACHMENT0, appColour, 0);
         glCreateFramebuffers(1, &dermisFb);
         glNamedFramebufferTexture(dermisFb, GL_COLOR_ATTACHMENT0, renderer.outputTexture().id(), 0);
-        glBlitNamedFramebuffer(dermisFb, appFb, 0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT,
-                               GL_NEAREST);
+        glBlitNamedFramebuffer(dermisFb, appFb, 0, 0, width, height, 0, 0, width, height,
+                               GL_COLOR_BUFFER_BIT, GL_NEAREST);
         // The output texture holds sRGB-encoded bytes; the blit copies them unchanged
         // while GL_FRAMEBUFFER_SRGB is off (the default).
-        dermis::io::Image8 image{width, height, 4, std::vector<uint8_t>(size_t(width) * height * 4)};
+        dermis::io::Image8 image{width, height, 4,
+                                 std::vector<uint8_t>(size_t(width) * height * 4)};
         std::vector<uint8_t> rows(image.pixels.size());
-        glGetTextureImage(appColour, 0, GL_RGBA, GL_UNSIGNED_BYTE, static_cast<GLsizei>(rows.size()), rows.data());
+        glGetTextureImage(appColour, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                          static_cast<GLsizei>(rows.size()), rows.data());
         for (int y = 0; y < height; ++y)  // GL's row 0 is the bottom
             std::copy_n(&rows[size_t(height - 1 - y) * width * 4], size_t(width) * 4,
                         &image.pixels[size_t(y) * width * 4]);
@@ -144,8 +158,8 @@ int main(int argc, char** argv) {
         glDeleteTextures(1, &appColour);
         dermis::io::writePng(argv[1], image);
         const uint8_t* centre = &image.pixels[(size_t(height / 2) * width + width / 2) * 4];
-        std::printf("dermis_embed: wrote %s (%dx%d), centre pixel %d %d %d\n", argv[1], width, height, centre[0],
-                    centre[1], centre[2]);
+        std::printf("dermis_embed: wrote %s (%dx%d), centre pixel %d %d %d\n", argv[1], width,
+                    height, centre[0], centre[1], centre[2]);
         return 0;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "dermis_embed: %s\n", e.what());

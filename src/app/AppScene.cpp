@@ -1,11 +1,10 @@
 #include "app/AppScene.h"
 
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
-
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 
 #include "DefaultScenes.h"  // generated: kHeadSceneJson (scenes/head.json)
 #include "core/physics/Error.h"
@@ -17,15 +16,17 @@ namespace {
 void ensureAssetPath() {
     if (std::getenv("DERMIS_ASSET_PATH")) return;
     const std::filesystem::path src = DERMIS_SOURCE_DIR;
-    const std::string fallback = (src / "assets").string() + ":" + (src / ".." / "shared" / "assets").string();
+    const std::string fallback =
+        (src / "assets").string() + ":" + (src / ".." / "shared" / "assets").string();
     setenv("DERMIS_ASSET_PATH", fallback.c_str(), 0);
 }
 }  // namespace
 
 void addSetOption(CLI::App* cmd, std::vector<std::string>& overrides) {
-    cmd->add_option("--set", overrides,
-                    "Override a scene key, KEY.PATH=VALUE (repeatable), e.g. --set materials.skin.mix=1 "
-                    "--set render.irradiance_size=512 --set lights.0.intensity=2; see docs/scene-format.md")
+    cmd->add_option(
+           "--set", overrides,
+           "Override a scene key, KEY.PATH=VALUE (repeatable), e.g. --set materials.skin.mix=1 "
+           "--set render.irradiance_size=512 --set lights.0.intensity=2; see docs/scene-format.md")
         ->take_all()
         ->allow_extra_args(false);
 }
@@ -50,17 +51,22 @@ LoadedScene loadCommandScene(const std::string& file, const std::vector<std::str
         // Relative paths in the built-in head scene (its baked AO map) resolve as if it
         // were scenes/head.json in the source tree; a binary away from the tree without
         // that map renders the head without AO rather than failing.
-        const std::filesystem::path sceneFile = std::filesystem::path(DERMIS_SOURCE_DIR) / "scenes" / "head.json";
+        const std::filesystem::path sceneFile =
+            std::filesystem::path(DERMIS_SOURCE_DIR) / "scenes" / "head.json";
         nlohmann::json doc = nlohmann::json::parse(kHeadSceneJson, nullptr, true, true);
         auto& skin = doc["materials"]["skin"];
-        if (skin.contains("ao_map") && !std::filesystem::exists(sceneFile.parent_path() / skin["ao_map"].get<std::string>())) {
-            std::fprintf(stderr, "dermis: the head's baked AO map is not beside this build's sources; rendering without it\n");
+        if (skin.contains("ao_map") &&
+            !std::filesystem::exists(sceneFile.parent_path() / skin["ao_map"].get<std::string>())) {
+            std::fprintf(stderr,
+                         "dermis: the head's baked AO map is not beside this build's sources; "
+                         "rendering without it\n");
             skin.erase("ao_map");
         }
         out.scene = parseScene(doc, sceneFile, overrides);
         out.description = "built-in head scene (Lee Perry-Smith, scenes/head.json)";
     } else {
-        out.scene = parseScene(nlohmann::json::parse(kProceduralSceneJson, nullptr, true, true), {}, overrides);
+        out.scene = parseScene(nlohmann::json::parse(kProceduralSceneJson, nullptr, true, true), {},
+                               overrides);
         out.description = "built-in procedural scene (head assets not found on DERMIS_ASSET_PATH)";
     }
     std::fprintf(stderr, "dermis: no scene given; using the %s\n", out.description.c_str());

@@ -1,10 +1,9 @@
 #pragma once
 // Scene loading shared by render, bench and view: a scene file with --set overrides,
 // or the built-in default (the head when its assets are found, else a procedural scene).
+#include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "core/physics/Error.h"
 #include "core/scene/SceneDesc.h"
@@ -13,8 +12,8 @@ namespace dermis::app {
 
 struct LoadedScene {
     Scene scene;
-    std::string description;   // e.g. "scenes/head.json" or "built-in head (Lee Perry-Smith)"
-    std::string sourceName;    // for messages: the file as given, or "built-in scene"
+    std::string description;  // e.g. "scenes/head.json" or "built-in head (Lee Perry-Smith)"
+    std::string sourceName;   // for messages: the file as given, or "built-in scene"
 };
 
 // Empty `file`: the built-in default, announced on stderr. When DERMIS_ASSET_PATH is

@@ -13,12 +13,12 @@
 
 #include "app/Commands.h"
 #include "app/OutputFile.h"
-#include "core/physics/Error.h"
-#include "core/scene/SceneAssets.h"
 #include "core/bake/AoBaker.h"
 #include "core/io/Image.h"
 #include "core/io/MeshLoader.h"
 #include "core/io/MessageText.h"
+#include "core/physics/Error.h"
+#include "core/scene/SceneAssets.h"
 #include "core/scene/SceneLoader.h"
 
 namespace dermis::app {
@@ -172,8 +172,9 @@ void registerBakeCommand(CLI::App& root, CommandAction& action) {
                    "Worker threads; 0 = all cores (same map either way)")
         ->check(CLI::Range(0, 1024))
         ->capture_default_str();
-    ao->add_flag("--flip-v", opts->flipV,
-                 "The mesh's UVs have v = 0 at the image bottom (scene key objects[].flip_v); flip v");
+    ao->add_flag(
+        "--flip-v", opts->flipV,
+        "The mesh's UVs have v = 0 at the image bottom (scene key objects[].flip_v); flip v");
     ao->add_flag("--quiet,-q", opts->quiet, "Print nothing on success (no progress either)");
     ao->callback([&action, opts] { action = [opts] { return runBakeAo(*opts); }; });
 }

@@ -1,17 +1,17 @@
 // dermis bench: per-pass timings over N frames after a warm-up (README §Commands).
-#include <nlohmann/json.hpp>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <memory>
-#include <unistd.h>
+#include <nlohmann/json.hpp>
 
 #include "app/AppScene.h"
 #include "app/Commands.h"
 #include "app/OutputFile.h"
+#include "core/io/Image.h"
 #include "core/physics/Error.h"
 #include "core/render/Renderer.h"
-#include "core/io/Image.h"
 #include "platform/GlContext.h"
 
 namespace dermis::app {
@@ -68,24 +68,26 @@ int runBench(const BenchOptions& o) {
     if (tty) std::fprintf(stderr, "\r\033[K");
 
     const auto& r = loaded.scene.render;
-    const char* clock = timer.gpuTimersWork() ? "GPU timer queries" : "CPU time around glFinish (no GPU timers)";
+    const char* clock =
+        timer.gpuTimersWork() ? "GPU timer queries" : "CPU time around glFinish (no GPU timers)";
     std::printf("dermis bench: %s\n", loaded.description.c_str());
     std::printf("renderer: %s\n", context->rendererName().c_str());
-    std::printf("output %dx%d, irradiance %d², shadow %d², %d frames after %d warm-up; %s\n\n", r.width, r.height,
-                r.irradianceSize, r.shadowSize, o.frames, o.warmup, clock);
+    std::printf("output %dx%d, irradiance %d², shadow %d², %d frames after %d warm-up; %s\n\n",
+                r.width, r.height, r.irradianceSize, r.shadowSize, o.frames, o.warmup, clock);
     std::printf("%-24s %10s %10s %10s %7s\n", "pass", "median ms", "min ms", "max ms", "share");
     const double totalMedian = median(totals);
     nlohmann::json passes = nlohmann::json::array();
     for (const auto& name : order) {
         const auto& v = samples[name];
         const double m = median(v);
-        std::printf("%-24s %10.3f %10.3f %10.3f %6.1f%%\n", name.c_str(), m, *std::min_element(v.begin(), v.end()),
-                    *std::max_element(v.begin(), v.end()), totalMedian > 0 ? 100.0 * m / totalMedian : 0.0);
+        std::printf("%-24s %10.3f %10.3f %10.3f %6.1f%%\n", name.c_str(), m,
+                    *std::min_element(v.begin(), v.end()), *std::max_element(v.begin(), v.end()),
+                    totalMedian > 0 ? 100.0 * m / totalMedian : 0.0);
         passes.push_back({{"name", name}, {"ms", m}});
     }
     std::printf("%-24s %10.3f\n", "total", totalMedian);
-    std::printf("%-24s %10.3f   (once per UV layout, when the scene is set: stretch chains)\n", "layout",
-                renderer.layoutMs());
+    std::printf("%-24s %10.3f   (once per UV layout, when the scene is set: stretch chains)\n",
+                "layout", renderer.layoutMs());
     if (!o.json.empty()) {
         nlohmann::json doc = {{"renderer", context->rendererName()},
                               {"width", r.width},
@@ -97,7 +99,9 @@ int runBench(const BenchOptions& o) {
                               {"total_ms", totalMedian},
                               {"layout_ms", renderer.layoutMs()}};
         const std::string text = doc.dump(2) + "\n";
-        io::writeFileAtomic(o.json, std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
+        io::writeFileAtomic(
+            o.json,
+            std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
     }
     return 0;
 }
@@ -110,12 +114,19 @@ void registerBenchCommand(CLI::App& root, CommandAction& action) {
         "Time every pass: N frames after a warm-up, median/min/max per pass and the frame total.\n"
         "Uses GL timer queries where they work, else CPU time around glFinish (llvmpipe).");
     cmd->add_option("scene", opts->scene, "Scene file (default: the built-in default scene)");
-    cmd->add_option("--frames", opts->frames, "Measured frames")->check(CLI::Range(1, 100000))->capture_default_str();
-    cmd->add_option("--warmup", opts->warmup, "Unmeasured frames first")->check(CLI::Range(1, 1000))->capture_default_str();
-    cmd->add_option("--width", opts->width, "Output width in pixels (overrides render.width)")->check(CLI::Range(1, 16384));
-    cmd->add_option("--height", opts->height, "Output height in pixels (overrides render.height)")->check(CLI::Range(1, 16384));
+    cmd->add_option("--frames", opts->frames, "Measured frames")
+        ->check(CLI::Range(1, 100000))
+        ->capture_default_str();
+    cmd->add_option("--warmup", opts->warmup, "Unmeasured frames first")
+        ->check(CLI::Range(1, 1000))
+        ->capture_default_str();
+    cmd->add_option("--width", opts->width, "Output width in pixels (overrides render.width)")
+        ->check(CLI::Range(1, 16384));
+    cmd->add_option("--height", opts->height, "Output height in pixels (overrides render.height)")
+        ->check(CLI::Range(1, 16384));
     cmd->add_option("--json", opts->json,
-                    "Also write {renderer, width, height, frames, passes: [{name, ms}], total_ms, layout_ms} to FILE");
+                    "Also write {renderer, width, height, frames, passes: [{name, ms}], total_ms, "
+                    "layout_ms} to FILE");
     addSetOption(cmd, opts->overrides);
     cmd->callback([&action, opts] { action = [opts] { return runBench(*opts); }; });
 }

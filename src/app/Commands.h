@@ -3,7 +3,6 @@
 // A command's callback returns the process exit code; dermis::Error thrown from it is
 // printed as one line on stderr with exit code 1 (main.cpp).
 #include <CLI/CLI.hpp>
-
 #include <functional>
 
 namespace dermis::app {

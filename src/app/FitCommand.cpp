@@ -18,12 +18,12 @@
 #include <vector>
 
 #include "app/Commands.h"
-#include "app/OutputFile.h"
 #include "app/FitPlot.h"
-#include "core/physics/Error.h"
+#include "app/OutputFile.h"
 #include "core/io/Image.h"
 #include "core/io/JsonDepth.h"
 #include "core/io/MessageText.h"
+#include "core/physics/Error.h"
 #include "core/physics/Fit.h"
 #include "core/physics/MaterialPresets.h"
 
@@ -140,7 +140,8 @@ glm::dvec3 jsonRgb(const json& j, const std::string& what) {
 }
 
 double jsonNumber(const json& j, const std::string& what) {
-    if (!j.is_number()) throw Error("{}: expected a number, got {}", what, io::oneLineText(j.dump(), 80));
+    if (!j.is_number())
+        throw Error("{}: expected a number, got {}", what, io::oneLineText(j.dump(), 80));
     return j.get<double>();
 }
 
@@ -148,7 +149,8 @@ double jsonThickness(const json& j, const std::string& what) {
     if (j.is_string() && (j.get<std::string>() == "inf" || j.get<std::string>() == "infinite"))
         return kSemiInfinite;
     if (!j.is_number())
-        throw Error("{}: expected a number (mm) or \"inf\", got {}", what, io::oneLineText(j.dump(), 80));
+        throw Error("{}: expected a number (mm) or \"inf\", got {}", what,
+                    io::oneLineText(j.dump(), 80));
     return j.get<double>();
 }
 
@@ -170,9 +172,9 @@ void readMedium(const json& j, const std::string& where, const std::vector<std::
         const bool ok = std::find(known.begin(), known.end(), key) != known.end() ||
                         std::find(extra.begin(), extra.end(), key) != extra.end();
         if (!ok)
-            throw Error(
-                "{}: unknown key {} (expected sigma_a, sigma_s_prime, eta, thickness_mm{})",
-                where, io::quotedInput(key), extra.empty() ? "" : ", model, dipole_pairs, layers");
+            throw Error("{}: unknown key {} (expected sigma_a, sigma_s_prime, eta, thickness_mm{})",
+                        where, io::quotedInput(key),
+                        extra.empty() ? "" : ", model, dipole_pairs, layers");
         if (key == "sigma_a") sa = jsonRgb(value, where + ".sigma_a");
         if (key == "sigma_s_prime") ss = jsonRgb(value, where + ".sigma_s_prime");
         if (key == "eta") eta = jsonNumber(value, where + ".eta");
@@ -192,7 +194,8 @@ ModelParams readParamsFile(const std::string& fileName) {
     } catch (const json::exception& e) {
         // "[json.exception.parse_error.101] parse error at …" without the tag, clipped.
         std::string msg = e.what();
-        if (const size_t tag = msg.find("] "); msg.starts_with("[json.exception") && tag != std::string::npos)
+        if (const size_t tag = msg.find("] ");
+            msg.starts_with("[json.exception") && tag != std::string::npos)
             msg = msg.substr(tag + 2);
         throw Error("{}: not valid JSON ({})", path, io::oneLineText(msg, 300));
     }
@@ -358,12 +361,14 @@ ResolvedModel resolveModel(const FitCliOptions& o) {
     r.medium = ScatteringMedium{*p.sigmaA, *p.sigmaS, p.eta.value_or(1.3)};
     if (r.model == ProfileModel::Multipole) {
         if (!p.thicknessMm || *p.thicknessMm == kSemiInfinite)
-            throw Error(fromFile ? "fit: model multipole needs a finite thickness_mm (or --thickness)"
-                                 : "fit: --model multipole needs a finite --thickness (mm)");
+            throw Error(fromFile
+                            ? "fit: model multipole needs a finite thickness_mm (or --thickness)"
+                            : "fit: --model multipole needs a finite --thickness (mm)");
         r.thicknessMm = *p.thicknessMm;
     } else if (p.thicknessMm && *p.thicknessMm != kSemiInfinite) {
-        throw Error(fromFile ? "fit: thickness_mm (--thickness) applies to model multipole, not dipole"
-                             : "fit: --thickness applies to --model multipole, not dipole");
+        throw Error(fromFile
+                        ? "fit: thickness_mm (--thickness) applies to model multipole, not dipole"
+                        : "fit: --thickness applies to --model multipole, not dipole");
     }
     return r;
 }
@@ -579,9 +584,12 @@ void registerFitCommand(CLI::App& root, CommandAction& action) {
         "fit",
         "Fit a sum of Gaussians (shared variances, per-channel weights) to a diffusion profile "
         "from\n"
-        "physics: the dipole (technique §2.2), the multipole of a slab (technique §2.3) or a stack of layers\n"
-        "combined by Kubelka-Munk in the frequency domain (technique §2.3). Minimises the radially\n"
-        "weighted squared error (technique §2.6) by variable projection (non-negative least squares for\n"
+        "physics: the dipole (technique §2.2), the multipole of a slab (technique §2.3) or a stack "
+        "of layers\n"
+        "combined by Kubelka-Munk in the frequency domain (technique §2.3). Minimises the "
+        "radially\n"
+        "weighted squared error (technique §2.6) by variable projection (non-negative least "
+        "squares for\n"
         "the weights, Levenberg-Marquardt on log-variances from several geometric ladders). "
         "Prints\n"
         "the terms, the relative RMS error per channel and R_d; --json writes the profile object "
@@ -642,11 +650,11 @@ void registerFitCommand(CLI::App& root, CommandAction& action) {
         "--match-rd", o->matchRd,
         "Constrain each channel's sum of weights to the model's total diffuse reflectance R_d\n"
         "(the unconstrained fit loses the tail beyond --range; technique §2.6)");
-    cmd->add_option(
-           "--fit-channel", o->fitChannels,
-           "Channels whose error drives the variances: rgb (joint, each channel's error\n"
-           "relative to its own profile) or a subset such as r (technique §2.6: fit red, then NNLS\n"
-           "weights for green and blue)")
+    cmd->add_option("--fit-channel", o->fitChannels,
+                    "Channels whose error drives the variances: rgb (joint, each channel's error\n"
+                    "relative to its own profile) or a subset such as r (technique §2.6: fit red, "
+                    "then NNLS\n"
+                    "weights for green and blue)")
         ->default_val("rgb");
     cmd->add_option("--max-iterations", o->maxIterations,
                     "Levenberg-Marquardt iterations per start, 1..100000")

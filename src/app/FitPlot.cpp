@@ -1,7 +1,5 @@
 #include "app/FitPlot.h"
 
-#include "app/OutputFile.h"
-
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -12,6 +10,7 @@
 #include <glm/vec2.hpp>
 #include <span>
 
+#include "app/OutputFile.h"
 #include "core/physics/Error.h"
 
 namespace dermis::app {

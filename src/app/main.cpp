@@ -3,8 +3,8 @@
 #include <exception>
 
 #include "app/Commands.h"
-#include "core/physics/Error.h"
 #include "core/io/MessageText.h"
+#include "core/physics/Error.h"
 
 namespace dermis::app {
 const char* const kAssetCredits =
@@ -20,9 +20,11 @@ int main(int argc, char** argv) {
         "dermis: real-time skin rendering with texture-space diffusion\n"
         "(d'Eon & Luebke, \"Advanced Techniques for Realistic Real-Time Skin Rendering\",\n"
         "GDC 2007 / GPU Gems 3 ch. 14)."};
-    root.footer(std::string("\nAssets are searched next to the scene file, then along DERMIS_ASSET_PATH\n"
-                            "(colon-separated folders; when unset: assets/ and ../shared/assets beside\n"
-                            "the sources this binary was built from).\n\n") + app::kAssetCredits);
+    root.footer(
+        std::string("\nAssets are searched next to the scene file, then along DERMIS_ASSET_PATH\n"
+                    "(colon-separated folders; when unset: assets/ and ../shared/assets beside\n"
+                    "the sources this binary was built from).\n\n") +
+        app::kAssetCredits);
     root.require_subcommand(1);
     root.set_version_flag("--version", DERMIS_VERSION);
     app::CommandAction action;
@@ -43,7 +45,8 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "dermis: %s\n", io::oneLineText(e.what(), 4096).c_str());
         return 1;
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "dermis: internal error: %s\n", io::oneLineText(e.what(), 4096).c_str());
+        std::fprintf(stderr, "dermis: internal error: %s\n",
+                     io::oneLineText(e.what(), 4096).c_str());
         return 2;
     }
 }

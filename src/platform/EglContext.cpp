@@ -84,7 +84,8 @@ std::vector<EGLDisplay> candidateDisplays() {
     std::vector<EGLDisplay> displays;
     const char* clientExts = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
     if (hasExtension(clientExts, "EGL_MESA_platform_surfaceless")) {
-        EGLDisplay d = eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+        EGLDisplay d =
+            eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
         if (d != EGL_NO_DISPLAY) displays.push_back(d);
     }
     if (hasExtension(clientExts, "EGL_EXT_platform_device") &&
@@ -93,7 +94,8 @@ std::vector<EGLDisplay> candidateDisplays() {
         EGLint count = 0;
         if (eglQueryDevicesEXT(16, devices, &count)) {
             for (EGLint i = 0; i < count; ++i) {
-                EGLDisplay d = eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr);
+                EGLDisplay d =
+                    eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr);
                 if (d != EGL_NO_DISPLAY) displays.push_back(d);
             }
         }
@@ -125,10 +127,15 @@ std::unique_ptr<GlContext> createHeadlessContext(const ContextOptions& options) 
         EGLConfig config = nullptr;
         EGLint numConfigs = 0;
         eglChooseConfig(display, configAttribs, &config, 1, &numConfigs);
-        const EGLint contextAttribs[] = {
-            EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, 5,
-            EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
-            EGL_CONTEXT_OPENGL_DEBUG, options.debug ? EGL_TRUE : EGL_FALSE, EGL_NONE};
+        const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                         4,
+                                         EGL_CONTEXT_MINOR_VERSION,
+                                         5,
+                                         EGL_CONTEXT_OPENGL_PROFILE_MASK,
+                                         EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
+                                         EGL_CONTEXT_OPENGL_DEBUG,
+                                         options.debug ? EGL_TRUE : EGL_FALSE,
+                                         EGL_NONE};
         EGLContext context = eglCreateContext(display, numConfigs > 0 ? config : EGL_NO_CONFIG_KHR,
                                               EGL_NO_CONTEXT, contextAttribs);
         if (context == EGL_NO_CONTEXT) {
@@ -142,7 +149,8 @@ std::unique_ptr<GlContext> createHeadlessContext(const ContextOptions& options) 
         return result;
     }
     if (reasons.empty()) reasons = " no EGL display found;";
-    throw Error("no OpenGL 4.5 core context could be created headless ({} ); {}", reasons, kInstallHint);
+    throw Error("no OpenGL 4.5 core context could be created headless ({} ); {}", reasons,
+                kInstallHint);
 }
 
 }  // namespace dermis::platform

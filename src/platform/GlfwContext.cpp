@@ -16,9 +16,11 @@ std::string lastGlfwError() {
 }
 }  // namespace
 
-GlfwWindow::GlfwWindow(int width, int height, const std::string& title, const ContextOptions& options) {
+GlfwWindow::GlfwWindow(int width, int height, const std::string& title,
+                       const ContextOptions& options) {
     if (!glfwInit())
-        throw Error("GLFW: cannot initialise ({}); is a display available (DISPLAY / Xvfb)?", lastGlfwError());
+        throw Error("GLFW: cannot initialise ({}); is a display available (DISPLAY / Xvfb)?",
+                    lastGlfwError());
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 4);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 5);
     glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
@@ -29,7 +31,9 @@ GlfwWindow::GlfwWindow(int width, int height, const std::string& title, const Co
     if (!mWindow) {
         const std::string why = lastGlfwError();
         glfwTerminate();
-        throw Error("GLFW: no OpenGL 4.5 core window ({}); install Mesa (libgl1-mesa-dri) or a GPU driver", why);
+        throw Error(
+            "GLFW: no OpenGL 4.5 core window ({}); install Mesa (libgl1-mesa-dri) or a GPU driver",
+            why);
     }
     glfwMakeContextCurrent(mWindow);
     glfwSwapInterval(1);
@@ -41,6 +45,8 @@ GlfwWindow::~GlfwWindow() {
     glfwTerminate();
 }
 
-void GlfwWindow::makeCurrent() { glfwMakeContextCurrent(mWindow); }
+void GlfwWindow::makeCurrent() {
+    glfwMakeContextCurrent(mWindow);
+}
 
 }  // namespace dermis::platform

@@ -2,10 +2,9 @@
 // that names the file and the problem, exit code 1, nothing written; or, where the input
 // is legal, it works. Inputs are made here, small (a claim of 2^28 vertices is a
 // 600-byte glTF whose accessor says so); every check runs in well under two seconds.
+#include <fmt/format.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
-
-#include <fmt/format.h>
 
 #include <algorithm>
 #include <chrono>
@@ -23,7 +22,8 @@ std::string render(const fs::path& scene, const fs::path& out, const std::string
 }
 
 std::string bake(const fs::path& mesh, const fs::path& out, const std::string& extra = "") {
-    return "bake ao " + q(mesh) + " --size 8 --rays 4 -q --out " + q(out) + (extra.empty() ? "" : " " + extra);
+    return "bake ao " + q(mesh) + " --size 8 --rays 4 -q --out " + q(out) +
+           (extra.empty() ? "" : " " + extra);
 }
 
 // expectBadInput, plus the exit code the brief fixes: 1 (a bad input, not an internal error).
@@ -69,16 +69,25 @@ TEST(CliHostile, DeepNestingFailsFast) {
     const fs::path out = dir / "out.png", json = dir / "fit.json";
     // Was SIGSEGV (stack overflow copying the JSON).
     writeText(dir / "deep-params.json", "{\"sigma_a\": " + nested(100000) + "}");
-    expectRefused(dir, {"params nested 100,000 deep", "fit --params " + q(dir / "deep-params.json") + " --json " + q(json),
-                        "deep-params.json", {"nested more than 256 levels"}, json});
+    expectRefused(dir, {"params nested 100,000 deep",
+                        "fit --params " + q(dir / "deep-params.json") + " --json " + q(json),
+                        "deep-params.json",
+                        {"nested more than 256 levels"},
+                        json});
     // Was 25 s, gigabytes and "internal error: std::bad_alloc".
     writeText(dir / "deep-scene.json", "{\"camera\": " + nested(100000) + "}");
-    expectRefused(dir, {"scene nested 100,000 deep", render(dir / "deep-scene.json", out), "deep-scene.json",
-                        {"nested more than 256 levels"}, out});
+    expectRefused(dir, {"scene nested 100,000 deep",
+                        render(dir / "deep-scene.json", out),
+                        "deep-scene.json",
+                        {"nested more than 256 levels"},
+                        out});
     writeScene(dir / "scene.json", planeScene());
-    expectRefused(dir, {"--set value nested 60,000 deep",
-                        render(dir / "scene.json", out, "--set " + q("camera.eye=" + nested(60000))), "--set",
-                        {"camera.eye", "nested more than 256 levels"}, out});
+    expectRefused(dir,
+                  {"--set value nested 60,000 deep",
+                   render(dir / "scene.json", out, "--set " + q("camera.eye=" + nested(60000))),
+                   "--set",
+                   {"camera.eye", "nested more than 256 levels"},
+                   out});
 }
 
 // ---- 2. std::bad_alloc that named no file ------------------------------------------
@@ -88,8 +97,11 @@ TEST(CliHostile, GltfBufferUriNamingAFolder) {
     const fs::path out = dir / "ao.png";
     fs::create_directory(dir / "sub");
     writeText(dir / "folder.gltf", triangleGltf("3", "", "sub"));
-    expectRefused(dir, {"buffer uri names a folder", bake(dir / "folder.gltf", out), "folder.gltf",
-                        {"sub: is a folder"}, out});
+    expectRefused(dir, {"buffer uri names a folder",
+                        bake(dir / "folder.gltf", out),
+                        "folder.gltf",
+                        {"sub: is a folder"},
+                        out});
 }
 
 TEST(CliHostile, GltfAccessorClaimingTwoToThe28Vertices) {
@@ -105,8 +117,11 @@ TEST(CliHostile, GltfAccessorClaimingTwoToThe28Vertices) {
     limited.rlim_cur = std::min<rlim_t>(old.rlim_max, rlim_t(1) << 30);
     ASSERT_EQ(::setrlimit(RLIMIT_AS, &limited), 0);
     const auto start = std::chrono::steady_clock::now();
-    expectRefused(dir, {"POSITION claims 2^28 vertices", bake(dir / "claim.gltf", out), "claim.gltf",
-                        {"accessor 0 (POSITION) reads bytes", "truncated"}, out});
+    expectRefused(dir, {"POSITION claims 2^28 vertices",
+                        bake(dir / "claim.gltf", out),
+                        "claim.gltf",
+                        {"accessor 0 (POSITION) reads bytes", "truncated"},
+                        out});
     ::setrlimit(RLIMIT_AS, &old);
     EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 2.0);
 }
@@ -114,20 +129,33 @@ TEST(CliHostile, GltfAccessorClaimingTwoToThe28Vertices) {
 TEST(CliHostile, DevicesAreNotRead) {
     const fs::path dir = testDir();
     const fs::path out = dir / "out.png", json = dir / "fit.json";
-    expectRefused(dir, {"render /dev/zero", "render /dev/zero --out " + q(out), "/dev/zero", {"not a regular file"}, out});
-    expectRefused(dir, {"fit --params /dev/zero", "fit --params /dev/zero --json " + q(json), "/dev/zero",
-                        {"not a regular file"}, json});
+    expectRefused(dir, {"render /dev/zero",
+                        "render /dev/zero --out " + q(out),
+                        "/dev/zero",
+                        {"not a regular file"},
+                        out});
+    expectRefused(dir, {"fit --params /dev/zero",
+                        "fit --params /dev/zero --json " + q(json),
+                        "/dev/zero",
+                        {"not a regular file"},
+                        json});
     // The asset search takes regular files only, so a mesh linked to /dev/zero is not
     // found (tests/unit/io/HostileInputTest.cpp: the loader refuses it as well).
     fs::create_symlink("/dev/zero", dir / "zero.obj");
-    expectRefused(dir, {"mesh linked to /dev/zero", bake(dir / "zero.obj", dir / "ao.png"), "zero.obj",
-                        {"not found|not a regular file"}, dir / "ao.png"});
+    expectRefused(dir, {"mesh linked to /dev/zero",
+                        bake(dir / "zero.obj", dir / "ao.png"),
+                        "zero.obj",
+                        {"not found|not a regular file"},
+                        dir / "ao.png"});
     fs::remove(dir / "zero.obj");
     // Over the size limit (a sparse file: no blocks on disk).
     writeText(dir / "huge.json", "{}");
     fs::resize_file(dir / "huge.json", (uint64_t(256) << 20) + 1);
-    expectRefused(dir, {"scene over 256 MiB", render(dir / "huge.json", out), "huge.json",
-                        {"too large", "256 MiB"}, out});
+    expectRefused(dir, {"scene over 256 MiB",
+                        render(dir / "huge.json", out),
+                        "huge.json",
+                        {"too large", "256 MiB"},
+                        out});
     fs::remove(dir / "huge.json");
 }
 
@@ -136,16 +164,28 @@ TEST(CliHostile, DevicesAreNotRead) {
 TEST(CliHostile, GltfRequiredExtensionAndEscapingUris) {
     const fs::path dir = testDir();
     const fs::path out = dir / "ao.png";
-    writeText(dir / "ext.gltf", triangleGltf("3", R"("extensionsUsed":["EXT_unknown"],"extensionsRequired":["EXT_unknown"],)"));
-    expectRefused(dir, {"unsupported required extension", bake(dir / "ext.gltf", out), "ext.gltf",
-                        {"requires extension 'EXT_unknown'", "does not support"}, out});
+    writeText(
+        dir / "ext.gltf",
+        triangleGltf("3",
+                     R"("extensionsUsed":["EXT_unknown"],"extensionsRequired":["EXT_unknown"],)"));
+    expectRefused(dir, {"unsupported required extension",
+                        bake(dir / "ext.gltf", out),
+                        "ext.gltf",
+                        {"requires extension 'EXT_unknown'", "does not support"},
+                        out});
     fs::create_directory(dir / "m");
     writeText(dir / "m" / "escape.gltf", triangleGltf("3", "", "../../etc/passwd"));
-    expectRefused(dir, {"buffer uri ../../etc/passwd", bake(dir / "m" / "escape.gltf", out), "escape.gltf",
-                        {"'../../etc/passwd' leaves the glTF file's folder"}, out});
+    expectRefused(dir, {"buffer uri ../../etc/passwd",
+                        bake(dir / "m" / "escape.gltf", out),
+                        "escape.gltf",
+                        {"'../../etc/passwd' leaves the glTF file's folder"},
+                        out});
     writeText(dir / "m" / "abs.gltf", triangleGltf("3", "", "/etc/passwd"));
-    expectRefused(dir, {"buffer uri /etc/passwd", bake(dir / "m" / "abs.gltf", out), "abs.gltf",
-                        {"absolute path"}, out});
+    expectRefused(dir, {"buffer uri /etc/passwd",
+                        bake(dir / "m" / "abs.gltf", out),
+                        "abs.gltf",
+                        {"absolute path"},
+                        out});
 }
 
 // ---- 4. OBJ ------------------------------------------------------------------------------
@@ -153,18 +193,32 @@ TEST(CliHostile, GltfRequiredExtensionAndEscapingUris) {
 TEST(CliHostile, ObjNumbersIndicesAndNames) {
     const fs::path dir = testDir();
     const fs::path out = dir / "ao.png";
-    writeText(dir / "nan.obj", std::string(kTriangleObj) + "  v nan nan nan\nf 1/1/1 2/2/1 4/3/1\n");
-    expectRefused(dir, {"indented v nan nan nan", bake(dir / "nan.obj", out), "nan.obj", {"line 8", "nan"}, out});
-    writeText(dir / "index.obj", std::string(kTriangleObj) + "f 1/1/1 2/2/1 99999999999999999999/3/1\n");
-    expectRefused(dir, {"face index 99999999999999999999", bake(dir / "index.obj", out), "index.obj",
-                        {"line 8", "face index", "out of range"}, out});
-    writeText(dir / "digits.obj", "v 1" + std::string(1000000, '0') + " 0 0\n" + kTriangleObj + "f 2/1/1 3/2/1 4/3/1\n");
-    const auto r = expectRefused(dir, {"a 10^6-digit number", bake(dir / "digits.obj", out), "digits.obj",
-                                       {"line 1", "..."}, out});
+    writeText(dir / "nan.obj",
+              std::string(kTriangleObj) + "  v nan nan nan\nf 1/1/1 2/2/1 4/3/1\n");
+    expectRefused(
+        dir,
+        {"indented v nan nan nan", bake(dir / "nan.obj", out), "nan.obj", {"line 8", "nan"}, out});
+    writeText(dir / "index.obj",
+              std::string(kTriangleObj) + "f 1/1/1 2/2/1 99999999999999999999/3/1\n");
+    expectRefused(dir, {"face index 99999999999999999999",
+                        bake(dir / "index.obj", out),
+                        "index.obj",
+                        {"line 8", "face index", "out of range"},
+                        out});
+    writeText(dir / "digits.obj", "v 1" + std::string(1000000, '0') + " 0 0\n" + kTriangleObj +
+                                      "f 2/1/1 3/2/1 4/3/1\n");
+    const auto r = expectRefused(dir, {"a 10^6-digit number",
+                                       bake(dir / "digits.obj", out),
+                                       "digits.obj",
+                                       {"line 1", "..."},
+                                       out});
     EXPECT_LT(r.err.size(), 300u);
     writeText(dir / "two\nlines.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1\n");
-    expectRefused(dir, {"mesh name with a newline", bake(dir / "two\nlines.obj", out), "two\\nlines.obj",
-                        {"texcoord_0"}, out});
+    expectRefused(dir, {"mesh name with a newline",
+                        bake(dir / "two\nlines.obj", out),
+                        "two\\nlines.obj",
+                        {"texcoord_0"},
+                        out});
 }
 
 // ---- 5. profiles that cannot be renormalised --------------------------------------------
@@ -176,14 +230,20 @@ TEST(CliHostile, ProfileChannelWithOnlyZeroWeights) {
     doc["materials"]["skin"]["profile"] =
         nlohmann::json::parse(R"({"gaussians":[{"variance_mm2":0.1,"weights":[1,0,1]}]})");
     writeScene(dir / "zero.json", doc);
-    expectRefused(dir, {"green weights all 0", render(dir / "zero.json", out), "zero.json",
-                        {"materials.skin.profile.gaussians", "every green weight is 0"}, out});
+    expectRefused(dir, {"green weights all 0",
+                        render(dir / "zero.json", out),
+                        "zero.json",
+                        {"materials.skin.profile.gaussians", "every green weight is 0"},
+                        out});
     // dermis fit does not write such a profile: green's profile underflows to 0 on every
     // fit sample, so its weights come out all 0 (exit 0 and a profile before).
     const fs::path json = dir / "fit.json";
-    expectRefused(dir, {"fit with an all-zero channel",
-                        "fit --model dipole --sigma-a 0.1,1e6,0.1 --sigma-s 1 --count 2 -q --json " + q(json), "fit",
-                        {"green weights are all 0"}, json});
+    expectRefused(
+        dir, {"fit with an all-zero channel",
+              "fit --model dipole --sigma-a 0.1,1e6,0.1 --sigma-s 1 --count 2 -q --json " + q(json),
+              "fit",
+              {"green weights are all 0"},
+              json});
 }
 
 // ---- 6. quantized POSITION ----------------------------------------------------------------
@@ -192,8 +252,11 @@ TEST(CliHostile, QuantizedPositionWithoutTheExtension) {
     const fs::path dir = testDir();
     const fs::path out = dir / "ao.png";
     writeText(dir / "ushort.gltf", triangleGltf("3", "", "", 5123));
-    const auto r = expectRefused(dir, {"UNSIGNED_SHORT POSITION", bake(dir / "ushort.gltf", out), "ushort.gltf",
-                                       {"POSITION must be FLOAT unless", "KHR_mesh_quantization"}, out});
+    const auto r = expectRefused(dir, {"UNSIGNED_SHORT POSITION",
+                                       bake(dir / "ushort.gltf", out),
+                                       "ushort.gltf",
+                                       {"POSITION must be FLOAT unless", "KHR_mesh_quantization"},
+                                       out});
     EXPECT_EQ(r.err.find("TEXCOORD"), std::string::npos) << r.err;
 }
 
@@ -217,7 +280,8 @@ TEST(CliHostile, OutputThroughSymlinks) {
     auto r = runDermis("fit --preset marble --count 2 -q --json " + q(dir / "full.json"));
     EXPECT_EQ(r.exitCode, 1) << r.err;
     EXPECT_EQ(lineCount(r.err), 1u) << r.err;
-    EXPECT_NE(r.err.find("full.json: cannot write (No space left on device)"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("full.json: cannot write (No space left on device)"), std::string::npos)
+        << r.err;
     EXPECT_TRUE(fs::is_symlink(dir / "full.json"));
     EXPECT_EQ(listTree(dir), before);
     // To a regular file: the file replaced, the link kept.
@@ -235,17 +299,27 @@ TEST(CliHostile, FitParamsErrorsStartWithTheFile) {
     const fs::path dir = testDir();
     const fs::path json = dir / "fit.json";
     writeText(dir / "neg.json", R"({"model": "dipole", "sigma_a": -0.1, "sigma_s_prime": 1})");
-    auto r = expectRefused(dir, {"negative sigma_a in params", "fit --params " + q(dir / "neg.json") + " --json " + q(json),
-                                 "neg.json", {"sigma_a"}, json});
+    auto r = expectRefused(dir, {"negative sigma_a in params",
+                                 "fit --params " + q(dir / "neg.json") + " --json " + q(json),
+                                 "neg.json",
+                                 {"sigma_a"},
+                                 json});
     EXPECT_EQ(r.err.rfind("dermis: " + (dir / "neg.json").string() + ": ", 0), 0u) << r.err;
     writeText(dir / "nosigma.json", R"({"model": "dipole", "sigma_s_prime": 1})");
-    r = expectRefused(dir, {"params without sigma_a", "fit --params " + q(dir / "nosigma.json") + " --json " + q(json),
-                            "nosigma.json", {"sigma_a is required"}, json});
+    r = expectRefused(dir, {"params without sigma_a",
+                            "fit --params " + q(dir / "nosigma.json") + " --json " + q(json),
+                            "nosigma.json",
+                            {"sigma_a is required"},
+                            json});
     EXPECT_EQ(r.err.rfind("dermis: " + (dir / "nosigma.json").string() + ": ", 0), 0u) << r.err;
-    writeText(dir / "pairs.json", R"({"model": "multipole", "sigma_a": 0.1, "sigma_s_prime": 1, "thickness_mm": 5,
+    writeText(dir / "pairs.json",
+              R"({"model": "multipole", "sigma_a": 0.1, "sigma_s_prime": 1, "thickness_mm": 5,
                                       "dipole_pairs": 10000000000})");
-    r = expectRefused(dir, {"dipole_pairs out of int", "fit --params " + q(dir / "pairs.json") + " --json " + q(json),
-                            "pairs.json", {"dipole_pairs", "10000000000"}, json});
+    r = expectRefused(dir, {"dipole_pairs out of int",
+                            "fit --params " + q(dir / "pairs.json") + " --json " + q(json),
+                            "pairs.json",
+                            {"dipole_pairs", "10000000000"},
+                            json});
     EXPECT_EQ(r.err.rfind("dermis: " + (dir / "pairs.json").string() + ": ", 0), 0u) << r.err;
 }
 
@@ -253,9 +327,14 @@ TEST(CliHostile, BakeSeedMustBeInRange) {
     const fs::path dir = testDir();
     const fs::path out = dir / "ao.png";
     writeText(dir / "tri.obj", std::string(kTriangleObj) + "f 1/1/1 2/2/1 3/3/1\n");
-    expectRefused(dir, {"--seed -1", bake(dir / "tri.obj", out, "--seed -1"), "--seed", {"'-1'", "integer"}, out});
-    expectRefused(dir, {"--seed 2^64", bake(dir / "tri.obj", out, "--seed 18446744073709551616"), "--seed",
-                        {"out of range"}, out});
+    expectRefused(
+        dir,
+        {"--seed -1", bake(dir / "tri.obj", out, "--seed -1"), "--seed", {"'-1'", "integer"}, out});
+    expectRefused(dir, {"--seed 2^64",
+                        bake(dir / "tri.obj", out, "--seed 18446744073709551616"),
+                        "--seed",
+                        {"out of range"},
+                        out});
     const auto r = runDermis(bake(dir / "tri.obj", out, "--seed 18446744073709551615"));
     EXPECT_EQ(r.exitCode, 0) << r.err;
 }
@@ -264,7 +343,10 @@ TEST(CliHostile, SetNumberThatOverflowsIsOutOfRange) {
     const fs::path dir = testDir();
     const fs::path out = dir / "out.png";
     writeScene(dir / "scene.json", planeScene());
-    const auto r = expectRefused(dir, {"--set units_mm=1e999", render(dir / "scene.json", out, "--set units_mm=1e999"),
-                                       "--set", {"units_mm", "out of range"}, out});
+    const auto r = expectRefused(dir, {"--set units_mm=1e999",
+                                       render(dir / "scene.json", out, "--set units_mm=1e999"),
+                                       "--set",
+                                       {"units_mm", "out of range"},
+                                       out});
     EXPECT_EQ(r.err.find("got string"), std::string::npos) << r.err;
 }

@@ -31,7 +31,8 @@ PngHeader readPngHeader(const fs::path& p) {
 }
 
 std::string trace(const dermis::test::CommandResult& r) {
-    return "\n  exit " + std::to_string(r.exitCode) + "\n  stderr: [" + r.err + "]\n  stdout: [" + r.out + "]";
+    return "\n  exit " + std::to_string(r.exitCode) + "\n  stderr: [" + r.err + "]\n  stdout: [" +
+           r.out + "]";
 }
 
 }  // namespace
@@ -49,7 +50,8 @@ TEST(CliRender, PngHasSignatureAndRequestedSize) {
     EXPECT_TRUE(h.ihdr) << "first chunk is not IHDR";
     EXPECT_EQ(h.width, 16u);
     EXPECT_EQ(h.height, 16u);
-    EXPECT_EQ(listTree(dir), (std::set<std::string>{"plane.json", "plane.png"})) << "temporaries left behind";
+    EXPECT_EQ(listTree(dir), (std::set<std::string>{"plane.json", "plane.png"}))
+        << "temporaries left behind";
 }
 
 TEST(CliRender, WidthHeightOptionsOverrideTheScene) {
@@ -59,7 +61,8 @@ TEST(CliRender, WidthHeightOptionsOverrideTheScene) {
     doc["render"]["height"] = 64;
     writeScene(dir / "plane.json", doc);
     const fs::path out = dir / "small.png";
-    const auto r = runDermis("render " + q(dir / "plane.json") + " --out " + q(out) + " --width 12 --height 8 -q");
+    const auto r = runDermis("render " + q(dir / "plane.json") + " --out " + q(out) +
+                             " --width 12 --height 8 -q");
     ASSERT_EQ(r.exitCode, 0) << trace(r);
     EXPECT_EQ(r.err, "") << "-q must print nothing on success";
     const PngHeader h = readPngHeader(out);
@@ -76,8 +79,10 @@ TEST(CliRender, ExrHasMagic) {
     ASSERT_EQ(r.exitCode, 0) << trace(r);
     const std::string bytes = readAll(out);
     ASSERT_GE(bytes.size(), 8u);
-    EXPECT_EQ(bytes.substr(0, 4), std::string("\x76\x2f\x31\x01", 4)) << "not an OpenEXR magic number";
-    EXPECT_EQ(listTree(dir), (std::set<std::string>{"plane.json", "plane.exr"})) << "temporaries left behind";
+    EXPECT_EQ(bytes.substr(0, 4), std::string("\x76\x2f\x31\x01", 4))
+        << "not an OpenEXR magic number";
+    EXPECT_EQ(listTree(dir), (std::set<std::string>{"plane.json", "plane.exr"}))
+        << "temporaries left behind";
 }
 
 // The intermediate views. blur:2 needs at least three levels: at 32² over a 100 mm plane
@@ -102,7 +107,8 @@ TEST_P(CliView, WritesTheSelectedImage) {
     doc["materials"]["skin"]["mix"] = 1.0;
     writeScene(dir / "plane.json", doc);
     const fs::path out = dir / "view.png";
-    const auto r = runDermis("render " + q(dir / "plane.json") + " --out " + q(out) + " --view " + q(std::string(c.view)));
+    const auto r = runDermis("render " + q(dir / "plane.json") + " --out " + q(out) + " --view " +
+                             q(std::string(c.view)));
     ASSERT_EQ(r.exitCode, 0) << trace(r);
     EXPECT_NE(r.err.find(std::string("view ") + c.view), std::string::npos) << trace(r);
     const dermis::io::Image8 img = dermis::io::loadImage8(out, 3);
@@ -112,19 +118,21 @@ TEST_P(CliView, WritesTheSelectedImage) {
     for (int ch = 0; ch < 3; ++ch) {
         const int expected = dermis::io::encodeSrgb8(static_cast<float>(c.linear[ch]));
         for (size_t i = 0; i < size_t(img.width) * img.height; ++i)
-            ASSERT_NEAR(int(img.pixels[i * 3 + ch]), expected, 2) << c.view << " channel " << ch << " pixel " << i;
+            ASSERT_NEAR(int(img.pixels[i * 3 + ch]), expected, 2)
+                << c.view << " channel " << ch << " pixel " << i;
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Views, CliView,
-                         ::testing::Values(ViewCase{"final", {0.6, 0.3, 0.15}}, ViewCase{"irradiance", {0.6, 0.3, 0.15}},
-                                           ViewCase{"blur:2", {0.6, 0.3, 0.15}}, ViewCase{"r", {0.6, 0.6, 0.6}},
-                                           ViewCase{"g", {0.3, 0.3, 0.3}}, ViewCase{"stretch", {0.18, 0.18, 0.0}}),
-                         [](const ::testing::TestParamInfo<ViewCase>& param) {
-                             std::string n = param.param.view;
-                             std::replace(n.begin(), n.end(), ':', '_');
-                             return n;
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Views, CliView,
+    ::testing::Values(ViewCase{"final", {0.6, 0.3, 0.15}}, ViewCase{"irradiance", {0.6, 0.3, 0.15}},
+                      ViewCase{"blur:2", {0.6, 0.3, 0.15}}, ViewCase{"r", {0.6, 0.6, 0.6}},
+                      ViewCase{"g", {0.3, 0.3, 0.3}}, ViewCase{"stretch", {0.18, 0.18, 0.0}}),
+    [](const ::testing::TestParamInfo<ViewCase>& param) {
+        std::string n = param.param.view;
+        std::replace(n.begin(), n.end(), ':', '_');
+        return n;
+    });
 
 TEST(CliRender, SetOverrideChangesTheOutput) {
     const fs::path dir = testDir();
@@ -146,7 +154,8 @@ TEST(CliBench, JsonAndTable) {
     const fs::path dir = testDir();
     writeScene(dir / "plane.json", planeScene());
     const fs::path json = dir / "bench.json";
-    const auto r = runDermis("bench " + q(dir / "plane.json") + " --frames 2 --warmup 1 --json " + q(json));
+    const auto r =
+        runDermis("bench " + q(dir / "plane.json") + " --frames 2 --warmup 1 --json " + q(json));
     ASSERT_EQ(r.exitCode, 0) << trace(r);
     EXPECT_NE(r.out.find("total"), std::string::npos) << "no total line in the table" << trace(r);
     EXPECT_NE(r.out.find("pass"), std::string::npos) << "no table header" << trace(r);
@@ -173,7 +182,8 @@ TEST(CliBench, JsonAndTable) {
         }
     }
     EXPECT_TRUE(doc["total_ms"].is_number());
-    EXPECT_EQ(listTree(dir), (std::set<std::string>{"plane.json", "bench.json"})) << "temporaries left behind";
+    EXPECT_EQ(listTree(dir), (std::set<std::string>{"plane.json", "bench.json"}))
+        << "temporaries left behind";
 }
 
 // No SCENE: the built-in default. The asset path is pinned for each case so the expected
@@ -183,8 +193,9 @@ TEST(CliDefaultScene, ProceduralWhenNoAssets) {
     fs::create_directories(dir / "no-assets");
     ScopedEnv env("DERMIS_ASSET_PATH", (dir / "no-assets").string());
     const fs::path out = dir / "default.png";
-    const auto r = runDermis("render --out " + q(out) +
-                             " --width 16 --height 16 --set render.irradiance_size=64 --set render.shadow_size=64");
+    const auto r = runDermis(
+        "render --out " + q(out) +
+        " --width 16 --height 16 --set render.irradiance_size=64 --set render.shadow_size=64");
     ASSERT_EQ(r.exitCode, 0) << trace(r);
     EXPECT_NE(r.err.find("procedural"), std::string::npos) << trace(r);
     EXPECT_EQ(r.err.find("head scene"), std::string::npos) << trace(r);
@@ -200,8 +211,9 @@ TEST(CliDefaultScene, HeadWhenAssetsFound) {
     const fs::path dir = testDir();
     ScopedEnv env("DERMIS_ASSET_PATH", assets->string());
     const fs::path out = dir / "default.png";
-    const auto r = runDermis("render --out " + q(out) +
-                             " --width 16 --height 16 --set render.irradiance_size=64 --set render.shadow_size=64");
+    const auto r = runDermis(
+        "render --out " + q(out) +
+        " --width 16 --height 16 --set render.irradiance_size=64 --set render.shadow_size=64");
     ASSERT_EQ(r.exitCode, 0) << trace(r);
     EXPECT_NE(r.err.find("head"), std::string::npos) << trace(r);
     EXPECT_EQ(r.err.find("procedural"), std::string::npos) << trace(r);
@@ -215,21 +227,24 @@ TEST(CliHelp, RootHelpListsCommandsAndCredits) {
     const auto r = runDermis("--help");
     ASSERT_EQ(r.exitCode, 0) << trace(r);
     for (const char* s : {"render", "bench", "fit", "Lee Perry-Smith", "CC BY 3.0"})
-        EXPECT_NE(r.out.find(s), std::string::npos) << "`dermis --help` lacks '" << s << "'" << trace(r);
+        EXPECT_NE(r.out.find(s), std::string::npos)
+            << "`dermis --help` lacks '" << s << "'" << trace(r);
 }
 
 TEST(CliHelp, RenderHelpListsEveryOption) {
     const auto r = runDermis("render --help");
     ASSERT_EQ(r.exitCode, 0) << trace(r);
     for (const char* s : {"--out", "--width", "--height", "--view", "--set", ".png", ".exr"})
-        EXPECT_NE(r.out.find(s), std::string::npos) << "`dermis render --help` lacks '" << s << "'" << trace(r);
+        EXPECT_NE(r.out.find(s), std::string::npos)
+            << "`dermis render --help` lacks '" << s << "'" << trace(r);
 }
 
 TEST(CliHelp, BenchHelpListsEveryOption) {
     const auto r = runDermis("bench --help");
     ASSERT_EQ(r.exitCode, 0) << trace(r);
     for (const char* s : {"--frames", "--warmup", "--width", "--height", "--json", "--set"})
-        EXPECT_NE(r.out.find(s), std::string::npos) << "`dermis bench --help` lacks '" << s << "'" << trace(r);
+        EXPECT_NE(r.out.find(s), std::string::npos)
+            << "`dermis bench --help` lacks '" << s << "'" << trace(r);
 }
 
 TEST(CliHelp, FitHelpMentionsCount) {

@@ -3,7 +3,6 @@
 // contract check (README §Commands: non-zero exit, one line on stderr that names the file
 // and the problem, never a crash, never a partial file left where the output should be).
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cctype>
@@ -12,6 +11,7 @@
 #include <fstream>
 #include <initializer_list>
 #include <iterator>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -67,7 +67,9 @@ inline std::string readAll(const fs::path& p) {
     return ss.str();
 }
 
-inline void writeScene(const fs::path& p, const nlohmann::json& doc) { writeText(p, doc.dump(2)); }
+inline void writeScene(const fs::path& p, const nlohmann::json& doc) {
+    writeText(p, doc.dump(2));
+}
 
 // Single-quotes a path or value for /bin/sh (runDermis appends args as given).
 inline std::string q(const std::string& s) {
@@ -80,22 +82,26 @@ inline std::string q(const std::string& s) {
     }
     return r + "'";
 }
-inline std::string q(const fs::path& p) { return q(p.string()); }
+inline std::string q(const fs::path& p) {
+    return q(p.string());
+}
 
 inline std::string lower(std::string s) {
     for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     return s;
 }
 
-inline size_t lineCount(const std::string& s) { return size_t(std::count(s.begin(), s.end(), '\n')); }
+inline size_t lineCount(const std::string& s) {
+    return size_t(std::count(s.begin(), s.end(), '\n'));
+}
 
 // Every regular file and folder below `root`, relative, dot-files (the writer's
 // temporaries are ".NAME.PID.N.tmp") included.
 inline std::set<std::string> listTree(const fs::path& root) {
     std::set<std::string> names;
     std::error_code ec;
-    for (auto it = fs::recursive_directory_iterator(root, ec); !ec && it != fs::recursive_directory_iterator();
-         it.increment(ec))
+    for (auto it = fs::recursive_directory_iterator(root, ec);
+         !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
         names.insert(fs::relative(it->path(), root).string());
     return names;
 }
@@ -118,18 +124,21 @@ inline CommandResult expectBadInput(const fs::path& dir, const BadInput& b) {
     const auto before = listTree(dir);
     CommandResult r = dermis::test::runDermis(b.args);
     const auto after = listTree(dir);
-    const std::string trace = "\n  exit " + std::to_string(r.exitCode) + "\n  stderr: [" + r.err + "]\n  stdout: [" +
-                              r.out + "]";
+    const std::string trace = "\n  exit " + std::to_string(r.exitCode) + "\n  stderr: [" + r.err +
+                              "]\n  stdout: [" + r.out + "]";
 
     EXPECT_NE(r.exitCode, 0) << "a bad input must exit non-zero" << trace;
     EXPECT_LT(r.exitCode, 128) << "the program was killed by a signal (crash)" << trace;
     EXPECT_EQ(lineCount(r.err), 1u) << "stderr must be exactly one line" << trace;
-    EXPECT_TRUE(!r.err.empty() && r.err.back() == '\n') << "stderr must be one complete line" << trace;
+    EXPECT_TRUE(!r.err.empty() && r.err.back() == '\n')
+        << "stderr must be one complete line" << trace;
     EXPECT_EQ(r.err.rfind("dermis: ", 0), 0u) << "the message must start with 'dermis: '" << trace;
     EXPECT_EQ(r.err.find("internal error"), std::string::npos)
         << "a bad input must be reported as such, not as an internal error" << trace;
-    EXPECT_EQ(r.err.find("wrote"), std::string::npos) << "a failed run must not report an output" << trace;
-    EXPECT_NE(r.err.find(b.file), std::string::npos) << "the message must name '" << b.file << "'" << trace;
+    EXPECT_EQ(r.err.find("wrote"), std::string::npos)
+        << "a failed run must not report an output" << trace;
+    EXPECT_NE(r.err.find(b.file), std::string::npos)
+        << "the message must name '" << b.file << "'" << trace;
     const std::string err = lower(r.err);
     for (const auto& word : b.words) {
         bool found = false;
@@ -140,11 +149,14 @@ inline CommandResult expectBadInput(const fs::path& dir, const BadInput& b) {
         EXPECT_TRUE(found) << "the message must say '" << word << "'" << trace;
     }
     if (!b.out.empty()) {
-        EXPECT_FALSE(fs::exists(b.out)) << "output " << b.out << " must not exist after a failed run" << trace;
+        EXPECT_FALSE(fs::exists(b.out))
+            << "output " << b.out << " must not exist after a failed run" << trace;
     }
     std::vector<std::string> added;
-    std::set_difference(after.begin(), after.end(), before.begin(), before.end(), std::back_inserter(added));
-    for (const auto& a : added) ADD_FAILURE() << "the failed run left '" << a << "' in " << dir << trace;
+    std::set_difference(after.begin(), after.end(), before.begin(), before.end(),
+                        std::back_inserter(added));
+    for (const auto& a : added)
+        ADD_FAILURE() << "the failed run left '" << a << "' in " << dir << trace;
     // Remove what a misbehaving run left so the next check starts from the same folder.
     std::error_code ignored;
     for (auto it = added.rbegin(); it != added.rend(); ++it) fs::remove_all(dir / *it, ignored);

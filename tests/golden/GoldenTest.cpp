@@ -4,13 +4,12 @@
 // Regenerate with scripts/update-goldens (DERMIS_UPDATE_GOLDENS=1).
 #include <gtest/gtest.h>
 
-#include <nlohmann/json.hpp>
-
 #include <cstdlib>
 #include <fstream>
+#include <nlohmann/json.hpp>
 
-#include "core/render/Renderer.h"
 #include "core/io/Image.h"
+#include "core/render/Renderer.h"
 #include "core/scene/SceneLoader.h"
 #include "platform/GlContext.h"
 #include "support/TestSupport.h"
@@ -19,11 +18,12 @@ using namespace dermis;
 
 namespace {
 
-const std::filesystem::path kGoldenDir = std::filesystem::path(DERMIS_SOURCE_DIR) / "tests" / "golden";
+const std::filesystem::path kGoldenDir =
+    std::filesystem::path(DERMIS_SOURCE_DIR) / "tests" / "golden";
 
 struct GoldenCase {
     const char* name;
-    const char* scene;   // relative to the source tree
+    const char* scene;  // relative to the source tree
     std::vector<std::string> overrides;
     bool needsAssets = true;  // false: renders on a clone without the demo assets
 };
@@ -36,13 +36,15 @@ struct Comparison {
 
 Comparison compare(const io::Image8& actual, const io::Image8& expected, int tolerance) {
     Comparison c;
-    c.diff = {actual.width, actual.height, 3, std::vector<uint8_t>(size_t(actual.width) * actual.height * 3, 0)};
+    c.diff = {actual.width, actual.height, 3,
+              std::vector<uint8_t>(size_t(actual.width) * actual.height * 3, 0)};
     size_t failing = 0;
     const size_t n = size_t(actual.width) * actual.height;
     for (size_t i = 0; i < n; ++i) {
         int worst = 0;
         for (int ch = 0; ch < 3; ++ch)
-            worst = std::max(worst, std::abs(int(actual.pixels[i * 4 + ch]) - int(expected.pixels[i * 4 + ch])));
+            worst = std::max(
+                worst, std::abs(int(actual.pixels[i * 4 + ch]) - int(expected.pixels[i * 4 + ch])));
         c.maxAbs = std::max(c.maxAbs, worst);
         if (worst > tolerance) ++failing;
         // Diff image: grey where equal, red scaled ×16 where different, full red beyond tolerance.
@@ -68,7 +70,8 @@ protected:
 TEST_P(Golden, MatchesReference) {
     const GoldenCase& c = GetParam();
     if (c.needsAssets && !test::findAssetDir("lee-perry-smith/LeePerrySmith.glb"))
-        GTEST_SKIP() << "demo assets not found on DERMIS_ASSET_PATH (set it to ../shared/assets or run scripts/fetch-assets)";
+        GTEST_SKIP() << "demo assets not found on DERMIS_ASSET_PATH (set it to ../shared/assets or "
+                        "run scripts/fetch-assets)";
     sContext->makeCurrent();
     Scene scene = loadScene(std::filesystem::path(DERMIS_SOURCE_DIR) / c.scene, c.overrides);
     gl::ShaderLibrary library;
@@ -81,43 +84,53 @@ TEST_P(Golden, MatchesReference) {
         io::writePng(reference, actual);
         GTEST_SKIP() << "reference written: " << reference;
     }
-    ASSERT_TRUE(std::filesystem::exists(reference)) << reference << " is missing; run scripts/update-goldens";
+    ASSERT_TRUE(std::filesystem::exists(reference))
+        << reference << " is missing; run scripts/update-goldens";
     const io::Image8 expected = io::loadImage8(reference, 4);
     ASSERT_EQ(expected.width, actual.width);
     ASSERT_EQ(expected.height, actual.height);
 
     std::ifstream tolIn(kGoldenDir / "tolerances.json");
     const nlohmann::json tolerances = nlohmann::json::parse(tolIn);
-    ASSERT_TRUE(tolerances.contains(c.name)) << "no tolerance for " << c.name << " in tolerances.json";
+    ASSERT_TRUE(tolerances.contains(c.name))
+        << "no tolerance for " << c.name << " in tolerances.json";
     const auto& tol = tolerances[c.name];
     const Comparison cmp = compare(actual, expected, tol["max_abs"].get<int>());
-    std::printf("[ measure  ] %s: max |Δ| = %d codes, %.4f %% of pixels beyond %d\n", c.name, cmp.maxAbs,
-                100.0 * cmp.failFraction, tol["max_abs"].get<int>());
+    std::printf("[ measure  ] %s: max |Δ| = %d codes, %.4f %% of pixels beyond %d\n", c.name,
+                cmp.maxAbs, 100.0 * cmp.failFraction, tol["max_abs"].get<int>());
     if (cmp.failFraction > tol["fail_fraction"].get<double>()) {
         const auto out = test::scratchDir(std::string("golden_") + c.name);
         io::writePng(out / "actual.png", actual);
         io::writePng(out / "diff.png", cmp.diff);
-        ADD_FAILURE() << c.name << ": " << 100.0 * cmp.failFraction << " % of pixels differ by more than "
-                      << tol["max_abs"] << " codes (allowed " << 100.0 * tol["fail_fraction"].get<double>()
-                      << " %; " << tol["why"].get<std::string>() << ")\n  reference: " << reference
-                      << "\n  actual:    " << (out / "actual.png") << "\n  diff:      " << (out / "diff.png");
+        ADD_FAILURE() << c.name << ": " << 100.0 * cmp.failFraction
+                      << " % of pixels differ by more than " << tol["max_abs"] << " codes (allowed "
+                      << 100.0 * tol["fail_fraction"].get<double>() << " %; "
+                      << tol["why"].get<std::string>() << ")\n  reference: " << reference
+                      << "\n  actual:    " << (out / "actual.png")
+                      << "\n  diff:      " << (out / "diff.png");
     }
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Scenes, Golden,
     ::testing::Values(
-        GoldenCase{"head_default", "scenes/head.json",
-                   {"render.width=256", "render.height=256", "render.irradiance_size=512", "render.shadow_size=512"}},
-        GoldenCase{"head_profile_none", "scenes/head.json",
-                   {"render.width=256", "render.height=256", "render.irradiance_size=512", "render.shadow_size=512",
-                    "materials.skin.profile=none"}},
-        GoldenCase{"head_irradiance", "scenes/head.json",
-                   {"render.width=256", "render.height=256", "render.irradiance_size=256", "render.shadow_size=512",
-                    "render.view=irradiance"}},
+        GoldenCase{"head_default",
+                   "scenes/head.json",
+                   {"render.width=256", "render.height=256", "render.irradiance_size=512",
+                    "render.shadow_size=512"}},
+        GoldenCase{"head_profile_none",
+                   "scenes/head.json",
+                   {"render.width=256", "render.height=256", "render.irradiance_size=512",
+                    "render.shadow_size=512", "materials.skin.profile=none"}},
+        GoldenCase{"head_irradiance",
+                   "scenes/head.json",
+                   {"render.width=256", "render.height=256", "render.irradiance_size=256",
+                    "render.shadow_size=512", "render.view=irradiance"}},
         // The whole pipeline (shadows, stretch, the blur chain, KSK, output) on the built-in
         // procedural scene, which needs no assets: the end-to-end check of a bare clone.
-        GoldenCase{"procedural_default", "scenes/procedural.json",
-                   {"render.width=192", "render.height=192", "render.irradiance_size=256", "render.shadow_size=512"},
+        GoldenCase{"procedural_default",
+                   "scenes/procedural.json",
+                   {"render.width=192", "render.height=192", "render.irradiance_size=256",
+                    "render.shadow_size=512"},
                    false}),
     [](const auto& info) { return std::string(info.param.name); });

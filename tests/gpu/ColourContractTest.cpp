@@ -21,7 +21,8 @@ Probe renderCentre(const nlohmann::json& doc, gl::ShaderLibrary& lib) {
     const io::ImageF hdr = r.readRadiance();
     const io::Image8 png = r.readOutput8();
     const size_t i = (size_t(hdr.height / 2) * hdr.width + hdr.width / 2) * 4;
-    return {{hdr.pixels[i], hdr.pixels[i + 1], hdr.pixels[i + 2]}, {png.pixels[i], png.pixels[i + 1], png.pixels[i + 2]}};
+    return {{hdr.pixels[i], hdr.pixels[i + 1], hdr.pixels[i + 2]},
+            {png.pixels[i], png.pixels[i + 1], png.pixels[i + 2]}};
 }
 }  // namespace
 
@@ -40,14 +41,16 @@ TEST_P(ColourContract, FlatLitSurfaceGivesAlbedoTimesIntensity) {
             const float expected = a[c] * intensity;
             // RGBA16F holds 11 significant bits: relative error ≤ 2^-11 ≈ 5e-4, plus the
             // diffusion chain's fp16 sums (≤ 6 levels).
-            EXPECT_NEAR(p.radiance[c], expected, 2e-3f * std::max(expected, 1.0f)) << profile << " channel " << c;
+            EXPECT_NEAR(p.radiance[c], expected, 2e-3f * std::max(expected, 1.0f))
+                << profile << " channel " << c;
             // PNG: the sRGB encoding of a·I, clamped to [0, 1]; ±1 code for GPU rounding.
             EXPECT_NEAR(p.png[c], io::encodeSrgb8(expected), 1) << profile << " channel " << c;
         }
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Profiles, ColourContract, ::testing::Values("none", "gpu-gems-3", "gdc-2007"),
+INSTANTIATE_TEST_SUITE_P(Profiles, ColourContract,
+                         ::testing::Values("none", "gpu-gems-3", "gdc-2007"),
                          [](const ::testing::TestParamInfo<const char*>& param) {
                              std::string n = param.param;
                              std::replace(n.begin(), n.end(), '-', '_');
@@ -56,7 +59,8 @@ INSTANTIATE_TEST_SUITE_P(Profiles, ColourContract, ::testing::Values("none", "gp
 
 TEST_F(GpuTest, SrgbEncodeOfKnownValues) {
     // Linear 0.5 → 188, 0.2140 → 128, 0.0031308 → 0.04045·255 ≈ 10 (IEC 61966-2-1).
-    for (const auto& [linear, code] : std::vector<std::pair<float, int>>{{0.5f, 188}, {0.214041f, 128}, {0.0031308f, 10}, {1.0f, 255}}) {
+    for (const auto& [linear, code] : std::vector<std::pair<float, int>>{
+             {0.5f, 188}, {0.214041f, 128}, {0.0031308f, 10}, {1.0f, 255}}) {
         auto doc = test::flatPlaneScene(8, 64);
         doc["materials"]["skin"]["albedo"] = {linear, linear, linear};
         const Probe p = renderCentre(doc, library());

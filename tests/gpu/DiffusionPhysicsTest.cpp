@@ -13,7 +13,9 @@ using dermis::test::GpuTest;
 
 namespace {
 
-double phi(double x) { return 0.5 * std::erfc(-x / std::numbers::sqrt2); }
+double phi(double x) {
+    return 0.5 * std::erfc(-x / std::numbers::sqrt2);
+}
 
 // Albedo image: white where x < 0.5 (texel columns), black beyond; one row suffices
 // in principle but we keep it square so mipmapping is ordinary.
@@ -22,14 +24,16 @@ std::filesystem::path writeEdgeAlbedo(const std::filesystem::path& dir, int size
     img.pixels.resize(size_t(size) * size * 3);
     for (int y = 0; y < size; ++y)
         for (int x = 0; x < size; ++x)
-            for (int c = 0; c < 3; ++c) img.pixels[(size_t(y) * size + x) * 3 + c] = x < size / 2 ? 255 : 0;
+            for (int c = 0; c < 3; ++c)
+                img.pixels[(size_t(y) * size + x) * 3 + c] = x < size / 2 ? 255 : 0;
     auto p = dir / "edge.png";
     io::writePng(p, img);
     return p;
 }
 
 // D(texel) = Σ_i w_i ⊙ level_(l(i)) read back from the renderer's UV targets (row y).
-std::vector<glm::vec3> combinedRow(const Renderer& r, const physics::GaussianSum& profile, int row) {
+std::vector<glm::vec3> combinedRow(const Renderer& r, const physics::GaussianSum& profile,
+                                   int row) {
     const UvTargets* uv = r.uvTargets(0);
     const int n = uv->sizeTexels;
     std::vector<std::vector<float>> levels;
@@ -40,7 +44,8 @@ std::vector<glm::vec3> combinedRow(const Renderer& r, const physics::GaussianSum
         const auto& level = levels[uv->plan.plan.termLevel[i]];
         for (int x = 0; x < n; ++x) {
             const size_t k = (size_t(row) * n + x) * 4;
-            out[x] += glm::vec3(normalized.terms[i].weightsRgb) * glm::vec3(level[k], level[k + 1], level[k + 2]);
+            out[x] += glm::vec3(normalized.terms[i].weightsRgb) *
+                      glm::vec3(level[k], level[k + 1], level[k + 2]);
         }
     }
     return out;
@@ -68,7 +73,8 @@ TEST_P(EdgeResponse, MatchesSumOfGaussians) {
     doc["materials"]["skin"]["mix"] = 1.0;
     nlohmann::json gaussians = nlohmann::json::array();
     for (const auto& t : c.profile.terms)
-        gaussians.push_back({{"variance_mm2", t.varianceMm2}, {"weights", {t.weightsRgb.x, t.weightsRgb.y, t.weightsRgb.z}}});
+        gaussians.push_back({{"variance_mm2", t.varianceMm2},
+                             {"weights", {t.weightsRgb.x, t.weightsRgb.y, t.weightsRgb.z}}});
     doc["materials"]["skin"]["profile"] = {{"gaussians", gaussians}};
     Renderer r(parseScene(doc, {}), library());
     r.render();
@@ -87,13 +93,15 @@ TEST_P(EdgeResponse, MatchesSumOfGaussians) {
                 const double sigma = std::sqrt(t.varianceMm2);
                 // The albedo edge itself is box-filtered over a texel: treat terms below a
                 // texel as the unblurred step sampled at the texel centre.
-                expected += t.weightsRgb[ch] * (sigma < 0.5 * mmPerTexel ? (xMm < 0 ? 1.0 : 0.0) : phi(-xMm / sigma));
+                expected += t.weightsRgb[ch] *
+                            (sigma < 0.5 * mmPerTexel ? (xMm < 0 ? 1.0 : 0.0) : phi(-xMm / sigma));
             }
             maxErr = std::max(maxErr, std::abs(double(row[x][ch]) - expected));
         }
     }
     RecordProperty("max_abs_error_fraction_of_plateau", std::to_string(maxErr));
-    std::printf("[ measure  ] %s: max |D − Σ w Φ| over ±4σ_max = %.4f of the plateau\n", c.name, maxErr);
+    std::printf("[ measure  ] %s: max |D − Σ w Φ| over ±4σ_max = %.4f of the plateau\n", c.name,
+                maxErr);
     // Bound: 2 % of the plateau (the 7-tap kernel is a binned Gaussian, fp16 storage).
     EXPECT_LE(maxErr, 0.02);
 }

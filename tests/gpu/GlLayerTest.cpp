@@ -3,17 +3,19 @@
 #include <type_traits>
 
 #include "GpuFixture.h"
-#include "core/physics/Error.h"
-#include "core/gl/Program.h"
 #include "core/gl/Buffer.h"
 #include "core/gl/Framebuffer.h"
+#include "core/gl/Program.h"
 #include "core/gl/Texture.h"
+#include "core/physics/Error.h"
 
 using namespace dermis;
 using dermis::test::GpuTest;
 
-static_assert(!std::is_copy_constructible_v<gl::Texture> && !std::is_copy_assignable_v<gl::Texture>);
-static_assert(std::is_nothrow_move_constructible_v<gl::Texture> && std::is_nothrow_move_assignable_v<gl::Buffer>);
+static_assert(!std::is_copy_constructible_v<gl::Texture> &&
+              !std::is_copy_assignable_v<gl::Texture>);
+static_assert(std::is_nothrow_move_constructible_v<gl::Texture> &&
+              std::is_nothrow_move_assignable_v<gl::Buffer>);
 static_assert(!std::is_copy_constructible_v<gl::Program>);
 
 TEST_F(GpuTest, MoveTransfersOwnershipAndDestructionDeletes) {
@@ -83,10 +85,13 @@ TEST_F(GpuTest, ShaderErrorsNameTheFileAndLine) {
 TEST_F(GpuTest, CompileErrorThrowsWithFileNameAndDriverLog) {
     const auto dir = test::scratchDir("BrokenShader");
     std::filesystem::create_directories(dir / "blur");
-    std::ofstream(dir / "blur" / "separable.frag") << "out vec4 c;\nvoid main() {\n  c = vec4(undefinedThing);\n}\n";
+    std::ofstream(dir / "blur" / "separable.frag")
+        << "out vec4 c;\nvoid main() {\n  c = vec4(undefinedThing);\n}\n";
     gl::ShaderLibrary lib(dir);
     try {
-        gl::Program(lib, {.label = "broken", .vertex = "common/fullscreen.vert", .fragment = "blur/separable.frag"});
+        gl::Program(lib, {.label = "broken",
+                          .vertex = "common/fullscreen.vert",
+                          .fragment = "blur/separable.frag"});
         FAIL() << "a broken shader built";
     } catch (const Error& e) {
         const std::string msg = e.what();
@@ -101,11 +106,13 @@ TEST_F(GpuTest, CompileErrorInAnIncludeNamesTheIncludedFile) {
     std::filesystem::create_directories(dir / "common");
     {
         std::ofstream out(dir / "common" / "material.glsl");
-        out << gl::ShaderLibrary().source("common/material.glsl") << "\nfloat brokenHere = undefinedSymbol;\n";
+        out << gl::ShaderLibrary().source("common/material.glsl")
+            << "\nfloat brokenHere = undefinedSymbol;\n";
     }
     gl::ShaderLibrary lib(dir);
     try {
-        gl::Program(lib, {.label = "broken", .vertex = "irradiance/uv_space.vert",
+        gl::Program(lib, {.label = "broken",
+                          .vertex = "irradiance/uv_space.vert",
                           .fragment = "irradiance/irradiance.frag"});
         FAIL() << "a broken include built";
     } catch (const Error& e) {
@@ -134,8 +141,11 @@ TEST_F(GpuTest, FramebufferIsCheckedWhenBuiltAndRefusesFeedback) {
 }
 
 TEST_F(GpuTest, UnknownUniformNameIsAnErrorUnderStrictChecks) {
-    ASSERT_TRUE(gl::strictUniformChecks()) << "the GPU tests run with strict uniform checks (GpuFixture.h)";
-    gl::Program p(library(), {.label = "output", .vertex = "common/fullscreen.vert", .fragment = "output/output.frag"});
+    ASSERT_TRUE(gl::strictUniformChecks())
+        << "the GPU tests run with strict uniform checks (GpuFixture.h)";
+    gl::Program p(
+        library(),
+        {.label = "output", .vertex = "common/fullscreen.vert", .fragment = "output/output.frag"});
     EXPECT_TRUE(p.declaredUniforms().contains("uExposureScale"));
     EXPECT_NO_THROW(p.set("uExposureScale", 1.0f));
     try {
@@ -150,9 +160,9 @@ TEST_F(GpuTest, UnknownUniformNameIsAnErrorUnderStrictChecks) {
 // what a renderer built from the edited scene renders, and must not rebuild more than it needs.
 struct SceneEdit {
     const char* name;
-    const char* key;        // JSON pointer into the scene document
+    const char* key;  // JSON pointer into the scene document
     nlohmann::json value;
-    bool keepsUvTargets;    // the UV targets (and so the stretch chain) survive the edit
+    bool keepsUvTargets;  // the UV targets (and so the stretch chain) survive the edit
     bool keepsScreenTargets;
 };
 
@@ -181,18 +191,20 @@ TEST_P(SetScenePath, MatchesAFreshRenderer) {
 
 INSTANTIATE_TEST_SUITE_P(
     Edits, SetScenePath,
-    ::testing::Values(SceneEdit{"light_intensity", "/lights/0/intensity", 1.5, true, true},
-                      SceneEdit{"mix", "/materials/skin/mix", 0.9, true, true},
-                      SceneEdit{"output_width", "/render/width", 24, true, false},
-                      SceneEdit{"irradiance_size", "/render/irradiance_size", 64, false, true},
-                      SceneEdit{"profile", "/materials/skin/profile", "gdc-2007", false, true},
-                      SceneEdit{"seams", "/render/seams", "dilate", false, true},
-                      SceneEdit{"albedo_reupload", "/materials/skin/albedo", {0.2, 0.7, 0.4}, false, false}),
+    ::testing::Values(
+        SceneEdit{"light_intensity", "/lights/0/intensity", 1.5, true, true},
+        SceneEdit{"mix", "/materials/skin/mix", 0.9, true, true},
+        SceneEdit{"output_width", "/render/width", 24, true, false},
+        SceneEdit{"irradiance_size", "/render/irradiance_size", 64, false, true},
+        SceneEdit{"profile", "/materials/skin/profile", "gdc-2007", false, true},
+        SceneEdit{"seams", "/render/seams", "dilate", false, true},
+        SceneEdit{"albedo_reupload", "/materials/skin/albedo", {0.2, 0.7, 0.4}, false, false}),
     [](const auto& info) { return std::string(info.param.name); });
 
 TEST_F(GpuTest, FailedSetSceneKeepsThePreviousScene) {
     auto doc = test::flatPlaneScene(16, 32);
-    doc["materials"]["skin"]["profile"] = {{"gaussians", {{{"variance_mm2", 1.0}, {"weights", {1, 1, 1}}}}}};
+    doc["materials"]["skin"]["profile"] = {
+        {"gaussians", {{{"variance_mm2", 1.0}, {"weights", {1, 1, 1}}}}}};
     Renderer r(parseScene(doc, {}), library());
     r.render();
     const io::ImageF before = r.readRadiance();
@@ -202,5 +214,6 @@ TEST_F(GpuTest, FailedSetSceneKeepsThePreviousScene) {
     EXPECT_EQ(r.scene().render.view, "final");
     r.render();
     const io::ImageF after = r.readRadiance();
-    for (size_t i = 0; i < before.pixels.size(); ++i) ASSERT_FLOAT_EQ(before.pixels[i], after.pixels[i]) << i;
+    for (size_t i = 0; i < before.pixels.size(); ++i)
+        ASSERT_FLOAT_EQ(before.pixels[i], after.pixels[i]) << i;
 }

@@ -3,15 +3,14 @@
 // GPU tests, plus helpers to build small scenes in code.
 #include <gtest/gtest.h>
 
-#include <nlohmann/json.hpp>
-
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 
-#include "core/render/Renderer.h"
 #include "core/gl/Program.h"
 #include "core/gl/ShaderLibrary.h"
 #include "core/io/Image.h"
+#include "core/render/Renderer.h"
 #include "core/scene/SceneLoader.h"
 #include "platform/GlContext.h"
 #include "support/TestSupport.h"

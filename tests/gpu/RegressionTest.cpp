@@ -17,7 +17,9 @@ using dermis::test::GpuTest;
 
 namespace {
 
-double phi(double x) { return 0.5 * std::erfc(-x / std::numbers::sqrt2); }
+double phi(double x) {
+    return 0.5 * std::erfc(-x / std::numbers::sqrt2);
+}
 
 // Albedo 1 for texel columns x < size/2, exactly 0 beyond.
 std::filesystem::path writeBlackWhiteStep(const std::filesystem::path& dir, int size) {
@@ -33,8 +35,8 @@ std::filesystem::path writeBlackWhiteStep(const std::filesystem::path& dir, int 
 nlohmann::json profileJson(const physics::GaussianSum& profile) {
     nlohmann::json gaussians = nlohmann::json::array();
     for (const auto& t : profile.terms)
-        gaussians.push_back(
-            {{"variance_mm2", t.varianceMm2}, {"weights", {t.weightsRgb.x, t.weightsRgb.y, t.weightsRgb.z}}});
+        gaussians.push_back({{"variance_mm2", t.varianceMm2},
+                             {"weights", {t.weightsRgb.x, t.weightsRgb.y, t.weightsRgb.z}}});
     return {{"gaussians", gaussians}};
 }
 
@@ -77,13 +79,15 @@ TEST_P(BlackAlbedoStep, MatchesStepResponse) {
             double scattered = 0.0;  // Σ w Φ(−x/σ): the step response of the profile
             for (const auto& t : white.terms) {
                 const double sigma = std::sqrt(t.varianceMm2);
-                scattered += t.weightsRgb[ch] * (sigma < 0.5 * mmPerTexel ? albedo : phi(-xMm / sigma));
+                scattered +=
+                    t.weightsRgb[ch] * (sigma < 0.5 * mmPerTexel ? albedo : phi(-xMm / sigma));
             }
             const double expected = mix == 0.0   ? albedo
                                     : mix == 1.0 ? scattered
                                                  : scattered * std::pow(albedo, 1.0 - mix);
             const double got = img.pixels[(size_t(y) * img.width + x) * 4 + ch];
-            if (std::getenv("DERMIS_DEBUG_STEP") && ch == 0) std::printf("%d %.4f %.4f\n", x, got, expected);
+            if (std::getenv("DERMIS_DEBUG_STEP") && ch == 0)
+                std::printf("%d %.4f %.4f\n", x, got, expected);
             maxErr = std::max(maxErr, std::abs(got - expected));
         }
     }
@@ -91,9 +95,10 @@ TEST_P(BlackAlbedoStep, MatchesStepResponse) {
     EXPECT_LE(maxErr, 0.01);
 }
 
-INSTANTIATE_TEST_SUITE_P(Mix, BlackAlbedoStep, ::testing::Values(0.0, 0.5, 1.0), [](const auto& info) {
-    return "mix_" + std::to_string(int(std::lround(info.param * 100)));
-});
+INSTANTIATE_TEST_SUITE_P(Mix, BlackAlbedoStep, ::testing::Values(0.0, 0.5, 1.0),
+                         [](const auto& info) {
+                             return "mix_" + std::to_string(int(std::lround(info.param * 100)));
+                         });
 
 // ---- 2. seams diagonal to the texel grid ------------------------------------------
 
@@ -139,7 +144,8 @@ TEST_P(DiagonalSeam, DefaultModeShowsNoLine) {
     const SeamCase& c = GetParam();
     const auto dir = test::scratchDir(std::string("DiagonalSeam_") + c.name);
     auto doc = test::flatPlaneScene(c.pixels, 256);
-    doc["objects"][0] = {{"mesh", writeRotatedIslands(dir, c.degrees).string()}, {"material", "skin"}};
+    doc["objects"][0] = {{"mesh", writeRotatedIslands(dir, c.degrees).string()},
+                         {"material", "skin"}};
     doc["materials"]["skin"]["profile"] = "gpu-gems-3";
     doc["units_mm"] = 0.5;
     doc["render"].erase("seams");  // the default
@@ -159,7 +165,8 @@ TEST_P(DiagonalSeam, DefaultModeShowsNoLine) {
         }
     const double dip = 1.0 - lo / plateau;
     if (std::getenv("DERMIS_DEBUG_SEAM")) {
-        io::Image8 map{img.width, img.height, 3, std::vector<uint8_t>(size_t(img.width) * img.height * 3)};
+        io::Image8 map{img.width, img.height, 3,
+                       std::vector<uint8_t>(size_t(img.width) * img.height * 3)};
         for (size_t i = 0; i < size_t(img.width) * img.height; ++i) {
             const double d = 1.0 - img.pixels[i * 4] / plateau;
             map.pixels[i * 3] = static_cast<uint8_t>(std::clamp(d * 255.0 / 0.02, 0.0, 255.0));
@@ -168,7 +175,8 @@ TEST_P(DiagonalSeam, DefaultModeShowsNoLine) {
         io::writePng(dir / "dip.png", map);
         std::printf("[ debug    ] %s\n", (dir / "dip.png").c_str());
     }
-    std::printf("[ measure  ] %s: dip %.4f at pixel (%d, %d)\n", c.name, dip, where % img.width, where / img.width);
+    std::printf("[ measure  ] %s: dip %.4f at pixel (%d, %d)\n", c.name, dip, where % img.width,
+                where / img.width);
     EXPECT_LE(dip, 0.005);
 }
 
@@ -196,7 +204,8 @@ TEST_F(GpuTest, ProfileOfMaximumTermCountRenders) {
     EXPECT_EQ(r.uvTargets(0)->irradiance.size(), size_t(kMaxProfileGaussians) + 1);
     const io::ImageF img = r.readRadiance();
     const size_t centre = (size_t(16) * img.width + 16) * 4;
-    for (int ch = 0; ch < 3; ++ch) EXPECT_NEAR(img.pixels[centre + ch], 0.5, 0.005) << "channel " << ch;
+    for (int ch = 0; ch < 3; ++ch)
+        EXPECT_NEAR(img.pixels[centre + ch], 0.5, 0.005) << "channel " << ch;
 }
 
 // Lobes beyond the fourth used to be dropped: with all the weight in lobes
@@ -210,7 +219,8 @@ TEST_F(GpuTest, AllSpecularLobesContribute) {
         for (int j = 0; j < kMaxSpecularLobes; ++j) {
             const bool carries = weightInLastLobes ? j >= kMaxSpecularLobes - 4 : j < 4;
             const int k = weightInLastLobes ? j - (kMaxSpecularLobes - 4) : j;
-            lobes.push_back({{"weight", carries ? 0.25 : 0.0}, {"roughness", carries ? 0.2 + 0.1 * k : 0.5}});
+            lobes.push_back(
+                {{"weight", carries ? 0.25 : 0.0}, {"roughness", carries ? 0.2 + 0.1 * k : 0.5}});
         }
         doc["materials"]["skin"]["specular"] = {{"model", "ksk"}, {"lobes", lobes}};
         doc["render"]["view"] = "specular";
@@ -233,7 +243,8 @@ TEST_F(GpuTest, AllSpecularLobesContribute) {
 // result matches the stretch the plane has: 1/0.390625 texels per mm everywhere.
 TEST_F(GpuTest, SplitStretchStepReadsNoTextureItWrites) {
     auto doc = test::flatPlaneScene(16, 256);
-    doc["materials"]["skin"]["profile"] = {{"gaussians", {{{"variance_mm2", 16.0}, {"weights", {1, 1, 1}}}}}};
+    doc["materials"]["skin"]["profile"] = {
+        {"gaussians", {{{"variance_mm2", 16.0}, {"weights", {1, 1, 1}}}}}};
     doc["materials"]["skin"]["mix"] = 1.0;
     Renderer r(parseScene(doc, {}), library());
     const UvTargets* uv = r.uvTargets(0);
@@ -252,7 +263,8 @@ TEST_F(GpuTest, SplitStretchStepReadsNoTextureItWrites) {
 
 TEST_F(GpuTest, ViewBeyondProfileLevelsIsRefusedWhenSceneIsSet) {
     auto doc = test::flatPlaneScene(16, 64);
-    doc["materials"]["skin"]["profile"] = {{"gaussians", {{{"variance_mm2", 1.0}, {"weights", {1, 1, 1}}}}}};
+    doc["materials"]["skin"]["profile"] = {
+        {"gaussians", {{{"variance_mm2", 1.0}, {"weights", {1, 1, 1}}}}}};
     doc["render"]["view"] = "blur:3";
     try {
         Renderer r(parseScene(doc, {}), library());
@@ -270,14 +282,16 @@ TEST_F(GpuTest, ViewBeyondProfileLevelsIsRefusedWhenSceneIsSet) {
 TEST_F(GpuTest, MeshCoveringNoTexelIsRefusedWhenSceneIsSet) {
     const auto dir = test::scratchDir("NoCoverage");
     auto p = dir / "outside.obj";
-    std::ofstream(p) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 2 2\nvt 3 2\nvt 2 3\nvn 0 0 1\nf 1/1/1 2/2/1 3/3/1\n";
+    std::ofstream(p)
+        << "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 2 2\nvt 3 2\nvt 2 3\nvn 0 0 1\nf 1/1/1 2/2/1 3/3/1\n";
     auto doc = test::flatPlaneScene(16, 64);
     doc["objects"][0] = {{"mesh", p.string()}, {"material", "skin"}};
     doc["materials"]["skin"]["profile"] = "gpu-gems-3";
     EXPECT_THROW(Renderer(parseScene(doc, {}), library()), Error);
 }
 
-// ---- the GPU blur against the CPU reference (docs/architecture.md §Tests) --------------------------------
+// ---- the GPU blur against the CPU reference (docs/architecture.md §Tests)
+// --------------------------------
 
 // One separable step of BlurChainPass on an irregular image and an irregular chart mask,
 // against physics::blurSeparable (the sampling model written out on the CPU): equal to
@@ -309,8 +323,10 @@ TEST_F(GpuTest, BlurStepMatchesCpuReference) {
         auto texture = [n](GLenum format, const char* label) {
             return gl::Texture({.internalFormat = format, .width = n, .height = n}, label);
         };
-        gl::Texture source = texture(GL_RGBA16F, "test source"), coverage = texture(GL_R8, "test coverage");
-        gl::Texture scratch = texture(GL_RGBA16F, "test scratch"), destination = texture(GL_RGBA16F, "test dest");
+        gl::Texture source = texture(GL_RGBA16F, "test source"),
+                    coverage = texture(GL_R8, "test coverage");
+        gl::Texture scratch = texture(GL_RGBA16F, "test scratch"),
+                    destination = texture(GL_RGBA16F, "test dest");
         source.upload(GL_RGBA, GL_FLOAT, premultiplied.data());
         coverage.upload(GL_RED, GL_FLOAT, mask.data());
         gl::Framebuffer scratchFb({{GL_COLOR_ATTACHMENT0, &scratch}}, "test scratch");
@@ -324,15 +340,17 @@ TEST_F(GpuTest, BlurStepMatchesCpuReference) {
         step.deltaSigmaMm = spacingTexels / physics::kSpacingCompensation;
         pass.blurStep(step, scratchFb, scratch, destinationFb);
         const std::vector<float> gpu = destination.readFloat(4);
-        const std::vector<glm::vec4> cpu =
-            physics::blurSeparable(premultiplied, n, n, spacingTexels, spacingTexels, useMask ? &mask : nullptr);
+        const std::vector<glm::vec4> cpu = physics::blurSeparable(
+            premultiplied, n, n, spacingTexels, spacingTexels, useMask ? &mask : nullptr);
         double maxErr = 0.0;
         for (size_t i = 0; i < cpu.size(); ++i) {
             if (useMask && mask[i] < 0.5f) continue;  // the GPU writes 0 there, the CPU copies
-            for (int c = 0; c < 3; ++c) maxErr = std::max(maxErr, std::abs(double(gpu[i * 4 + c]) - cpu[i][c]));
+            for (int c = 0; c < 3; ++c)
+                maxErr = std::max(maxErr, std::abs(double(gpu[i * 4 + c]) - cpu[i][c]));
         }
-        std::printf("[ measure  ] blur step, spacing %.1f texels, mask %s: max |GPU − CPU| = %.5f\n", spacingTexels,
-                    useMask ? "on" : "off", maxErr);
+        std::printf(
+            "[ measure  ] blur step, spacing %.1f texels, mask %s: max |GPU − CPU| = %.5f\n",
+            spacingTexels, useMask ? "on" : "off", maxErr);
         EXPECT_LE(maxErr, 3e-3);
     }
 }

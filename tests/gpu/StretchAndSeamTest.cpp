@@ -12,7 +12,8 @@ namespace {
 // A flat strip whose world x = L·u²: the parametrisation stretches along U by
 // dx/du = 2Lu, a factor 4 between u = 0.2 and u = 0.8. V is uniform. OBJ v is flipped
 // by the loader; the strip is symmetric in v so that doesn't matter.
-std::filesystem::path writeQuadraticStrip(const std::filesystem::path& dir, double lengthUnits, double heightUnits) {
+std::filesystem::path writeQuadraticStrip(const std::filesystem::path& dir, double lengthUnits,
+                                          double heightUnits) {
     const int nu = 128, nv = 4;
     auto p = dir / "strip.obj";
     std::ofstream out(p);
@@ -27,14 +28,17 @@ std::filesystem::path writeQuadraticStrip(const std::filesystem::path& dir, doub
     for (int j = 0; j < nv; ++j)
         for (int i = 0; i < nu; ++i) {
             int a = idx(i, j), b = idx(i + 1, j), c = idx(i + 1, j + 1), d = idx(i, j + 1);
-            out << "f " << a << "/" << a << "/1 " << b << "/" << b << "/1 " << c << "/" << c << "/1\n";
-            out << "f " << a << "/" << a << "/1 " << c << "/" << c << "/1 " << d << "/" << d << "/1\n";
+            out << "f " << a << "/" << a << "/1 " << b << "/" << b << "/1 " << c << "/" << c
+                << "/1\n";
+            out << "f " << a << "/" << a << "/1 " << c << "/" << c << "/1 " << d << "/" << d
+                << "/1\n";
         }
     return p;
 }
 
 // Albedo: thin vertical lines (one texel wide) at the given u.
-std::filesystem::path writeLines(const std::filesystem::path& dir, int size, const std::vector<double>& us) {
+std::filesystem::path writeLines(const std::filesystem::path& dir, int size,
+                                 const std::vector<double>& us) {
     io::Image8 img{size, size, 3, std::vector<uint8_t>(size_t(size) * size * 3, 0)};
     for (double u : us) {
         const int x = int(u * size);
@@ -56,11 +60,13 @@ Spread measureSpread(gl::ShaderLibrary& lib, bool stretchCorrection, const std::
     const std::vector<double> us = {0.3, 0.5, 0.7, 0.9};
     const auto dir = test::scratchDir(dirName);
     auto doc = test::flatPlaneScene(8, size);
-    doc["objects"][0] = {{"mesh", writeQuadraticStrip(dir, lengthMm, heightMm).string()}, {"material", "skin"}};
+    doc["objects"][0] = {{"mesh", writeQuadraticStrip(dir, lengthMm, heightMm).string()},
+                         {"material", "skin"}};
     doc["materials"]["skin"]["albedo"] = writeLines(dir, size, us).string();
     doc["materials"]["skin"]["mix"] = 1.0;
     // One Gaussian, σ = 2 mm: wide against the texel (0.3–2.6 mm along U here).
-    doc["materials"]["skin"]["profile"] = {{"gaussians", {{{"variance_mm2", 4.0}, {"weights", {1, 1, 1}}}}}};
+    doc["materials"]["skin"]["profile"] = {
+        {"gaussians", {{{"variance_mm2", 4.0}, {"weights", {1, 1, 1}}}}}};
     doc["render"]["stretch_correction"] = stretchCorrection;
     Renderer r(parseScene(doc, {}), lib);
     r.render();
@@ -106,8 +112,8 @@ TEST_F(GpuTest, StretchCorrectionKeepsWorldWidthConstant) {
     for (double s : on.sigmaWorldMm) std::printf(" %.3f", s);
     std::printf("; uniform");
     for (double s : off.sigmaWorldMm) std::printf(" %.3f", s);
-    std::printf("\n[ measure  ] spread (max−min)/mean: corrected %.3f, uniform %.3f\n", relativeSpread(on.sigmaWorldMm),
-                relativeSpread(off.sigmaWorldMm));
+    std::printf("\n[ measure  ] spread (max−min)/mean: corrected %.3f, uniform %.3f\n",
+                relativeSpread(on.sigmaWorldMm), relativeSpread(off.sigmaWorldMm));
     for (double s : on.sigmaWorldMm) EXPECT_NEAR(s, 2.0, 0.2);  // ±10 % of σ = 2 mm
     EXPECT_LE(relativeSpread(on.sigmaWorldMm), 0.10);
     EXPECT_GE(relativeSpread(off.sigmaWorldMm), 0.5);  // the uniform blur is visibly wrong
@@ -129,7 +135,8 @@ std::filesystem::path writeTwoIslands(const std::filesystem::path& dir) {
     return p;
 }
 
-// Min over the row through the middle of the rendered plane, relative to its centre-of-island value.
+// Min over the row through the middle of the rendered plane, relative to its centre-of-island
+// value.
 double seamDip(gl::ShaderLibrary& lib, const char* seams) {
     const auto dir = test::scratchDir(std::string("Seam_") + seams);
     auto doc = test::flatPlaneScene(128, 256);
@@ -143,7 +150,8 @@ double seamDip(gl::ShaderLibrary& lib, const char* seams) {
     const int y = img.height / 2;
     const float plateau = img.pixels[(size_t(y) * img.width + img.width / 4) * 4];
     float lo = plateau;
-    for (int x = 2; x < img.width - 2; ++x) lo = std::min(lo, img.pixels[(size_t(y) * img.width + x) * 4]);
+    for (int x = 2; x < img.width - 2; ++x)
+        lo = std::min(lo, img.pixels[(size_t(y) * img.width + x) * 4]);
     return 1.0 - lo / plateau;
 }
 }  // namespace
@@ -152,7 +160,9 @@ TEST_F(GpuTest, SeamsDoNotDarkenWithMaskOrDilation) {
     const double mask = seamDip(library(), "mask");
     const double dilate = seamDip(library(), "dilate");
     const double none = seamDip(library(), "none");
-    std::printf("[ measure  ] dip at the seam (1 − min/plateau): mask %.4f, dilate %.4f, none %.4f\n", mask, dilate, none);
+    std::printf(
+        "[ measure  ] dip at the seam (1 − min/plateau): mask %.4f, dilate %.4f, none %.4f\n", mask,
+        dilate, none);
     EXPECT_LE(mask, 0.01);
     EXPECT_LE(dilate, 0.01);
     EXPECT_GE(none, 0.05);  // black texels beyond the chart border do darken it

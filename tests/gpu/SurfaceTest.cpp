@@ -21,8 +21,9 @@ glm::dvec3 dirInXz(double angleDeg) {
 
 // Black plane (only specular reaches the image), one directional light of intensity 1
 // at lightDeg from the normal (toward +x), orthographic view from viewDeg (toward −x).
-glm::vec3 centreRadiance(gl::ShaderLibrary& lib, double lightDeg, double viewDeg, const nlohmann::json& specular,
-                         const char* view = "final", bool energy = false, glm::vec3 albedo = glm::vec3(0.0f)) {
+glm::vec3 centreRadiance(gl::ShaderLibrary& lib, double lightDeg, double viewDeg,
+                         const nlohmann::json& specular, const char* view = "final",
+                         bool energy = false, glm::vec3 albedo = glm::vec3(0.0f)) {
     auto doc = test::flatPlaneScene(8, 32);
     const glm::dvec3 L = dirInXz(lightDeg), V = dirInXz(-viewDeg);
     doc["lights"][0]["to_light"] = {L.x, L.y, L.z};
@@ -42,19 +43,24 @@ glm::vec3 centreRadiance(gl::ShaderLibrary& lib, double lightDeg, double viewDeg
 
 TEST_F(GpuTest, KskSpecularMatchesTheFormula) {
     const double rhoS = 0.18, m = 0.3, f0 = 0.02778;
-    const nlohmann::json spec = {{"model", "ksk"}, {"rho_s", rhoS}, {"f0", f0}, {"lut", false},
+    const nlohmann::json spec = {{"model", "ksk"},
+                                 {"rho_s", rhoS},
+                                 {"f0", f0},
+                                 {"lut", false},
                                  {"lobes", {{{"weight", 1.0}, {"roughness", m}}}}};
     double worst = 0.0;
     for (const auto& [lightDeg, viewDeg] : std::vector<std::pair<double, double>>{
              {0, 0}, {30, 30}, {45, 10}, {60, 60}, {75, 80}, {20, 70}}) {
         const glm::dvec3 N{0, 0, 1}, L = dirInXz(lightDeg), V = dirInXz(-viewDeg);
         // Radiance = E·ρs·max(N·L, 0)·P_H(N·H)·F(V·H)/|L+V|² (technique §5.1), E = 1.
-        const double expected = rhoS * std::max(glm::dot(N, L), 0.0) * physics::kskSpecular(N, V, L, m, f0);
+        const double expected =
+            rhoS * std::max(glm::dot(N, L), 0.0) * physics::kskSpecular(N, V, L, m, f0);
         const glm::vec3 got = centreRadiance(library(), lightDeg, viewDeg, spec);
         const double rel = std::abs(got.x - expected) / std::max(expected, 1e-6);
         worst = std::max(worst, rel);
         // fp16 target (2^-11) plus float arithmetic: 0.3 % relative.
-        EXPECT_NEAR(got.x, expected, 3e-3 * expected + 1e-6) << "light " << lightDeg << "°, view " << viewDeg << "°";
+        EXPECT_NEAR(got.x, expected, 3e-3 * expected + 1e-6)
+            << "light " << lightDeg << "°, view " << viewDeg << "°";
         EXPECT_FLOAT_EQ(got.x, got.z);  // white
     }
     std::printf("[ measure  ] KSK on llvmpipe vs CPU: max relative error %.5f\n", worst);
@@ -64,33 +70,45 @@ TEST_F(GpuTest, BeckmannLutAgreesWithAnalyticAwayFromThePeak) {
     // Off the peak (N·H < 1 − 1/512) the 512² table's bilinear error is ≤ 3 % (LutsTest).
     double worst = 0.0;
     for (double m : {0.15, 0.3}) {
-        for (const auto& [lightDeg, viewDeg] : std::vector<std::pair<double, double>>{{40, 0}, {60, 20}, {10, 50}}) {
-            nlohmann::json spec = {{"model", "ksk"}, {"rho_s", 1.0}, {"lobes", {{{"weight", 1.0}, {"roughness", m}}}}};
+        for (const auto& [lightDeg, viewDeg] :
+             std::vector<std::pair<double, double>>{{40, 0}, {60, 20}, {10, 50}}) {
+            nlohmann::json spec = {
+                {"model", "ksk"}, {"rho_s", 1.0}, {"lobes", {{{"weight", 1.0}, {"roughness", m}}}}};
             spec["lut"] = false;
             const float analytic = centreRadiance(library(), lightDeg, viewDeg, spec).x;
             spec["lut"] = true;
             const float lut = centreRadiance(library(), lightDeg, viewDeg, spec).x;
             const double rel = std::abs(lut - analytic) / analytic;
             worst = std::max(worst, rel);
-            EXPECT_LE(rel, 0.03) << "m " << m << ", light " << lightDeg << "°, view " << viewDeg << "°";
+            EXPECT_LE(rel, 0.03) << "m " << m << ", light " << lightDeg << "°, view " << viewDeg
+                                 << "°";
         }
     }
-    std::printf("[ measure  ] Beckmann LUT vs analytic (off-peak): max relative error %.4f\n", worst);
+    std::printf("[ measure  ] Beckmann LUT vs analytic (off-peak): max relative error %.4f\n",
+                worst);
 }
 
 TEST_F(GpuTest, EnergyConservationDarkensGrazingDiffuse) {
     const double rhoS = 0.3, m = 0.3, f0 = 0.02778;
-    const nlohmann::json spec = {{"model", "ksk"}, {"rho_s", rhoS}, {"f0", f0}, {"lut", false},
+    const nlohmann::json spec = {{"model", "ksk"},
+                                 {"rho_s", rhoS},
+                                 {"f0", f0},
+                                 {"lut", false},
                                  {"lobes", {{{"weight", 1.0}, {"roughness", m}}}}};
-    for (const auto& [lightDeg, viewDeg] : std::vector<std::pair<double, double>>{{0, 0}, {60, 30}, {80, 75}}) {
+    for (const auto& [lightDeg, viewDeg] :
+         std::vector<std::pair<double, double>>{{0, 0}, {60, 30}, {80, 75}}) {
         const glm::vec3 white(1.0f);
-        const float off = centreRadiance(library(), lightDeg, viewDeg, spec, "diffuse", false, white).x;
-        const float on = centreRadiance(library(), lightDeg, viewDeg, spec, "diffuse", true, white).x;
+        const float off =
+            centreRadiance(library(), lightDeg, viewDeg, spec, "diffuse", false, white).x;
+        const float on =
+            centreRadiance(library(), lightDeg, viewDeg, spec, "diffuse", true, white).x;
         // In: ρdt(N·L); out: ρdt(N·V) (technique §4.4), T from the 64² table (≤ 0.15 % off).
-        const double expected = physics::rhoDtExact(std::cos(lightDeg * std::numbers::pi / 180), m, rhoS, f0) *
-                                physics::rhoDtExact(std::cos(viewDeg * std::numbers::pi / 180), m, rhoS, f0);
-        std::printf("[ measure  ] light %2.0f° view %2.0f°: diffuse on/off = %.4f (expected %.4f)\n", lightDeg, viewDeg,
-                    on / off, expected);
+        const double expected =
+            physics::rhoDtExact(std::cos(lightDeg * std::numbers::pi / 180), m, rhoS, f0) *
+            physics::rhoDtExact(std::cos(viewDeg * std::numbers::pi / 180), m, rhoS, f0);
+        std::printf(
+            "[ measure  ] light %2.0f° view %2.0f°: diffuse on/off = %.4f (expected %.4f)\n",
+            lightDeg, viewDeg, on / off, expected);
         EXPECT_NEAR(on / off, expected, 4e-3);
         EXPECT_LT(on, off);
     }
@@ -111,11 +129,14 @@ TEST_F(GpuTest, EnvironmentIrradianceMatchesTheCpuProjection) {
     const size_t i = (size_t(img.height / 2) * img.width + img.width / 2) * 4;
     // CPU: the same map projected onto SH, evaluated at the plane's normal (+Z).
     const io::ImageF map = io::loadImageF(hdr);
-    const auto sh = physics::projectEquirect(map.pixels, map.width, map.height, {.rotationYDeg = 30});
+    const auto sh =
+        physics::projectEquirect(map.pixels, map.width, map.height, {.rotationYDeg = 30});
     const glm::vec3 expected = physics::evaluate(sh, {0, 0, 1});
-    for (int c = 0; c < 3; ++c) EXPECT_NEAR(img.pixels[i + c], expected[c], 2e-3f * expected[c] + 1e-5f) << c;
-    std::printf("[ measure  ] venice_sunset E(+Z): GPU %.4f %.4f %.4f, CPU %.4f %.4f %.4f\n", img.pixels[i],
-                img.pixels[i + 1], img.pixels[i + 2], expected.x, expected.y, expected.z);
+    for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(img.pixels[i + c], expected[c], 2e-3f * expected[c] + 1e-5f) << c;
+    std::printf("[ measure  ] venice_sunset E(+Z): GPU %.4f %.4f %.4f, CPU %.4f %.4f %.4f\n",
+                img.pixels[i], img.pixels[i + 1], img.pixels[i + 2], expected.x, expected.y,
+                expected.z);
 }
 
 TEST_F(GpuTest, RimLightFollowsOneMinusNdotVToThePower) {
@@ -130,7 +151,8 @@ TEST_F(GpuTest, RimLightFollowsOneMinusNdotVToThePower) {
         r.render();
         const io::ImageF img = r.readRadiance();
         const size_t i = (size_t(img.height / 2) * img.width + img.width / 2) * 4;
-        const double expected = 2.0 * std::pow(1.0 - std::cos(viewDeg * std::numbers::pi / 180), 2.0);
+        const double expected =
+            2.0 * std::pow(1.0 - std::cos(viewDeg * std::numbers::pi / 180), 2.0);
         EXPECT_NEAR(img.pixels[i], expected, 2e-3 * expected + 1e-5) << viewDeg;
     }
 }

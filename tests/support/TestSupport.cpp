@@ -1,12 +1,13 @@
 #include "support/TestSupport.h"
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace dermis::test {
 
@@ -18,7 +19,8 @@ std::optional<std::filesystem::path> findAssetDir(const std::string& probe) {
     std::string dir;
     while (std::getline(ss, dir, ':')) {
         if (dir.empty()) continue;
-        if (std::filesystem::exists(std::filesystem::path(dir) / probe)) return std::filesystem::path(dir);
+        if (std::filesystem::exists(std::filesystem::path(dir) / probe))
+            return std::filesystem::path(dir);
     }
     return std::nullopt;
 }

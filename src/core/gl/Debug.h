@@ -9,7 +9,8 @@ namespace dermis::gl {
 class DebugGroup {
 public:
     explicit DebugGroup(std::string_view name) {
-        glPushDebugGroup(GL_DEBUG_SOURCE_APPLICATION, 0, static_cast<GLsizei>(name.size()), name.data());
+        glPushDebugGroup(GL_DEBUG_SOURCE_APPLICATION, 0, static_cast<GLsizei>(name.size()),
+                         name.data());
     }
     ~DebugGroup() { glPopDebugGroup(); }
     DebugGroup(const DebugGroup&) = delete;

@@ -22,7 +22,8 @@ Framebuffer::Framebuffer(std::initializer_list<Attachment> attachments, std::str
             glNamedFramebufferTexture(id(), a.point, a.texture->id(), 0);
         else
             glNamedFramebufferTextureLayer(id(), a.point, a.texture->id(), 0, a.layer);
-        if (a.point >= GL_COLOR_ATTACHMENT0 && a.point <= GL_COLOR_ATTACHMENT15) drawBuffers.push_back(a.point);
+        if (a.point >= GL_COLOR_ATTACHMENT0 && a.point <= GL_COLOR_ATTACHMENT15)
+            drawBuffers.push_back(a.point);
         mAttached.push_back(a.texture->id());
         mWidth = a.texture->width();
         mHeight = a.texture->height();
@@ -30,7 +31,8 @@ Framebuffer::Framebuffer(std::initializer_list<Attachment> attachments, std::str
     if (drawBuffers.empty())
         glNamedFramebufferDrawBuffer(id(), GL_NONE);
     else
-        glNamedFramebufferDrawBuffers(id(), static_cast<GLsizei>(drawBuffers.size()), drawBuffers.data());
+        glNamedFramebufferDrawBuffers(id(), static_cast<GLsizei>(drawBuffers.size()),
+                                      drawBuffers.data());
     const GLenum status = glCheckNamedFramebufferStatus(id(), GL_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE)
         throw Error("framebuffer '{}' is incomplete (status 0x{:x})", mLabel, status);
@@ -45,8 +47,10 @@ void Framebuffer::checkNotSampling(std::initializer_list<const Texture*> inputs)
     for (const Texture* t : inputs)
         for (GLuint attached : mAttached)
             if (t && t->id() == attached)
-                throw Error("framebuffer '{}': a draw would sample texture {} while writing it (feedback loop)",
-                            mLabel, attached);
+                throw Error(
+                    "framebuffer '{}': a draw would sample texture {} while writing it (feedback "
+                    "loop)",
+                    mLabel, attached);
 }
 
 }  // namespace dermis::gl

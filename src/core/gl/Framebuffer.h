@@ -15,9 +15,9 @@
 namespace dermis::gl {
 
 struct Attachment {
-    GLenum point;              // GL_COLOR_ATTACHMENTi, GL_DEPTH_ATTACHMENT
+    GLenum point;  // GL_COLOR_ATTACHMENTi, GL_DEPTH_ATTACHMENT
     const Texture* texture;
-    int layer = -1;            // one layer of an array texture; −1: the whole (2D) texture
+    int layer = -1;  // one layer of an array texture; −1: the whole (2D) texture
 };
 
 class Framebuffer : public Object<detail::deleteFramebuffer> {

@@ -1,14 +1,15 @@
 // The small wrappers (vertex array, sampler, query) and the label helper.
-#include "core/physics/Error.h"
 #include "core/gl/Debug.h"
 #include "core/gl/Query.h"
 #include "core/gl/Sampler.h"
 #include "core/gl/VertexArray.h"
+#include "core/physics/Error.h"
 
 namespace dermis::gl {
 
 void setLabel(GLenum identifier, GLuint id, std::string_view label) {
-    if (id && !label.empty()) glObjectLabel(identifier, id, static_cast<GLsizei>(label.size()), label.data());
+    if (id && !label.empty())
+        glObjectLabel(identifier, id, static_cast<GLsizei>(label.size()), label.data());
 }
 
 void checkError(std::string_view what) {
@@ -47,6 +48,8 @@ Sampler::Sampler(GLenum minFilter, GLenum magFilter, GLenum wrap, std::string_vi
     setLabel(GL_SAMPLER, id(), label);
 }
 
-Query::Query(GLenum target, std::string_view label) : Object(createQuery(target)) { setLabel(GL_QUERY, id(), label); }
+Query::Query(GLenum target, std::string_view label) : Object(createQuery(target)) {
+    setLabel(GL_QUERY, id(), label);
+}
 
 }  // namespace dermis::gl

@@ -1,7 +1,6 @@
 #include "core/gl/Program.h"
 
 #include <glm/gtc/type_ptr.hpp>
-
 #include <regex>
 
 #include "core/physics/Error.h"
@@ -31,7 +30,8 @@ bool gStrictUniforms = true;
 // `uniform [type] name[...];` declarations, including those behind a layout qualifier.
 void collectUniforms(const std::string& text, std::unordered_set<std::string>& names) {
     static const std::regex kUniform(R"(\buniform\s+\w+\s+(\w+)\s*(\[[^\]]*\])?\s*;)");
-    for (auto it = std::sregex_iterator(text.begin(), text.end(), kUniform); it != std::sregex_iterator(); ++it)
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), kUniform);
+         it != std::sregex_iterator(); ++it)
         names.insert((*it)[1].str());
 }
 
@@ -59,20 +59,26 @@ ShaderObject compile(const ShaderLibrary& lib, GLenum stage, const std::string& 
 }
 }  // namespace
 
-void setStrictUniformChecks(bool on) { gStrictUniforms = on; }
-bool strictUniformChecks() { return gStrictUniforms; }
+void setStrictUniformChecks(bool on) {
+    gStrictUniforms = on;
+}
+bool strictUniformChecks() {
+    return gStrictUniforms;
+}
 
 Program::Program(const ShaderLibrary& library, const ProgramDesc& desc)
     : Object(glCreateProgram()), mLabel(desc.label) {
     Program& p = *this;
     std::vector<ShaderObject> shaders;
     if (!desc.compute.empty()) {
-        shaders.push_back(compile(library, GL_COMPUTE_SHADER, desc.compute, desc.defines, desc.label, mDeclared));
+        shaders.push_back(
+            compile(library, GL_COMPUTE_SHADER, desc.compute, desc.defines, desc.label, mDeclared));
     } else {
-        shaders.push_back(compile(library, GL_VERTEX_SHADER, desc.vertex, desc.defines, desc.label, mDeclared));
+        shaders.push_back(
+            compile(library, GL_VERTEX_SHADER, desc.vertex, desc.defines, desc.label, mDeclared));
         if (!desc.fragment.empty())
-            shaders.push_back(
-                compile(library, GL_FRAGMENT_SHADER, desc.fragment, desc.defines, desc.label, mDeclared));
+            shaders.push_back(compile(library, GL_FRAGMENT_SHADER, desc.fragment, desc.defines,
+                                      desc.label, mDeclared));
     }
     for (auto& s : shaders) glAttachShader(p.id(), s.id());
     glLinkProgram(p.id());
@@ -94,19 +100,28 @@ GLint Program::location(const char* name) const {
     auto it = mLocations.find(name);
     if (it != mLocations.end()) return it->second;
     if (gStrictUniforms && !mDeclared.contains(name))
-        throw Error("program '{}': sets uniform '{}', which none of its shaders declares", mLabel, name);
+        throw Error("program '{}': sets uniform '{}', which none of its shaders declares", mLabel,
+                    name);
     GLint loc = glGetUniformLocation(id(), name);
     mLocations.emplace(name, loc);
     return loc;
 }
 
-void Program::set(const char* n, const glm::vec2& v) const { glProgramUniform2fv(id(), location(n), 1, glm::value_ptr(v)); }
-void Program::set(const char* n, const glm::vec3& v) const { glProgramUniform3fv(id(), location(n), 1, glm::value_ptr(v)); }
-void Program::set(const char* n, const glm::vec4& v) const { glProgramUniform4fv(id(), location(n), 1, glm::value_ptr(v)); }
+void Program::set(const char* n, const glm::vec2& v) const {
+    glProgramUniform2fv(id(), location(n), 1, glm::value_ptr(v));
+}
+void Program::set(const char* n, const glm::vec3& v) const {
+    glProgramUniform3fv(id(), location(n), 1, glm::value_ptr(v));
+}
+void Program::set(const char* n, const glm::vec4& v) const {
+    glProgramUniform4fv(id(), location(n), 1, glm::value_ptr(v));
+}
 void Program::set(const char* n, const glm::mat4& v) const {
     glProgramUniformMatrix4fv(id(), location(n), 1, GL_FALSE, glm::value_ptr(v));
 }
-void Program::setArray(const char* n, const float* v, int c) const { glProgramUniform1fv(id(), location(n), c, v); }
+void Program::setArray(const char* n, const float* v, int c) const {
+    glProgramUniform1fv(id(), location(n), c, v);
+}
 void Program::setArray(const char* n, const glm::vec3* v, int c) const {
     glProgramUniform3fv(id(), location(n), c, glm::value_ptr(v[0]));
 }

@@ -8,14 +8,13 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
-
 #include <string>
 #include <string_view>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "core/gl/Object.h"
-#include <unordered_set>
 #include "core/gl/ShaderLibrary.h"
 
 namespace dermis::gl {

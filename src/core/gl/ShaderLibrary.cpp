@@ -8,7 +8,8 @@
 
 namespace dermis::gl {
 
-ShaderLibrary::ShaderLibrary(std::filesystem::path overrideDir) : mOverrideDir(std::move(overrideDir)) {}
+ShaderLibrary::ShaderLibrary(std::filesystem::path overrideDir)
+    : mOverrideDir(std::move(overrideDir)) {}
 
 std::string ShaderLibrary::source(const std::string& path) const {
     if (!mOverrideDir.empty()) {
@@ -28,7 +29,9 @@ namespace {
 // Mesa reports every error at source string 0, whatever `#line N K` said, so the file is
 // encoded in the line number instead: file K, line N is reported as K·100000 + N.
 constexpr int kLinesPerFile = 100000;
-int lineBase(int fileIndex) { return fileIndex * kLinesPerFile; }
+int lineBase(int fileIndex) {
+    return fileIndex * kLinesPerFile;
+}
 
 void expandInto(const ShaderLibrary& lib, const std::string& path, ExpandedSource& out,
                 std::vector<std::string>& stack) {
@@ -57,7 +60,8 @@ void expandInto(const ShaderLibrary& lib, const std::string& path, ExpandedSourc
 }
 }  // namespace
 
-ExpandedSource ShaderLibrary::expand(const std::string& path, const std::vector<std::string>& defines) const {
+ExpandedSource ShaderLibrary::expand(const std::string& path,
+                                     const std::vector<std::string>& defines) const {
     ExpandedSource out;
     out.text = "#version 450 core\n";
     for (const auto& d : defines) out.text += "#define " + d + "\n";
@@ -66,7 +70,8 @@ ExpandedSource ShaderLibrary::expand(const std::string& path, const std::vector<
     return out;
 }
 
-std::string ShaderLibrary::annotateLog(const std::string& log, const std::vector<std::string>& files) {
+std::string ShaderLibrary::annotateLog(const std::string& log,
+                                       const std::vector<std::string>& files) {
     // Mesa: "0:12(5): error: ...", NVIDIA: "0(12) : error ...". The source number is
     // dropped; the line carries file and line (see lineBase).
     static const std::regex kMesa(R"((^|\n)\d+:(\d+)\()");
@@ -74,14 +79,16 @@ std::string ShaderLibrary::annotateLog(const std::string& log, const std::vector
     auto rewrite = [&files](const std::string& text, const std::regex& re, bool nvidia) {
         std::string out;
         size_t last = 0;
-        for (auto it = std::sregex_iterator(text.begin(), text.end(), re); it != std::sregex_iterator(); ++it) {
+        for (auto it = std::sregex_iterator(text.begin(), text.end(), re);
+             it != std::sregex_iterator(); ++it) {
             const auto& m = *it;
             const long encoded = std::stol(m[2].str());
             const size_t file = static_cast<size_t>(encoded / kLinesPerFile);
             const long line = encoded % kLinesPerFile;
             const std::string name = file < files.size() ? files[file] : "?";
             out += text.substr(last, static_cast<size_t>(m.position(0)) - last);
-            out += m[1].str() + name + (nvidia ? fmt::format("({})", line) : fmt::format(":{}(", line));
+            out += m[1].str() + name +
+                   (nvidia ? fmt::format("({})", line) : fmt::format(":{}(", line));
             last = static_cast<size_t>(m.position(0) + m.length(0));
         }
         return out + text.substr(last);

@@ -12,14 +12,14 @@
 namespace dermis::gl {
 
 struct EmbeddedShader {
-    const char* path;    // relative to shaders/, e.g. "composite/composite.frag"
+    const char* path;  // relative to shaders/, e.g. "composite/composite.frag"
     const char* source;
 };
 const std::vector<EmbeddedShader>& embeddedShaders();  // generated
 
 struct ExpandedSource {
-    std::string text;                 // ready for glShaderSource
-    std::vector<std::string> files;   // files[K] is the file behind lines K·100000 + N
+    std::string text;                // ready for glShaderSource
+    std::vector<std::string> files;  // files[K] is the file behind lines K·100000 + N
 };
 
 class ShaderLibrary {
@@ -29,7 +29,8 @@ public:
     explicit ShaderLibrary(std::filesystem::path overrideDir = {});
     // Expands includes and prepends `#version 450 core` plus `defines` (one per line,
     // "NAME VALUE"). Throws dermis::Error for a missing file or include cycle.
-    ExpandedSource expand(const std::string& path, const std::vector<std::string>& defines = {}) const;
+    ExpandedSource expand(const std::string& path,
+                          const std::vector<std::string>& defines = {}) const;
     std::string source(const std::string& path) const;
     // Rewrites "S:LINE(COL)" (Mesa) / "S(LINE)" (NVIDIA) prefixes in a driver log to file:line.
     static std::string annotateLog(const std::string& log, const std::vector<std::string>& files);

@@ -17,7 +17,8 @@ GLuint createTexture(const TextureDesc& d) {
 }
 }  // namespace
 
-Texture::Texture(const TextureDesc& desc, std::string_view label) : Object(createTexture(desc)), mDesc(desc) {
+Texture::Texture(const TextureDesc& desc, std::string_view label)
+    : Object(createTexture(desc)), mDesc(desc) {
     setLabel(GL_TEXTURE, id(), label);
     setFilter(desc.levels > 1 ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR, GL_LINEAR);
     setWrap(GL_CLAMP_TO_EDGE);
@@ -37,7 +38,9 @@ void Texture::upload(GLenum format, GLenum type, const void* pixels, int layer) 
         glTextureSubImage3D(id(), 0, 0, 0, layer, width(), height(), 1, format, type, pixels);
 }
 
-void Texture::generateMipmaps() { glGenerateTextureMipmap(id()); }
+void Texture::generateMipmaps() {
+    glGenerateTextureMipmap(id());
+}
 
 void Texture::setFilter(GLenum minFilter, GLenum magFilter) {
     glTextureParameteri(id(), GL_TEXTURE_MIN_FILTER, static_cast<GLint>(minFilter));
@@ -58,8 +61,8 @@ std::vector<float> Texture::readFloat(int channels, int layer) const {
     if (layer < 0)
         glGetTextureImage(id(), 0, kFormats[channels - 1], GL_FLOAT, bytes, out.data());
     else
-        glGetTextureSubImage(id(), 0, 0, 0, layer, width(), height(), 1, kFormats[channels - 1], GL_FLOAT, bytes,
-                             out.data());
+        glGetTextureSubImage(id(), 0, 0, 0, layer, width(), height(), 1, kFormats[channels - 1],
+                             GL_FLOAT, bytes, out.data());
     return out;
 }
 

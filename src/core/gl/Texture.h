@@ -1,7 +1,6 @@
 #pragma once
 // A 2D or 2D-array texture with immutable storage (glTextureStorage*, DSA), labelled.
 #include <glm/vec2.hpp>
-
 #include <string_view>
 #include <vector>
 

@@ -3,9 +3,9 @@
 // stb_image, stb_image_write and tinyexr are used through their Debian shared
 // libraries (libstb.so, libtinyexr.so), which contain the implementations: this file
 // only includes their declarations, so no *_IMPLEMENTATION macro may be defined here.
+#include <fcntl.h>
 #include <stb/stb_image.h>
 #include <stb/stb_image_write.h>
-#include <fcntl.h>
 #include <sys/stat.h>
 #include <tinyexr.h>
 #include <unistd.h>
@@ -24,8 +24,8 @@
 #include <string>
 #include <utility>
 
-#include "core/physics/Error.h"
 #include "core/io/MessageText.h"
+#include "core/physics/Error.h"
 
 namespace dermis::io {
 namespace fs = std::filesystem;
@@ -388,8 +388,7 @@ fs::path followLinks(const fs::path& path, const std::string& name) {
     for (int hops = 0;; ++hops) {
         std::error_code ec;
         if (!fs::is_symlink(fs::symlink_status(target, ec))) return target;
-        if (hops == 40)
-            throw Error("{}: cannot write (too many levels of symbolic links)", name);
+        if (hops == 40) throw Error("{}: cannot write (too many levels of symbolic links)", name);
         const fs::path link = fs::read_symlink(target, ec);
         if (ec) throw Error("{}: cannot write ({})", name, ec.message());
         target = link.is_absolute() ? link : target.parent_path() / link;
@@ -407,8 +406,7 @@ std::vector<uint8_t> readFileBytes(const fs::path& path, uint64_t maxBytes) {
         throw Error("{}: cannot open ({})", name, std::strerror(errno));
     }
     struct stat st {};
-    if (::fstat(file.fd, &st) != 0)
-        throw Error("{}: cannot read ({})", name, std::strerror(errno));
+    if (::fstat(file.fd, &st) != 0) throw Error("{}: cannot read ({})", name, std::strerror(errno));
     if (S_ISDIR(st.st_mode)) throw Error("{}: is a folder, not a file", name);
     if (!S_ISREG(st.st_mode))
         throw Error("{}: is not a regular file (a device, FIFO or socket)", name);

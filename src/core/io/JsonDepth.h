@@ -6,7 +6,6 @@
 // one line, not overflow the stack or run out of memory. The check runs in the parser's
 // callback, so it fires before the deep levels are built.
 #include <nlohmann/json.hpp>
-
 #include <string>
 
 #include "core/physics/Error.h"
@@ -18,7 +17,8 @@ inline constexpr int kMaxJsonDepth = 256;  // arrays and objects, the outermost 
 // For nlohmann::json::parse's callback (its `depth` argument counts the containers around
 // the event): throws Error "<label>: arrays and objects are nested more than 256 levels
 // deep" when `event` opens a container beyond kMaxJsonDepth.
-inline void checkJsonDepth(int depth, nlohmann::json::parse_event_t event, const std::string& label) {
+inline void checkJsonDepth(int depth, nlohmann::json::parse_event_t event,
+                           const std::string& label) {
     if ((event == nlohmann::json::parse_event_t::object_start ||
          event == nlohmann::json::parse_event_t::array_start) &&
         depth >= kMaxJsonDepth)

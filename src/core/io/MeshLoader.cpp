@@ -7,12 +7,10 @@
 #include <tiny_gltf.h>
 #include <tiny_obj_loader.h>
 
-#include <cstdlib>
-#include <string_view>
-
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_inverse.hpp>
@@ -23,14 +21,15 @@
 #include <limits>
 #include <numbers>
 #include <string>
+#include <string_view>
 #include <unordered_map>
 #include <utility>
 
-#include "core/physics/Error.h"
 #include "core/io/Image.h"
 #include "core/io/JsonDepth.h"
 #include "core/io/MessageText.h"
 #include "core/io/MikkTSpace.h"
+#include "core/physics/Error.h"
 
 namespace dermis::io {
 namespace fs = std::filesystem;
@@ -202,10 +201,9 @@ public:
         const int t = acc.componentType;
         const bool n = acc.normalized;
         const bool isFloat = t == TINYGLTF_COMPONENT_TYPE_FLOAT;
-        const bool byteOrShort = t == TINYGLTF_COMPONENT_TYPE_BYTE ||
-                                 t == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
-                                 t == TINYGLTF_COMPONENT_TYPE_SHORT ||
-                                 t == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+        const bool byteOrShort =
+            t == TINYGLTF_COMPONENT_TYPE_BYTE || t == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+            t == TINYGLTF_COMPONENT_TYPE_SHORT || t == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
         const bool signedNormalized =
             n && (t == TINYGLTF_COMPONENT_TYPE_BYTE || t == TINYGLTF_COMPONENT_TYPE_SHORT);
         const bool unsignedNormalized = n && (t == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
@@ -213,7 +211,8 @@ public:
         const std::string_view name = what;
         bool core = isFloat, extension = false;
         const char* coreRule = "FLOAT";
-        const char* extensionRule = "FLOAT or (normalized) BYTE, UNSIGNED_BYTE, SHORT, UNSIGNED_SHORT";
+        const char* extensionRule =
+            "FLOAT or (normalized) BYTE, UNSIGNED_BYTE, SHORT, UNSIGNED_SHORT";
         if (name == "POSITION") {
             extension = byteOrShort;
         } else if (name == "NORMAL" || name == "TANGENT") {
@@ -227,8 +226,10 @@ public:
         if (core || (quantized && extension)) return;
         const std::string got = fmt::format("{}{}", n ? "normalized " : "", componentTypeName(t));
         if (quantized)
-            throw Error("{}: accessor {} ({}) has component type {}; with KHR_mesh_quantization {} must be {}",
-                        mFile, index, what, got, what, extensionRule);
+            throw Error(
+                "{}: accessor {} ({}) has component type {}; with KHR_mesh_quantization {} must be "
+                "{}",
+                mFile, index, what, got, what, extensionRule);
         throw Error(
             "{}: accessor {} ({}) has component type {}; {} must be {} unless the file declares "
             "KHR_mesh_quantization",
@@ -354,10 +355,9 @@ private:
                 throw Error("{}: accessor {} ({}) has sparse indices of component type {}", mFile,
                             index, what, l.sparseIndexType);
             l.sparseCount = uint64_t(sparse.count);
-            l.sparseIndices = viewData(sparse.indices.bufferView,
-                                       uint64_t(std::max(0, sparse.indices.byteOffset)),
-                                       l.sparseIndexSize, l.sparseCount, l.sparseIndexSize, index,
-                                       what);
+            l.sparseIndices = viewData(
+                sparse.indices.bufferView, uint64_t(std::max(0, sparse.indices.byteOffset)),
+                l.sparseIndexSize, l.sparseCount, l.sparseIndexSize, index, what);
             l.sparseValues =
                 viewData(sparse.values.bufferView, uint64_t(std::max(0, sparse.values.byteOffset)),
                          l.elementSize, l.sparseCount, l.elementSize, index, what);
@@ -366,8 +366,8 @@ private:
     }
 
     template <typename Store>
-    void forEachElement(const tinygltf::Accessor& acc, const Layout& l, int index,
-                        const char* what, Store&& store) const {
+    void forEachElement(const tinygltf::Accessor& acc, const Layout& l, int index, const char* what,
+                        Store&& store) const {
         if (l.base)
             for (size_t i = 0; i < acc.count; ++i) store(l.base + i * l.stride, i);
         for (uint64_t k = 0; k < l.sparseCount; ++k) {
@@ -523,9 +523,10 @@ void checkGltfUri(const std::string& uri, const std::string& where, const std::s
     if (decoded.find('\0') != std::string::npos) refuse("contains a NUL byte");
     const size_t colon = decoded.find(':');
     if (colon != std::string::npos && colon > 0 && std::isalpha(uint8_t(decoded[0])) &&
-        decoded.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789+.-") ==
-            colon)
-        refuse("has a URI scheme; only data: URIs and file names relative to the glTF file are read");
+        decoded.find_first_not_of(
+            "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789+.-") == colon)
+        refuse(
+            "has a URI scheme; only data: URIs and file names relative to the glTF file are read");
     if (decoded[0] == '/' || decoded[0] == '\\')
         refuse("is an absolute path; a file it names must be relative to the glTF file's folder");
     const fs::path normal = fs::path(decoded).lexically_normal();
@@ -902,12 +903,12 @@ void checkObjNumbers(const std::string& text, const std::string& file) {
         const size_t first = line.find_first_not_of(" \t");
         if (first == std::string_view::npos) continue;
         line.remove_prefix(first);
-        const bool vertexLine =
-            line.size() >= 2 && line[0] == 'v' &&
-            (line[1] == ' ' || line[1] == '\t' ||
-             ((line[1] == 't' || line[1] == 'n') && line.size() >= 3 &&
-              (line[2] == ' ' || line[2] == '\t')));
-        const bool faceLine = line.size() >= 2 && line[0] == 'f' && (line[1] == ' ' || line[1] == '\t');
+        const bool vertexLine = line.size() >= 2 && line[0] == 'v' &&
+                                (line[1] == ' ' || line[1] == '\t' ||
+                                 ((line[1] == 't' || line[1] == 'n') && line.size() >= 3 &&
+                                  (line[2] == ' ' || line[2] == '\t')));
+        const bool faceLine =
+            line.size() >= 2 && line[0] == 'f' && (line[1] == ' ' || line[1] == '\t');
         if (!vertexLine && !faceLine) continue;
         size_t i = line.find_first_of(" \t");
         while (i != std::string_view::npos && i < line.size()) {
@@ -1054,7 +1055,9 @@ void computeBounds(Mesh& mesh) {
     }
 }
 
-void computeTangents(Mesh& mesh) { computeMikkTSpaceTangents(mesh); }
+void computeTangents(Mesh& mesh) {
+    computeMikkTSpaceTangents(mesh);
+}
 
 Mesh makePlane(float sizeX, float sizeY, int segX, int segY) {
     if (!(sizeX > 0.0f) || !(sizeY > 0.0f) || !std::isfinite(sizeX) || !std::isfinite(sizeY))

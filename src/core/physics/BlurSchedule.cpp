@@ -10,8 +10,9 @@ namespace dermis::physics {
 std::vector<BlurPass> scheduleBlurPasses(const LevelPlan& plan, double texelsPerMm, double maxRatio,
                                          double minSpacingTexels) {
     if (!(texelsPerMm > 0.0) || !(maxRatio > 1.0) || !(minSpacingTexels > 0.0))
-        throw Error("blur schedule: texels per mm ({}), ratio ({}) and spacing ({}) must be positive",
-                    texelsPerMm, maxRatio, minSpacingTexels);
+        throw Error(
+            "blur schedule: texels per mm ({}), ratio ({}) and spacing ({}) must be positive",
+            texelsPerMm, maxRatio, minSpacingTexels);
     std::vector<BlurPass> passes;
     double reachedVarianceMm2 = 1.0 / (12.0 * texelsPerMm * texelsPerMm);
     const double minSigmaMm = minSpacingTexels / texelsPerMm;
@@ -21,7 +22,8 @@ std::vector<BlurPass> scheduleBlurPasses(const LevelPlan& plan, double texelsPer
         bool first = true;
         // Guard against pathological inputs: the ladder at least doubles σ per pass.
         for (int guard = 0; remaining > 1e-12 && guard < 64; ++guard) {
-            const double allowedSigma = std::max(minSigmaMm, maxRatio * std::sqrt(reachedVarianceMm2));
+            const double allowedSigma =
+                std::max(minSigmaMm, maxRatio * std::sqrt(reachedVarianceMm2));
             const double delta = std::min(remaining, allowedSigma * allowedSigma);
             passes.push_back({step.level, std::sqrt(delta), first});
             reachedVarianceMm2 += delta;

@@ -22,7 +22,7 @@ struct BlurPass {
 
 // `texelsPerMm`: the texture's typical stretch. The raw irradiance is treated as a box
 // filter of one texel (variance 1/12 texel²).
-std::vector<BlurPass> scheduleBlurPasses(const LevelPlan& plan, double texelsPerMm, double maxRatio = 2.0,
-                                         double minSpacingTexels = 1.5);
+std::vector<BlurPass> scheduleBlurPasses(const LevelPlan& plan, double texelsPerMm,
+                                         double maxRatio = 2.0, double minSpacingTexels = 1.5);
 
 }  // namespace dermis::physics

@@ -29,7 +29,8 @@ GaussianSum GaussianSum::normalizedToWhite() const {
     GaussianSum out = *this;
     const glm::dvec3 total = totalReflectance();
     for (auto& t : out.terms) {
-        for (int c = 0; c < 3; ++c) t.weightsRgb[c] = total[c] > 0.0 ? t.weightsRgb[c] / total[c] : 0.0;
+        for (int c = 0; c < 3; ++c)
+            t.weightsRgb[c] = total[c] > 0.0 ? t.weightsRgb[c] / total[c] : 0.0;
     }
     return out;
 }
@@ -67,12 +68,9 @@ GaussianSum gpuGems3SkinProfile() {
 GaussianSum gdc2007SkinProfile() {
     // technique §2.7, talk table: "blur width" in mm is a standard deviation (v = width²).
     auto term = [](double widthMm, glm::dvec3 w) { return GaussianTerm{widthMm * widthMm, w}; };
-    return {{term(0.042, {0.220, 0.437, 0.635}),
-             term(0.220, {0.101, 0.355, 0.365}),
-             term(0.433, {0.119, 0.208, 0.0}),
-             term(0.753, {0.114, 0.0, 0.0}),
-             term(1.412, {0.364, 0.0, 0.0}),
-             term(2.722, {0.080, 0.0, 0.0})}};
+    return {{term(0.042, {0.220, 0.437, 0.635}), term(0.220, {0.101, 0.355, 0.365}),
+             term(0.433, {0.119, 0.208, 0.0}), term(0.753, {0.114, 0.0, 0.0}),
+             term(1.412, {0.364, 0.0, 0.0}), term(2.722, {0.080, 0.0, 0.0})}};
 }
 
 }  // namespace dermis::physics

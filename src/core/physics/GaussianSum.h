@@ -4,15 +4,14 @@
 // Variances are in mm², weights are linear RGB. One blur hierarchy serves all three
 // channels because the variances are shared.
 #include <glm/vec3.hpp>
-
 #include <string>
 #include <vector>
 
 namespace dermis::physics {
 
 struct GaussianTerm {
-    double varianceMm2 = 0.0;      // v_i, mm²
-    glm::dvec3 weightsRgb{0.0};    // w_i per channel, dimensionless
+    double varianceMm2 = 0.0;    // v_i, mm²
+    glm::dvec3 weightsRgb{0.0};  // w_i per channel, dimensionless
 };
 
 struct GaussianSum {

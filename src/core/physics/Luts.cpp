@@ -4,8 +4,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/physics/Error.h"
 #include "core/physics/Brdf.h"
+#include "core/physics/Error.h"
 
 namespace dermis::physics {
 

@@ -1,8 +1,7 @@
 #include "core/render/Camera.h"
 
-#include <glm/gtc/matrix_transform.hpp>
-
 #include <algorithm>
+#include <glm/gtc/matrix_transform.hpp>
 
 namespace dermis {
 

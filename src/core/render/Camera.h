@@ -15,7 +15,7 @@ struct CameraMatrices {
 };
 
 // View and projection for `camera` with a near/far range fitted to the scene bounds.
-CameraMatrices cameraMatrices(const CameraDesc& camera, float aspect, const glm::vec3& boundsMinWorld,
-                              const glm::vec3& boundsMaxWorld);
+CameraMatrices cameraMatrices(const CameraDesc& camera, float aspect,
+                              const glm::vec3& boundsMinWorld, const glm::vec3& boundsMaxWorld);
 
 }  // namespace dermis

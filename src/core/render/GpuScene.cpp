@@ -1,16 +1,15 @@
 #include "core/render/GpuScene.h"
 
-#include <glm/gtc/matrix_transform.hpp>
-#include <glm/gtc/matrix_inverse.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <glm/gtc/matrix_inverse.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 
-#include "core/physics/Error.h"
-#include "core/io/Image.h"
 #include "core/gl/Debug.h"
+#include "core/io/Image.h"
 #include "core/physics/DetailBumps.h"
+#include "core/physics/Error.h"
 
 namespace dermis {
 
@@ -32,8 +31,10 @@ namespace {
 GpuMesh uploadMesh(const Mesh& mesh) {
     GpuMesh g;
     g.name = mesh.name;
-    g.vertices = gl::Buffer(mesh.vertices.size() * sizeof(Vertex), mesh.vertices.data(), 0, mesh.name + " vertices");
-    g.indices = gl::Buffer(mesh.indices.size() * sizeof(uint32_t), mesh.indices.data(), 0, mesh.name + " indices");
+    g.vertices = gl::Buffer(mesh.vertices.size() * sizeof(Vertex), mesh.vertices.data(), 0,
+                            mesh.name + " vertices");
+    g.indices = gl::Buffer(mesh.indices.size() * sizeof(uint32_t), mesh.indices.data(), 0,
+                           mesh.name + " indices");
     g.indexCount = static_cast<GLsizei>(mesh.indices.size());
     g.vertexArray = gl::VertexArray(mesh.name);
     const GLuint vao = g.vertexArray.id();
@@ -41,7 +42,8 @@ GpuMesh uploadMesh(const Mesh& mesh) {
     glVertexArrayElementBuffer(vao, g.indices.id());
     auto attrib = [vao](GLuint index, GLint size, size_t offset) {
         glEnableVertexArrayAttrib(vao, index);
-        glVertexArrayAttribFormat(vao, index, size, GL_FLOAT, GL_FALSE, static_cast<GLuint>(offset));
+        glVertexArrayAttribFormat(vao, index, size, GL_FLOAT, GL_FALSE,
+                                  static_cast<GLuint>(offset));
         glVertexArrayAttribBinding(vao, index, 0);
     };
     attrib(0, 3, offsetof(Vertex, posObject));
@@ -61,7 +63,8 @@ gl::Texture solidTexture(GLenum format, const uint8_t rgba[4], const std::string
 // Colour maps with one or two channels are grey (+ alpha): expanded to RGBA so the
 // texture's green and blue are the grey too.
 io::Image8 greyToRgba(const io::Image8& img) {
-    io::Image8 out{img.width, img.height, 4, std::vector<uint8_t>(size_t(img.width) * img.height * 4)};
+    io::Image8 out{img.width, img.height, 4,
+                   std::vector<uint8_t>(size_t(img.width) * img.height * 4)};
     for (size_t i = 0; i < size_t(img.width) * img.height; ++i) {
         const uint8_t g = img.pixels[i * img.channels];
         out.pixels[i * 4 + 0] = out.pixels[i * 4 + 1] = out.pixels[i * 4 + 2] = g;
@@ -83,12 +86,14 @@ io::Image8 colourToLuma(const io::Image8& img) {
 gl::Texture imageTexture(const io::Image8& img, GLenum format, const std::string& label) {
     if (img.channels < 1 || img.channels > 4 || img.width < 1 || img.height < 1 ||
         img.pixels.size() != size_t(img.width) * img.height * img.channels)
-        throw Error("{}: image of {}x{}x{} with {} bytes is not a valid 8-bit image", label, img.width, img.height,
-                    img.channels, img.pixels.size());
+        throw Error("{}: image of {}x{}x{} with {} bytes is not a valid 8-bit image", label,
+                    img.width, img.height, img.channels, img.pixels.size());
     const bool colour = format == GL_SRGB8_ALPHA8 || format == GL_RGBA8;
     if (colour && img.channels < 3) return imageTexture(greyToRgba(img), format, label);
     if (!colour && img.channels >= 3) return imageTexture(colourToLuma(img), format, label);
-    gl::Texture t({.internalFormat = format, .width = img.width, .height = img.height,
+    gl::Texture t({.internalFormat = format,
+                   .width = img.width,
+                   .height = img.height,
                    .levels = gl::fullMipLevels(img.width, img.height)},
                   label);
     static constexpr GLenum kFormats[] = {GL_RED, GL_RG, GL_RGB, GL_RGBA};
@@ -110,7 +115,8 @@ GpuScene GpuScene::upload(const Scene& scene, const SceneAssets& assets) {
     bool first = true;
     for (const auto& obj : scene.objects) {
         auto found = assets.meshes.find(obj.mesh);
-        if (found == assets.meshes.end()) throw Error("{}: mesh not among the scene's loaded assets", obj.mesh);
+        if (found == assets.meshes.end())
+            throw Error("{}: mesh not among the scene's loaded assets", obj.mesh);
         const Mesh* meshPtr = &found->second;
         if (obj.flipV) {
             auto it = flipped.find(obj.mesh);
@@ -162,7 +168,8 @@ GpuScene GpuScene::upload(const Scene& scene, const SceneAssets& assets) {
     static const uint8_t kFlatNormal[4] = {128, 128, 255, 255};
     auto image = [&assets](const std::string& path) -> const io::Image8& {
         auto it = assets.images.find(path);
-        if (it == assets.images.end()) throw Error("{}: image not among the scene's loaded assets", path);
+        if (it == assets.images.end())
+            throw Error("{}: image not among the scene's loaded assets", path);
         return it->second;
     };
     for (const auto& [name, desc] : scene.materials) {
@@ -174,7 +181,8 @@ GpuScene GpuScene::upload(const Scene& scene, const SceneAssets& assets) {
             const size_t n = size_t(img.width) * img.height;
             for (size_t i = 0; i < n; i += 7)
                 for (int c = 0; c < 3; ++c)
-                    sum[c] += io::decodeSrgb8(img.pixels[i * img.channels + (img.channels >= 3 ? c : 0)]);
+                    sum[c] +=
+                        io::decodeSrgb8(img.pixels[i * img.channels + (img.channels >= 3 ? c : 0)]);
             m.meanAlbedo = glm::vec3(sum / double((n + 6) / 7));
         } else {
             m.albedo = solidTexture(GL_RGBA8, kWhite, name + " albedo");
@@ -197,7 +205,10 @@ GpuScene GpuScene::upload(const Scene& scene, const SceneAssets& assets) {
             // one layer per tile, mipmapped because they repeat many times per texture.
             const int n = std::max<int>(1, static_cast<int>(desc.detail.tiles.size()));
             const int size = desc.detail.tiles.empty() ? 1 : desc.detail.tileSizeTexels;
-            m.detailTiles = gl::Texture({.internalFormat = GL_R16F, .width = size, .height = size, .layers = n,
+            m.detailTiles = gl::Texture({.internalFormat = GL_R16F,
+                                         .width = size,
+                                         .height = size,
+                                         .layers = n,
                                          .levels = gl::fullMipLevels(size, size)},
                                         name + " detail tiles");
             for (int i = 0; i < n; ++i) {

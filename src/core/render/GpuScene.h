@@ -3,7 +3,6 @@
 // Uploaded from a Scene and its SceneAssets (loaded on the CPU beforehand, or handed
 // over by an embedding application); rebuilt when the meshes, maps or render.gamma change.
 #include <glm/mat4x4.hpp>
-
 #include <map>
 #include <string>
 #include <vector>
@@ -26,11 +25,11 @@ struct GpuMesh {
 };
 
 struct GpuMaterial {
-    gl::Texture albedo;     // SRGB8_ALPHA8 (linear RGBA8 when render.gamma is off)
-    gl::Texture normal;     // RGBA8, tangent space
-    gl::Texture specular;   // R8, ρs multiplier
-    gl::Texture ao;         // R8
-    gl::Texture roughness;  // R8, multiplies every lobe's m
+    gl::Texture albedo;       // SRGB8_ALPHA8 (linear RGBA8 when render.gamma is off)
+    gl::Texture normal;       // RGBA8, tangent space
+    gl::Texture specular;     // R8, ρs multiplier
+    gl::Texture ao;           // R8
+    gl::Texture roughness;    // R8, multiplies every lobe's m
     gl::Texture detailTiles;  // R16F array, one procedural height tile per layer (mipmapped)
     bool hasNormalMap = false;
     glm::vec3 albedoFactor{1.0f};  // the constant albedo when there is no map, else 1

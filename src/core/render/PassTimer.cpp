@@ -15,7 +15,8 @@ void PassTimer::end() {
     glEndQuery(GL_TIME_ELAPSED);
     glFinish();
     const double cpuMs =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - mStart).count();
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - mStart)
+            .count();
     GLuint64 ns = 0;
     glGetQueryObjectui64v(mQuery.id(), GL_QUERY_RESULT, &ns);
     const double gpuMs = double(ns) * 1e-6;

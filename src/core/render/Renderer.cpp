@@ -4,14 +4,15 @@
 #include <chrono>
 #include <cmath>
 
-#include "core/physics/Error.h"
 #include "core/gl/Debug.h"
+#include "core/physics/Error.h"
 #include "core/physics/SphericalHarmonics.h"
 #include "core/render/Camera.h"
 
 namespace dermis {
 
-Renderer::Renderer(const Scene& scene, const gl::ShaderLibrary& library) : Renderer(scene, SceneAssets{}, library) {}
+Renderer::Renderer(const Scene& scene, const gl::ShaderLibrary& library)
+    : Renderer(scene, SceneAssets{}, library) {}
 
 Renderer::Renderer(const Scene& scene, SceneAssets assets, const gl::ShaderLibrary& library)
     : mScene(scene),
@@ -36,7 +37,8 @@ void Renderer::loadEnvironment() {
     for (size_t i = 0; i < size_t(map.width) * map.height; ++i)
         for (int c = 0; c < 3; ++c) rgb[i * 3 + c] = map.pixels[i * map.channels + c];
     const auto sh = physics::projectEquirect(rgb, map.width, map.height,
-                                             {.rotationYDeg = mScene.environmentRotationDeg}, mScene.environment);
+                                             {.rotationYDeg = mScene.environmentRotationDeg},
+                                             mScene.environment);
     mEnvironmentSh = physics::shaderCoefficients(sh);
     for (auto& k : mEnvironmentSh) k *= mScene.environmentIntensity;
 }
@@ -71,13 +73,16 @@ void Renderer::checkView() const {
     if (!mView.isUvSpace()) return;
     const UvTargets* uv = mUv.empty() ? nullptr : mUv[0].get();
     if (!uv)
-        throw Error("render.view: '{}' shows a UV-space texture of the first object, whose profile is \"none\"",
-                    mView.name());
+        throw Error(
+            "render.view: '{}' shows a UV-space texture of the first object, whose profile is "
+            "\"none\"",
+            mView.name());
     const int levels = uv->plan.levelCount();
     if (mView.irradianceLevel() >= levels)
-        throw Error("render.view: blur:{} does not exist; the first object's profile has levels 0..{} "
-                    "(blur:1 to blur:{})",
-                    mView.level, levels - 1, levels - 1);
+        throw Error(
+            "render.view: blur:{} does not exist; the first object's profile has levels 0..{} "
+            "(blur:1 to blur:{})",
+            mView.level, levels - 1, levels - 1);
 }
 
 void Renderer::allocateUvTargets() {
@@ -93,13 +98,16 @@ void Renderer::allocateUvTargets() {
         plans.push_back(planFor(obj));
         if (plans.back().levelCount() == 0) continue;
         ++diffusing;
-        bytes += UvTargets::bytesFor(mScene.render.irradianceSize, plans.back().levelCount(), dilate);
+        bytes +=
+            UvTargets::bytesFor(mScene.render.irradianceSize, plans.back().levelCount(), dilate);
     }
     if (bytes > kMaxUvTargetBytes)
-        throw Error("render.irradiance_size: {} diffusing objects at {}² need {:.1f} GiB of UV-space targets, over "
-                    "the {} GiB budget; lower render.irradiance_size or give fewer objects a profile",
-                    diffusing, mScene.render.irradianceSize, double(bytes) / double(1u << 30),
-                    kMaxUvTargetBytes >> 30);
+        throw Error(
+            "render.irradiance_size: {} diffusing objects at {}² need {:.1f} GiB of UV-space "
+            "targets, over "
+            "the {} GiB budget; lower render.irradiance_size or give fewer objects a profile",
+            diffusing, mScene.render.irradianceSize, double(bytes) / double(1u << 30),
+            kMaxUvTargetBytes >> 30);
     mUv.clear();
     for (size_t i = 0; i < mGpu.objects.size(); ++i) {
         if (plans[i].levelCount() == 0) {
@@ -111,9 +119,11 @@ void Renderer::allocateUvTargets() {
         mUv.push_back(std::move(t));
     }
     if (glGetError() == GL_OUT_OF_MEMORY)
-        throw Error("render.irradiance_size: the GL implementation ran out of memory allocating {:.1f} GiB of "
-                    "UV-space targets",
-                    double(bytes) / double(1u << 30));
+        throw Error(
+            "render.irradiance_size: the GL implementation ran out of memory allocating {:.1f} GiB "
+            "of "
+            "UV-space targets",
+            double(bytes) / double(1u << 30));
     checkView();
     // Once per rigid layout: coverage, stretch level 0 (dilated past the borders with
     // seams = "dilate") and the blurred stretch chain (technique §3.4).
@@ -125,15 +135,19 @@ void Renderer::allocateUvTargets() {
         mBlurChain.runStretchChain(*uv, !dilate);
     }
     glFinish();
-    mLayoutMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    mLayoutMs =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-void Renderer::setScene(const Scene& scene) { setScene(scene, SceneAssets{}); }
+void Renderer::setScene(const Scene& scene) {
+    setScene(scene, SceneAssets{});
+}
 
 void Renderer::setScene(const Scene& scene, SceneAssets extraAssets) {
     for (auto& [k, v] : extraAssets.meshes) mAssets.meshes.insert_or_assign(k, std::move(v));
     for (auto& [k, v] : extraAssets.images) mAssets.images.insert_or_assign(k, std::move(v));
-    for (auto& [k, v] : extraAssets.environments) mAssets.environments.insert_or_assign(k, std::move(v));
+    for (auto& [k, v] : extraAssets.environments)
+        mAssets.environments.insert_or_assign(k, std::move(v));
     Scene old = std::move(mScene);
     mScene = scene;
     try {
@@ -158,28 +172,33 @@ void Renderer::apply(const Scene& old, bool first) {
     mView = *view;
     checkTextureSize(mScene.render.shadowSize, "render.shadow_size");
     const Scene& scene = mScene;
-    bool reupload = first || old.render.gamma != scene.render.gamma || old.objects.size() != scene.objects.size();
+    bool reupload = first || old.render.gamma != scene.render.gamma ||
+                    old.objects.size() != scene.objects.size();
     for (size_t i = 0; !reupload && i < scene.objects.size(); ++i) {
         const auto& a = old.objects[i];
         const auto& b = scene.objects[i];
         reupload = a.mesh != b.mesh || a.flipV != b.flipV || a.material != b.material ||
-                   a.transform.translate != b.transform.translate || a.transform.rotateDeg != b.transform.rotateDeg ||
+                   a.transform.translate != b.transform.translate ||
+                   a.transform.rotateDeg != b.transform.rotateDeg ||
                    a.transform.scale != b.transform.scale;
     }
     for (const auto& [name, m] : scene.materials) {
         if (reupload) break;
         auto it = old.materials.find(name);
-        reupload = it == old.materials.end() || it->second.albedoMap != m.albedoMap || it->second.albedo != m.albedo ||
-                   it->second.normalMap != m.normalMap || it->second.specularMap != m.specularMap ||
-                   it->second.aoMap != m.aoMap || it->second.roughnessMap != m.roughnessMap ||
+        reupload = it == old.materials.end() || it->second.albedoMap != m.albedoMap ||
+                   it->second.albedo != m.albedo || it->second.normalMap != m.normalMap ||
+                   it->second.specularMap != m.specularMap || it->second.aoMap != m.aoMap ||
+                   it->second.roughnessMap != m.roughnessMap ||
                    it->second.detail.tiles.size() != m.detail.tiles.size() ||
-                   it->second.detail.tileSizeTexels != m.detail.tileSizeTexels || it->second.detail.seed != m.detail.seed;
+                   it->second.detail.tileSizeTexels != m.detail.tileSizeTexels ||
+                   it->second.detail.seed != m.detail.seed;
     }
     if (reupload) {
         uploadScene();
         return;
     }
-    if (old.environment != scene.environment || old.environmentIntensity != scene.environmentIntensity ||
+    if (old.environment != scene.environment ||
+        old.environmentIntensity != scene.environmentIntensity ||
         old.environmentRotationDeg != scene.environmentRotationDeg)
         loadEnvironment();
     if (old.render.width != scene.render.width || old.render.height != scene.render.height)
@@ -213,8 +232,8 @@ void Renderer::render(PassTimer* timer) {
     FrameLighting lighting;
     lighting.scene = &mScene;
     lighting.environmentSh = &mEnvironmentSh;
-    const int shadowed = static_cast<int>(
-        std::count_if(mScene.lights.begin(), mScene.lights.end(), [](const LightDesc& l) { return l.shadow; }));
+    const int shadowed = static_cast<int>(std::count_if(
+        mScene.lights.begin(), mScene.lights.end(), [](const LightDesc& l) { return l.shadow; }));
     if (shadowed > 0) {
         ScopedPassTime t(timer, "shadow");
         mShadows.ensure(render.shadowSize, shadowed);
@@ -231,15 +250,19 @@ void Renderer::render(PassTimer* timer) {
         CompositePass::ObjectInputs in{&obj, &gpuMaterial, &material, nullptr};
         if (UvTargets* uv = mUv[i].get()) {
             // Clear colour for seams = "clear-color": a typical lit-skin value, the mean
-            // albedo^mix under half the directional light plus the ambient (technique §3.5 option 1).
+            // albedo^mix under half the directional light plus the ambient (technique §3.5 option
+            // 1).
             glm::vec3 typical = mScene.ambient;
             for (const auto& l : mScene.lights)
                 if (l.type == LightType::Directional) typical += 0.5f * l.color * l.intensity;
-            const glm::vec3 clear = typical * glm::pow(gpuMaterial.meanAlbedo, glm::vec3(material.mix));
+            const glm::vec3 clear =
+                typical * glm::pow(gpuMaterial.meanAlbedo, glm::vec3(material.mix));
             {
                 ScopedPassTime t(timer, "irradiance");
-                mIrradiancePass.run(obj, gpuMaterial, material, lighting, mTables, render, clear, *uv);
-                if (render.seams == SeamMode::Dilate) mSeamDilatePass.run(uv->irradianceRaw, *uv, uv->irradianceFb[0]);
+                mIrradiancePass.run(obj, gpuMaterial, material, lighting, mTables, render, clear,
+                                    *uv);
+                if (render.seams == SeamMode::Dilate)
+                    mSeamDilatePass.run(uv->irradianceRaw, *uv, uv->irradianceFb[0]);
             }
             {
                 ScopedPassTime t(timer, "blur chain");
@@ -259,19 +282,23 @@ void Renderer::render(PassTimer* timer) {
             if (mView.kind == View::Kind::Stretch) {
                 // Raw texels/mm in the EXR; scaled so the mean shows mid-grey in the PNG.
                 const float s =
-                    0.18f / std::max(0.5f * (uv.meanStretchTexelsPerMm.x + uv.meanStretchTexelsPerMm.y), 1e-6f);
+                    0.18f /
+                    std::max(0.5f * (uv.meanStretchTexelsPerMm.x + uv.meanStretchTexelsPerMm.y),
+                             1e-6f);
                 mOutputPass.showTexture(uv.stretch[0], glm::vec4(s, s, 0, 1), mScreen);
             } else {
-                mOutputPass.showTexture(uv.irradiance[mView.irradianceLevel()], glm::vec4(1.0f), mScreen);
+                mOutputPass.showTexture(uv.irradiance[mView.irradianceLevel()], glm::vec4(1.0f),
+                                        mScreen);
             }
         } else {
             const float aspect = float(render.width) / float(render.height);
-            const CameraMatrices camera = cameraMatrices(mScene.camera, aspect, mGpu.boundsMinWorld, mGpu.boundsMaxWorld);
-            static constexpr CompositeView kViews[] = {CompositeView::Final, CompositeView::Diffuse,
-                                                       CompositeView::Specular, CompositeView::R,
-                                                       CompositeView::G, CompositeView::B};
-            mCompositePass.run(inputs, camera, lighting, mTables, render, kViews[static_cast<int>(mView.kind)],
-                               mScreen);
+            const CameraMatrices camera =
+                cameraMatrices(mScene.camera, aspect, mGpu.boundsMinWorld, mGpu.boundsMaxWorld);
+            static constexpr CompositeView kViews[] = {
+                CompositeView::Final, CompositeView::Diffuse, CompositeView::Specular,
+                CompositeView::R,     CompositeView::G,       CompositeView::B};
+            mCompositePass.run(inputs, camera, lighting, mTables, render,
+                               kViews[static_cast<int>(mView.kind)], mScreen);
         }
     }
 
@@ -291,7 +318,8 @@ io::Image8 Renderer::readOutput8() const {
     std::vector<uint8_t> gl(size_t(img.width) * img.height * 4);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     // glGetTextureImage returns an sRGB texture's stored (encoded) bytes.
-    glGetTextureImage(mScreen.output.id(), 0, GL_RGBA, GL_UNSIGNED_BYTE, static_cast<GLsizei>(gl.size()), gl.data());
+    glGetTextureImage(mScreen.output.id(), 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                      static_cast<GLsizei>(gl.size()), gl.data());
     img.pixels.resize(gl.size());
     const size_t row = size_t(img.width) * 4;
     for (int y = 0; y < img.height; ++y)

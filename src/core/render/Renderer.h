@@ -92,7 +92,7 @@ private:
     OutputPass mOutputPass;
     GpuScene mGpu;
     ShadowTargets mShadows;
-    std::array<glm::vec3, 9> mEnvironmentSh{};  // × environment_intensity; zeros: none
+    std::array<glm::vec3, 9> mEnvironmentSh{};    // × environment_intensity; zeros: none
     std::vector<std::unique_ptr<UvTargets>> mUv;  // per object; null for profile "none"
     ScreenTargets mScreen;
     double mLayoutMs = 0.0;

@@ -1,9 +1,8 @@
 #include "core/render/ShaderUniforms.h"
 
-#include <glm/trigonometric.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <glm/trigonometric.hpp>
 
 #include "core/physics/Error.h"
 #include "core/physics/Luts.h"
@@ -55,7 +54,8 @@ void FrameLighting::apply(const gl::Program& p) const {
         vectors[i] = l.type == LightType::Directional ? glm::normalize(l.toLight) : l.position;
         colors[i] = l.color * l.intensity;
         spotDirs[i] = glm::normalize(l.direction);
-        spotCos[i] = {std::cos(glm::radians(l.innerConeDeg)), std::cos(glm::radians(l.outerConeDeg))};
+        spotCos[i] = {std::cos(glm::radians(l.innerConeDeg)),
+                      std::cos(glm::radians(l.outerConeDeg))};
         if (i < static_cast<int>(shadows.size()) && shadowMaps) {
             layers[i] = shadows[i].layer;
             shadowMatrices[i] = shadows[i].textureMatrix;
@@ -91,7 +91,8 @@ void applyMaterial(const gl::Program& p, const GpuMaterial& gpu, const MaterialD
     const int detailCount = static_cast<int>(desc.detail.tiles.size());
     DERMIS_ASSERT(detailCount <= kMaxDetailTiles);
     glm::vec2 detail[kMaxDetailTiles] = {};
-    for (int i = 0; i < detailCount; ++i) detail[i] = {desc.detail.tiles[i].scale, desc.detail.tiles[i].weight};
+    for (int i = 0; i < detailCount; ++i)
+        detail[i] = {desc.detail.tiles[i].scale, desc.detail.tiles[i].weight};
     p.set("uDetailCount", detailCount);
     glProgramUniform2fv(p.id(), p.location("uDetailTiles"), kMaxDetailTiles, &detail[0].x);
     p.set("uDetailStrength", desc.detail.strength);

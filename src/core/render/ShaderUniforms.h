@@ -2,9 +2,8 @@
 // Not a pass: the uniforms and texture bindings shared by the passes that light the
 // surface (irradiance, composite): the frame's lights and shadows, one material's maps
 // and parameters, the lookup tables. Units and array sizes: shaders/common/limits.h.
-#include <glm/mat4x4.hpp>
-
 #include <array>
+#include <glm/mat4x4.hpp>
 #include <vector>
 
 #include "core/gl/Program.h"
@@ -15,25 +14,24 @@
 
 namespace dermis {
 
-
 // One shadowed light's map layer and matrices (written by ShadowPass).
 struct ShadowView {
     int layer = -1;
-    glm::mat4 viewProj{1.0f};          // world → light clip
-    glm::mat4 textureMatrix{1.0f};     // world → [0,1]³ shadow texture space
-    float normalOffsetWorld = 0.0f;    // receiver offset, ≈ 1.5 shadow texels in world units
+    glm::mat4 viewProj{1.0f};        // world → light clip
+    glm::mat4 textureMatrix{1.0f};   // world → [0,1]³ shadow texture space
+    float normalOffsetWorld = 0.0f;  // receiver offset, ≈ 1.5 shadow texels in world units
 };
 
 // The constant tables every lit pass samples (technique §4.4, §5.2).
 struct LookupTables {
-    gl::Texture beckmann;   // R16F 512², t = 0.5·P_H^0.1
-    gl::Texture rhoDt;      // R16F 64², T_spec(cosθ, m)
+    gl::Texture beckmann;  // R16F 512², t = 0.5·P_H^0.1
+    gl::Texture rhoDt;     // R16F 64², T_spec(cosθ, m)
     static LookupTables compute();
 };
 
 struct FrameLighting {
     const Scene* scene = nullptr;
-    std::vector<ShadowView> shadows;   // one per scene light (layer −1: unshadowed)
+    std::vector<ShadowView> shadows;          // one per scene light (layer −1: unshadowed)
     const gl::Texture* shadowMaps = nullptr;  // DEPTH32F array
     const std::array<glm::vec3, 9>* environmentSh = nullptr;  // shader-form SH irradiance, or none
     void apply(const gl::Program& program) const;

@@ -11,15 +11,16 @@ void checkTextureSize(int size, const char* what) {
     GLint maxSize = 0;
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
     if (size < 1 || size > maxSize)
-        throw Error("{}: {} is outside this OpenGL implementation's texture size range [1, {}]", what, size,
-                    maxSize);
+        throw Error("{}: {} is outside this OpenGL implementation's texture size range [1, {}]",
+                    what, size, maxSize);
 }
 
 uint64_t UvTargets::bytesFor(int size, int levelCount, bool dilate) {
     // coverage R8, nearest RGBA16F, stretch RG16F × (levels + scratch), irradiance
     // RGBA16F × (levels + scratch + diffusion [+ raw]).
     const uint64_t texels = uint64_t(size) * uint64_t(size);
-    const uint64_t perTexel = 1 + 8 + 4 * (uint64_t(levelCount) + 1) + 8 * (uint64_t(levelCount) + 2 + (dilate ? 1 : 0));
+    const uint64_t perTexel =
+        1 + 8 + 4 * (uint64_t(levelCount) + 1) + 8 * (uint64_t(levelCount) + 2 + (dilate ? 1 : 0));
     return texels * perTexel;
 }
 
@@ -53,35 +54,41 @@ void UvTargets::allocate(int size, const UvPlan& p, bool dilate) {
     diffusion = texture(GL_RGBA16F, "diffusion");
     irradianceRaw = dilate ? texture(GL_RGBA16F, "irradiance raw") : gl::Texture{};
 
-    stretchAndCoverageFb = gl::Framebuffer(
-        {{GL_COLOR_ATTACHMENT0, dilate ? &stretchScratch : &stretch[0]}, {GL_COLOR_ATTACHMENT1, &coverage}},
-        "stretch + coverage");
+    stretchAndCoverageFb =
+        gl::Framebuffer({{GL_COLOR_ATTACHMENT0, dilate ? &stretchScratch : &stretch[0]},
+                         {GL_COLOR_ATTACHMENT1, &coverage}},
+                        "stretch + coverage");
     stretchFb.clear();
     irradianceFb.clear();
     irradianceAndDiffusionFb.clear();
     for (int i = 0; i < levels; ++i) {
         const std::string n = std::to_string(i);
-        stretchFb.emplace_back(std::initializer_list<gl::Attachment>{{GL_COLOR_ATTACHMENT0, &stretch[i]}},
-                               "stretch " + n);
-        irradianceFb.emplace_back(std::initializer_list<gl::Attachment>{{GL_COLOR_ATTACHMENT0, &irradiance[i]}},
-                                  "irradiance " + n);
+        stretchFb.emplace_back(
+            std::initializer_list<gl::Attachment>{{GL_COLOR_ATTACHMENT0, &stretch[i]}},
+            "stretch " + n);
+        irradianceFb.emplace_back(
+            std::initializer_list<gl::Attachment>{{GL_COLOR_ATTACHMENT0, &irradiance[i]}},
+            "irradiance " + n);
         irradianceAndDiffusionFb.emplace_back(
             std::initializer_list<gl::Attachment>{{GL_COLOR_ATTACHMENT0, &irradiance[i]},
                                                   {GL_COLOR_ATTACHMENT1, &diffusion}},
             "irradiance " + n + " + diffusion");
     }
-    stretchScratchFb = gl::Framebuffer({{GL_COLOR_ATTACHMENT0, &stretchScratch}}, "stretch scratch");
+    stretchScratchFb =
+        gl::Framebuffer({{GL_COLOR_ATTACHMENT0, &stretchScratch}}, "stretch scratch");
     scratchFb = gl::Framebuffer({{GL_COLOR_ATTACHMENT0, &scratch}}, "blur scratch");
     diffusionFb = gl::Framebuffer({{GL_COLOR_ATTACHMENT0, &diffusion}}, "diffusion");
     irradianceRawFb =
-        dilate ? gl::Framebuffer({{GL_COLOR_ATTACHMENT0, &irradianceRaw}}, "irradiance raw") : gl::Framebuffer{};
+        dilate ? gl::Framebuffer({{GL_COLOR_ATTACHMENT0, &irradianceRaw}}, "irradiance raw")
+               : gl::Framebuffer{};
 }
 
 void ShadowTargets::ensure(int size, int layers) {
     layers = std::max(layers, 1);
     if (maps && maps.width() == size && maps.layers() == layers) return;
-    maps = gl::Texture({.internalFormat = GL_DEPTH_COMPONENT32F, .width = size, .height = size, .layers = layers},
-                       "shadow maps");
+    maps = gl::Texture(
+        {.internalFormat = GL_DEPTH_COMPONENT32F, .width = size, .height = size, .layers = layers},
+        "shadow maps");
     glTextureParameteri(maps.id(), GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
     glTextureParameteri(maps.id(), GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
     layerFb.clear();
@@ -98,9 +105,13 @@ void ScreenTargets::allocate(int w, int h, bool gammaOn) {
     gamma = gammaOn;
     generation = nextGeneration();
     hdr = gl::Texture({.internalFormat = GL_RGBA16F, .width = w, .height = h}, "scene hdr");
-    depth = gl::Texture({.internalFormat = GL_DEPTH_COMPONENT32F, .width = w, .height = h}, "scene depth");
-    output = gl::Texture({.internalFormat = gammaOn ? GL_SRGB8_ALPHA8 : GL_RGBA8, .width = w, .height = h}, "output");
-    hdrFb = gl::Framebuffer({{GL_COLOR_ATTACHMENT0, &hdr}, {GL_DEPTH_ATTACHMENT, &depth}}, "scene hdr + depth");
+    depth = gl::Texture({.internalFormat = GL_DEPTH_COMPONENT32F, .width = w, .height = h},
+                        "scene depth");
+    output = gl::Texture(
+        {.internalFormat = gammaOn ? GL_SRGB8_ALPHA8 : GL_RGBA8, .width = w, .height = h},
+        "output");
+    hdrFb = gl::Framebuffer({{GL_COLOR_ATTACHMENT0, &hdr}, {GL_DEPTH_ATTACHMENT, &depth}},
+                            "scene hdr + depth");
     hdrColourFb = gl::Framebuffer({{GL_COLOR_ATTACHMENT0, &hdr}}, "scene hdr");
     outputFb = gl::Framebuffer({{GL_COLOR_ATTACHMENT0, &output}}, "output");
 }

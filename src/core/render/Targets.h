@@ -3,10 +3,9 @@
 // (built and checked complete when the targets are allocated, never re-attached per
 // draw). Passes do not own these; the renderer does, so resizing happens in one place
 // and any pass can be tested against any target. Sizes are checked against the GL limits.
+#include <cstdint>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
-
-#include <cstdint>
 #include <vector>
 
 #include "core/gl/Framebuffer.h"
@@ -17,12 +16,12 @@ namespace dermis {
 
 // What the level hierarchy of one object needs: from its profile and texel size.
 struct UvPlan {
-    physics::LevelPlan plan;               // which level each profile term reads
-    std::vector<physics::BlurPass> passes; // the separable passes that build levels 1..k
+    physics::LevelPlan plan;                // which level each profile term reads
+    std::vector<physics::BlurPass> passes;  // the separable passes that build levels 1..k
     // Per level, the sum of the profile weights w_i/Σw (per channel, technique §4.3 step 2)
     // of the terms that read it: what the level adds to the diffusion.
     std::vector<glm::vec3> levelWeights;
-    double dilationReachMm = 0.0;          // 3σ of the widest term (seams = "dilate")
+    double dilationReachMm = 0.0;  // 3σ of the widest term (seams = "dilate")
     int levelCount() const { return static_cast<int>(plan.steps.size()); }  // steps[0] = level 0
 };
 
@@ -37,9 +36,9 @@ struct UvTargets {
     gl::Texture irradianceRaw;            // RGBA16F, only for seams = "dilate"
     std::vector<gl::Texture> irradiance;  // RGBA16F per level; 0 = unblurred
     gl::Texture scratch;                  // RGBA16F, the U pass output
-    gl::Texture diffusion;                // RGBA16F: Σ_levels weight ⊙ level, what the composite reads
+    gl::Texture diffusion;  // RGBA16F: Σ_levels weight ⊙ level, what the composite reads
     glm::vec2 meanStretchTexelsPerMm{0.0f};  // over covered texels (uniform-blur mode)
-    uint64_t generation = 0;              // distinct for every allocate() in the process
+    uint64_t generation = 0;                 // distinct for every allocate() in the process
 
     // One framebuffer per written texture. The stretch pass writes stretch (level 0, or the
     // scratch when it is dilated afterwards) and coverage together.
@@ -69,9 +68,9 @@ struct ShadowTargets {
 
 struct ScreenTargets {
     int width = 0, height = 0;
-    gl::Texture hdr;       // RGBA16F linear radiance (EXR output reads this)
-    gl::Texture depth;     // DEPTH32F
-    gl::Texture output;    // SRGB8_ALPHA8 (RGBA8 with render.gamma off)
+    gl::Texture hdr;              // RGBA16F linear radiance (EXR output reads this)
+    gl::Texture depth;            // DEPTH32F
+    gl::Texture output;           // SRGB8_ALPHA8 (RGBA8 with render.gamma off)
     gl::Framebuffer hdrFb;        // hdr + depth (composite)
     gl::Framebuffer hdrColourFb;  // hdr alone (UV-space texture views)
     gl::Framebuffer outputFb;

@@ -6,7 +6,8 @@
 
 namespace dermis {
 
-inline constexpr int kMaxTextureSizeTexels = DERMIS_MAX_TEXTURE_SIZE;  // width, height, irradiance/shadow size
+inline constexpr int kMaxTextureSizeTexels =
+    DERMIS_MAX_TEXTURE_SIZE;  // width, height, irradiance/shadow size
 inline constexpr int kMaxSceneLights = DERMIS_MAX_LIGHTS;
 inline constexpr int kMaxSpecularLobes = DERMIS_MAX_SPECULAR_LOBES;
 inline constexpr int kMaxProfileGaussians = DERMIS_MAX_PROFILE_GAUSSIANS;

@@ -1,16 +1,18 @@
 #include "core/scene/SceneAssets.h"
 
-#include "core/physics/Error.h"
 #include "core/io/MeshLoader.h"
+#include "core/physics/Error.h"
 
 namespace dermis {
 
 Mesh loadSceneMesh(const std::string& nameOrPath) {
     // Unit-sized so that an object's transform.scale sets its size in scene units.
-    if (nameOrPath == "builtin:plane") return io::makePlane(1.0f, 1.0f, 1, 1);  // 1 × 1 in XY, facing +Z
-    if (nameOrPath == "builtin:sphere") return io::makeSphere(1.0f, 128, 64);   // radius 1
+    if (nameOrPath == "builtin:plane")
+        return io::makePlane(1.0f, 1.0f, 1, 1);  // 1 × 1 in XY, facing +Z
+    if (nameOrPath == "builtin:sphere") return io::makeSphere(1.0f, 128, 64);  // radius 1
     if (nameOrPath.starts_with("builtin:"))
-        throw Error("{}: unknown built-in mesh (built-ins: builtin:plane, builtin:sphere)", nameOrPath);
+        throw Error("{}: unknown built-in mesh (built-ins: builtin:plane, builtin:sphere)",
+                    nameOrPath);
     return io::loadMesh(nameOrPath);
 }
 
@@ -23,14 +25,18 @@ void flipTextureV(Mesh& mesh) {
 
 void completeSceneAssets(const Scene& scene, SceneAssets& assets) {
     for (const auto& obj : scene.objects)
-        if (!assets.meshes.contains(obj.mesh)) assets.meshes.emplace(obj.mesh, loadSceneMesh(obj.mesh));
+        if (!assets.meshes.contains(obj.mesh))
+            assets.meshes.emplace(obj.mesh, loadSceneMesh(obj.mesh));
     for (const auto& [name, m] : scene.materials)
-        for (const std::string* map : {&m.albedoMap, &m.normalMap, &m.specularMap, &m.aoMap, &m.roughnessMap})
-            if (!map->empty() && !assets.images.contains(*map)) assets.images.emplace(*map, io::loadImage8(*map));
+        for (const std::string* map :
+             {&m.albedoMap, &m.normalMap, &m.specularMap, &m.aoMap, &m.roughnessMap})
+            if (!map->empty() && !assets.images.contains(*map))
+                assets.images.emplace(*map, io::loadImage8(*map));
     if (!scene.environment.empty() && !assets.environments.contains(scene.environment)) {
         io::ImageF env = io::loadImageF(scene.environment);
         if (env.channels < 3)
-            throw Error("{}: an environment map needs RGB channels, it has {}", scene.environment, env.channels);
+            throw Error("{}: an environment map needs RGB channels, it has {}", scene.environment,
+                        env.channels);
         assets.environments.emplace(scene.environment, std::move(env));
     }
 }

@@ -2,9 +2,8 @@
 // The scene as plain data: what a scene file (docs/scene-format.md, docs/scene-format.md) says,
 // after parsing, validation and --set overrides. The renderer, the viewer's panels and
 // the CLI all read and edit these structs; defaults here are the documented defaults.
-#include <glm/vec3.hpp>
-
 #include <filesystem>
+#include <glm/vec3.hpp>
 #include <map>
 #include <optional>
 #include <string>
@@ -21,17 +20,17 @@ struct CameraDesc {
     glm::vec3 eye{0.0f, 0.0f, 10.0f};    // scene units
     glm::vec3 target{0.0f, 0.0f, 0.0f};  // scene units
     glm::vec3 up{0.0f, 1.0f, 0.0f};
-    float fovYDeg = 30.0f;               // perspective: full vertical field of view, (0, 180)
-    float orthoHeight = 100.0f;          // orthographic: full visible height, scene units, > 0
+    float fovYDeg = 30.0f;       // perspective: full vertical field of view, (0, 180)
+    float orthoHeight = 100.0f;  // orthographic: full visible height, scene units, > 0
 };
 
 enum class LightType { Directional, Point, Spot };
 
 struct LightDesc {
     LightType type = LightType::Directional;
-    glm::vec3 toLight{0.0f, 0.0f, 1.0f};    // directional: from the surface toward the light
-    glm::vec3 position{0.0f, 0.0f, 10.0f};  // point/spot: scene units
-    glm::vec3 direction{0.0f, 0.0f, -1.0f}; // spot: the direction the spot points to
+    glm::vec3 toLight{0.0f, 0.0f, 1.0f};     // directional: from the surface toward the light
+    glm::vec3 position{0.0f, 0.0f, 10.0f};   // point/spot: scene units
+    glm::vec3 direction{0.0f, 0.0f, -1.0f};  // spot: the direction the spot points to
     float innerConeDeg = 20.0f;              // spot: full intensity inside this half-angle
     float outerConeDeg = 30.0f;              // spot: zero outside this half-angle
     glm::vec3 color{1.0f, 1.0f, 1.0f};       // linear RGB
@@ -42,13 +41,13 @@ struct LightDesc {
 };
 
 struct TransformDesc {
-    glm::vec3 translate{0.0f};   // scene units
-    glm::vec3 rotateDeg{0.0f};   // Euler angles, applied X, then Y, then Z
+    glm::vec3 translate{0.0f};  // scene units
+    glm::vec3 rotateDeg{0.0f};  // Euler angles, applied X, then Y, then Z
     glm::vec3 scale{1.0f};
 };
 
 struct ObjectDesc {
-    std::string mesh;            // resolved path (see Scene::resolveAsset) or "builtin:NAME"
+    std::string mesh;  // resolved path (see Scene::resolveAsset) or "builtin:NAME"
     TransformDesc transform;
     std::string material = "skin";
     // The mesh's UVs put v = 0 at the bottom of the images (OpenGL's convention, e.g. the
@@ -75,8 +74,8 @@ struct SpecularLobe {
 
 struct SpecularDesc {
     SpecularModel model = SpecularModel::Ksk;
-    float rhoS = 0.18f;                 // specular intensity ρs, multiplied by the specular map
-    float f0 = 0.02778f;                // Fresnel reflectance at normal incidence (IOR 1.4)
+    float rhoS = 0.18f;   // specular intensity ρs, multiplied by the specular map
+    float f0 = 0.02778f;  // Fresnel reflectance at normal incidence (IOR 1.4)
     std::vector<SpecularLobe> lobes{SpecularLobe{}};
     // Beckmann term from the 512² lookup texture (technique §5.2). Off by default: the table
     // under-reads the peak at N·H → 1 for small m (−54 % at m = 0.05, clamp-to-edge at the last
@@ -98,24 +97,25 @@ struct RimDesc {
 // combined with the base normal map. The tiles are procedural pore fields
 // (physics/DetailBumps.h), one per entry, each with its own seed. Off without tiles.
 struct DetailTileDesc {
-    float scale = 32.0f;   // tile repeats per UV unit, > 0
-    float weight = 1.0f;   // height weight of this tile, ≥ 0
+    float scale = 32.0f;  // tile repeats per UV unit, > 0
+    float weight = 1.0f;  // height weight of this tile, ≥ 0
 };
 struct DetailDesc {
     std::vector<DetailTileDesc> tiles;  // 0–4 tiles; empty = no detail bumps
-    float strength = 4096.0f;           // K: heights per UV unit giving a 45° slope (talk: 4048); larger is flatter
-    int seed = 1;                       // first tile's pattern; tile i uses seed + i
-    int tileSizeTexels = 256;           // side of each generated tile, 16–2048
+    float strength =
+        4096.0f;   // K: heights per UV unit giving a 45° slope (talk: 4048); larger is flatter
+    int seed = 1;  // first tile's pattern; tile i uses seed + i
+    int tileSizeTexels = 256;  // side of each generated tile, 16–2048
 };
 
 struct MaterialDesc {
-    std::string albedoMap;              // sRGB colour map; empty: use `albedo`
-    glm::vec3 albedo{0.8f, 0.6f, 0.5f}; // linear RGB constant, [0, 1]
-    std::string normalMap;              // tangent-space normal map (linear)
-    std::string specularMap;            // ρs multiplier map (linear, grey)
-    std::string aoMap;                  // ambient occlusion (linear, grey)
-    std::string roughnessMap;           // multiplies every lobe's roughness m (linear, grey)
-    float mix = 0.5f;                   // pre-scatter exponent, [0, 1] (technique §4.3)
+    std::string albedoMap;               // sRGB colour map; empty: use `albedo`
+    glm::vec3 albedo{0.8f, 0.6f, 0.5f};  // linear RGB constant, [0, 1]
+    std::string normalMap;               // tangent-space normal map (linear)
+    std::string specularMap;             // ρs multiplier map (linear, grey)
+    std::string aoMap;                   // ambient occlusion (linear, grey)
+    std::string roughnessMap;            // multiplies every lobe's roughness m (linear, grey)
+    float mix = 0.5f;                    // pre-scatter exponent, [0, 1] (technique §4.3)
     ProfileDesc profile;
     SpecularDesc specular;
     RimDesc rim;
@@ -126,32 +126,33 @@ enum class SeamMode { Mask, Dilate, ClearColor, None };
 enum class Tonemap { None, Reinhard, Aces };
 
 struct RenderDesc {
-    int width = 1024;                   // output pixels
+    int width = 1024;  // output pixels
     int height = 1024;
-    int irradianceSize = 1024;          // texels per side of the UV-space targets
-    int shadowSize = 2048;              // texels per side of each shadow map
-    bool stretchCorrection = true;      // technique §3.3; false: one average stretch everywhere
-    bool energyConservation = true;     // technique §4.4
-    bool gamma = true;                  // technique §7; false: no linearisation, no encoding
-    SeamMode seams = SeamMode::Mask;    // technique §3.5
-    float exposure = 0.0f;              // EV stops applied before tone mapping (PNG only)
+    int irradianceSize = 1024;        // texels per side of the UV-space targets
+    int shadowSize = 2048;            // texels per side of each shadow map
+    bool stretchCorrection = true;    // technique §3.3; false: one average stretch everywhere
+    bool energyConservation = true;   // technique §4.4
+    bool gamma = true;                // technique §7; false: no linearisation, no encoding
+    SeamMode seams = SeamMode::Mask;  // technique §3.5
+    float exposure = 0.0f;            // EV stops applied before tone mapping (PNG only)
     Tonemap tonemap = Tonemap::None;
-    std::string view = "final";         // final|irradiance|stretch|blur:K|diffuse|specular|transmission|r|g|b
-    glm::vec3 background{0.0f};         // linear RGB behind the objects
+    std::string view =
+        "final";  // final|irradiance|stretch|blur:K|diffuse|specular|transmission|r|g|b
+    glm::vec3 background{0.0f};  // linear RGB behind the objects
 };
 
 struct Scene {
-    double unitsMm = 1.0;               // millimetres per scene unit, > 0
+    double unitsMm = 1.0;  // millimetres per scene unit, > 0
     CameraDesc camera;
     std::vector<LightDesc> lights;
-    glm::vec3 ambient{0.0f};            // constant irradiance, linear RGB
-    std::string environment;            // resolved path of an equirectangular .hdr, or empty
+    glm::vec3 ambient{0.0f};  // constant irradiance, linear RGB
+    std::string environment;  // resolved path of an equirectangular .hdr, or empty
     float environmentIntensity = 1.0f;
-    float environmentRotationDeg = 0.0f; // about +Y; 0: the image centre faces −Z
+    float environmentRotationDeg = 0.0f;  // about +Y; 0: the image centre faces −Z
     std::vector<ObjectDesc> objects;
     std::map<std::string, MaterialDesc> materials;
     RenderDesc render;
-    std::filesystem::path sourcePath;   // the scene file, empty for built-in scenes
+    std::filesystem::path sourcePath;  // the scene file, empty for built-in scenes
 };
 
 }  // namespace dermis

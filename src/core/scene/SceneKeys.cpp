@@ -1,10 +1,9 @@
-// The scene file's keys as one table (parsing, validation and docs cannot drift apart). Each key is a Field: its name,
-// its documentation (type, unit, range, source, meaning) and how it is read, validated
-// and written. Parsing, the unknown-key check with its suggestions, sceneToJson(),
+// The scene file's keys as one table (parsing, validation and docs cannot drift apart). Each key is
+// a Field: its name, its documentation (type, unit, range, source, meaning) and how it is read,
+// validated and written. Parsing, the unknown-key check with its suggestions, sceneToJson(),
 // describeSceneKeys() and the table in docs/scene-format.md all come from here; a test
 // keeps the document equal to describeSceneKeys(KeyListFormat::Markdown).
 #include "core/scene/SceneKeys.h"
-#include "core/scene/View.h"
 
 #include <fmt/format.h>
 
@@ -17,10 +16,11 @@
 #include <limits>
 #include <map>
 
-#include "core/physics/Error.h"
 #include "core/io/MessageText.h"
+#include "core/physics/Error.h"
 #include "core/scene/SceneLoader.h"
 #include "core/scene/Suggest.h"
+#include "core/scene/View.h"
 
 namespace dermis::scene_detail {
 
@@ -650,10 +650,9 @@ const Schema<LightDesc>& lightSchema() {
             vec3("direction", &LightDesc::direction, VecKind::Direction, "—", "dermis",
                  "Spot: the direction the spot points to."),
             number("inner_cone_deg", &LightDesc::innerConeDeg, closedOpen(0, 90), "degrees",
-                   "dermis",
-                   "Spot: full intensity inside this half-angle; <= outer_cone_deg."),
-            number("outer_cone_deg", &LightDesc::outerConeDeg, open(0, 90), "degrees",
-                   "dermis", "Spot: no light outside this half-angle."),
+                   "dermis", "Spot: full intensity inside this half-angle; <= outer_cone_deg."),
+            number("outer_cone_deg", &LightDesc::outerConeDeg, open(0, 90), "degrees", "dermis",
+                   "Spot: no light outside this half-angle."),
             vec3("color", &LightDesc::color, VecKind::Color, "linear RGB", "dermis",
                  "Light colour C."),
             number("intensity", &LightDesc::intensity, atLeast(0), "—", "dermis",
@@ -677,14 +676,14 @@ const Schema<TransformDesc>& transformSchema() {
             {
                 vec3("translate", &TransformDesc::translate, VecKind::Point, "scene units",
                      "dermis", "Translation, applied after rotation and scale."),
-                vec3("rotate_deg", &TransformDesc::rotateDeg, VecKind::Point, "degrees",
-                     "dermis", "Euler angles, applied X, then Y, then Z."),
+                vec3("rotate_deg", &TransformDesc::rotateDeg, VecKind::Point, "degrees", "dermis",
+                     "Euler angles, applied X, then Y, then Z."),
             },
             {}};
         // A number scales uniformly. Zero and negative scales are refused: a mirrored mesh
         // flips its winding and tangent frames, which the passes do not handle.
-        auto f = field<TransformDesc>("scale", "number or [x, y, z]", "—", "each > 0",
-                                      "dermis", "Scale factors; a number scales uniformly.");
+        auto f = field<TransformDesc>("scale", "number or [x, y, z]", "—", "each > 0", "dermis",
+                                      "Scale factors; a number scales uniformly.");
         f.read = [](const ParseContext& c, const json& j, const std::string& p, TransformDesc& o) {
             if (j.is_number())
                 o.scale = glm::vec3(static_cast<float>(readNumber(c, j, p, above(0))));
@@ -742,7 +741,8 @@ const Schema<physics::GaussianTerm>& gaussianTermSchema() {
                        "technique §2.5", "Variance v of this Gaussian; sigma = sqrt(v)."),
                 vec3("weights", &physics::GaussianTerm::weightsRgb, VecKind::Color, "—",
                      "technique §2.7",
-                     "Per-channel weights; each channel is renormalised to sum 1 (technique §4.3), so "
+                     "Per-channel weights; each channel is renormalised to sum 1 (technique §4.3), "
+                     "so "
                      "each channel needs a weight > 0 in some term."),
             },
             {}};
@@ -782,7 +782,9 @@ const Schema<ProfileDesc>& profileObjectSchema() {
                 if (!(sum > 0.0))
                     c.fail(path, fmt::format("every {} weight is 0; each channel is renormalised "
                                              "to sum 1, so it needs a weight > 0 in some term",
-                                             ch == 0 ? "red" : ch == 1 ? "green" : "blue"));
+                                             ch == 0   ? "red"
+                                             : ch == 1 ? "green"
+                                                       : "blue"));
             }
         };
         f.write = [](const ProfileDesc& d, const WriteOptions& w) -> std::optional<json> {
@@ -857,7 +859,8 @@ const Schema<RimDesc>& rimSchema() {
             number("intensity", &RimDesc::intensity, atLeast(0), "—", "technique §7",
                    "Rim light strength; 0 turns it off. Radiance C·I·(1 − N·V)^power, "
                    "scaled by the AO map."),
-            vec3("color", &RimDesc::color, VecKind::Color, "linear RGB", "technique §7", "Rim light colour."),
+            vec3("color", &RimDesc::color, VecKind::Color, "linear RGB", "technique §7",
+                 "Rim light colour."),
             number("power", &RimDesc::power, atLeast(1), "—", "technique §7",
                    "Falloff exponent of (1 − N·V): higher is a thinner rim."),
         },
@@ -880,11 +883,14 @@ const Schema<DetailTileDesc>& detailTileSchema() {
 const Schema<DetailDesc>& detailSchema() {
     static const Schema<DetailDesc> s{
         {
-            array("tiles", &DetailDesc::tiles, &detailTileSchema, 0, static_cast<size_t>(kMaxDetailTiles), "technique §7",
+            array("tiles", &DetailDesc::tiles, &detailTileSchema, 0,
+                  static_cast<size_t>(kMaxDetailTiles), "technique §7",
                   "Procedural pore tiles whose heights are summed before one normal is derived; "
                   "empty: no detail bumps. The talk used four."),
-            number("strength", &DetailDesc::strength, above(0), "heights per UV unit", "technique §7",
-                   "K of the talk's normal (h_c − h_o, s·(h_c − h_u), |ddx uv|·K): larger is flatter."),
+            number("strength", &DetailDesc::strength, above(0), "heights per UV unit",
+                   "technique §7",
+                   "K of the talk's normal (h_c − h_o, s·(h_c − h_u), |ddx uv|·K): larger is "
+                   "flatter."),
             integer("seed", &DetailDesc::seed, closed(0, 1000000), "—", "physics/DetailBumps.h",
                     "Pattern of the first tile; tile i uses seed + i."),
             integer("tile_size", &DetailDesc::tileSizeTexels, closed(16, 2048), "texels",
@@ -918,9 +924,11 @@ const Schema<MaterialDesc>& materialSchema() {
         };
         m.fields.push_back(std::move(albedo));
         m.fields.push_back(asset("normal_map", &MaterialDesc::normalMap, AssetRule{}, "\"\": none",
-                                 "technique §7", "Tangent-space normal map (linear); needs tangents."));
+                                 "technique §7",
+                                 "Tangent-space normal map (linear); needs tangents."));
         m.fields.push_back(asset("specular_map", &MaterialDesc::specularMap, AssetRule{},
-                                 "\"\": none", "technique §5.3", "Grey rho_s multiplier map (linear)."));
+                                 "\"\": none", "technique §5.3",
+                                 "Grey rho_s multiplier map (linear)."));
         m.fields.push_back(
             asset("ao_map", &MaterialDesc::aoMap, AssetRule{}, "\"\": none", "technique §7",
                   "Ambient occlusion (linear); scales ambient and environment light only."));
@@ -933,7 +941,8 @@ const Schema<MaterialDesc>& materialSchema() {
                                   "albedo^(1-mix) after (0 post-scatter, 1 pre-scatter)."));
         auto profile = field<MaterialDesc>(
             "profile", "string or object", "—",
-            "one of: " + enumNames(kProfilePresets) + "; or {\"gaussians\": [...]}", "technique §2.7",
+            "one of: " + enumNames(kProfilePresets) + "; or {\"gaussians\": [...]}",
+            "technique §2.7",
             "Diffusion profile: a preset table or a custom sum of Gaussians; none: no "
             "subsurface blur.");
         profile.read = [](const ParseContext& c, const json& j, const std::string& p,
@@ -968,17 +977,17 @@ const Schema<MaterialDesc>& materialSchema() {
             describeSchema(profileObjectSchema(), ProfileDesc{ProfileKind::Custom, {}}, p, out);
         };
         m.fields.push_back(std::move(profile));
-        m.fields.push_back(object("specular", &MaterialDesc::specular, &specularSchema, "technique §5",
-                                  "Surface reflection, never blurred."));
+        m.fields.push_back(object("specular", &MaterialDesc::specular, &specularSchema,
+                                  "technique §5", "Surface reflection, never blurred."));
         m.fields.push_back(object("rim", &MaterialDesc::rim, &rimSchema, "technique §7",
                                   "Optional rim light, off by default."));
-        m.fields.push_back(object("detail", &MaterialDesc::detail, &detailSchema, "technique §7",
-                                  "Tileable detail bumps (summed heights, one normal), off by default."));
+        m.fields.push_back(
+            object("detail", &MaterialDesc::detail, &detailSchema, "technique §7",
+                   "Tileable detail bumps (summed heights, one normal), off by default."));
         return m;
     }();
     return s;
 }
-
 
 const Schema<RenderDesc>& renderSchema() {
     static const Schema<RenderDesc> s = [] {
@@ -991,8 +1000,8 @@ const Schema<RenderDesc>& renderSchema() {
                 integer("irradiance_size", &RenderDesc::irradianceSize, kTextureSize, "texels",
                         "technique §1.3",
                         "Side of the square UV-space irradiance, stretch and blur targets."),
-                integer("shadow_size", &RenderDesc::shadowSize, kTextureSize, "texels", "technique §7",
-                        "Side of each light's shadow map."),
+                integer("shadow_size", &RenderDesc::shadowSize, kTextureSize, "texels",
+                        "technique §7", "Side of each light's shadow map."),
                 boolean(
                     "stretch_correction", &RenderDesc::stretchCorrection, "technique §3.3",
                     "Scale blur taps by the stretch map; false: one average stretch everywhere."),
@@ -1042,15 +1051,15 @@ const Schema<Scene>& sceneSchema() {
                 array("lights", &Scene::lights, &lightSchema, 0,
                       static_cast<size_t>(kMaxSceneLights), "dermis",
                       "Direct lights; their irradiance is summed in one irradiance pass."),
-                vec3("ambient", &Scene::ambient, VecKind::Color, "linear RGB irradiance", "technique §7",
-                     "Constant irradiance from all directions, times the AO map."),
+                vec3("ambient", &Scene::ambient, VecKind::Color, "linear RGB irradiance",
+                     "technique §7", "Constant irradiance from all directions, times the AO map."),
                 asset("environment", &Scene::environment, AssetRule{true, false, ".hdr"},
                       "an .hdr file; \"\": none", "technique §7",
                       "Equirectangular HDR environment for diffuse light, times the AO map."),
                 number("environment_intensity", &Scene::environmentIntensity, atLeast(0), "—",
                        "technique §7", "Scale of the environment's radiance."),
-                number("environment_rotation_deg", &Scene::environmentRotationDeg, closed(-360, 360),
-                       "degrees", "docs/environment.md",
+                number("environment_rotation_deg", &Scene::environmentRotationDeg,
+                       closed(-360, 360), "degrees", "docs/environment.md",
                        "Turns the environment about +Y (counter-clockwise seen from above); at 0 "
                        "the image centre faces -Z."),
                 array("objects", &Scene::objects, &objectSchema, 0, SIZE_MAX, "dermis",
@@ -1061,8 +1070,8 @@ const Schema<Scene>& sceneSchema() {
         sc.fields[2].defaultText = "[] (no lights)";
         sc.fields[7].defaultText = "[] (parses; dermis render needs one)";
 
-        auto materials = field<Scene>("materials", "object", "—", "NAME: material object",
-                                      "dermis", "Materials by name; objects refer to them.");
+        auto materials = field<Scene>("materials", "object", "—", "NAME: material object", "dermis",
+                                      "Materials by name; objects refer to them.");
         materials.defaultText = "{\"skin\": defaults below} when empty or absent";
         materials.read = [](const ParseContext& c, const json& j, const std::string& p, Scene& d) {
             if (!j.is_object())

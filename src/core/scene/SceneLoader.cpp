@@ -11,10 +11,10 @@
 #include <set>
 #include <sstream>
 
-#include "core/physics/Error.h"
 #include "core/io/Image.h"
 #include "core/io/JsonDepth.h"
 #include "core/io/MessageText.h"
+#include "core/physics/Error.h"
 #include "core/scene/SceneKeys.h"
 
 namespace dermis {
@@ -68,7 +68,8 @@ std::string assetNotFoundMessage(const std::string& name, const std::vector<fs::
             quotedPath(name));
     std::string dirs;
     for (const auto& d : looked) dirs += (dirs.empty() ? "" : ", ") + d.string();
-    return fmt::format("{} not found (looked in: {}; set DERMIS_ASSET_PATH)", quotedPath(name), dirs);
+    return fmt::format("{} not found (looked in: {}; set DERMIS_ASSET_PATH)", quotedPath(name),
+                       dirs);
 }
 
 // "lights[0].color" or "lights.0.color" → {"lights", "0", "color"}.
@@ -186,8 +187,8 @@ static std::string applyOverrideTracked(json& doc, const std::string& assignment
         }
     }
     if (!overflow.empty())
-        throw Error("{}: {}: {}: number {} is out of range (it overflows a double, |x| > {:g})", what,
-                    quoted(assignment), path.empty() ? "the document" : path, overflow,
+        throw Error("{}: {}: {}: number {} is out of range (it overflows a double, |x| > {:g})",
+                    what, quoted(assignment), path.empty() ? "the document" : path, overflow,
                     std::numeric_limits<double>::max());
     *cur = std::move(value);
     return path;

@@ -15,10 +15,14 @@ struct Named {
     const char* name;
     View::Kind kind;
 };
-constexpr Named kFixed[] = {{"final", View::Kind::Final},          {"diffuse", View::Kind::Diffuse},
-                            {"specular", View::Kind::Specular},    {"r", View::Kind::R},
-                            {"g", View::Kind::G},                  {"b", View::Kind::B},
-                            {"irradiance", View::Kind::Irradiance}, {"stretch", View::Kind::Stretch}};
+constexpr Named kFixed[] = {{"final", View::Kind::Final},
+                            {"diffuse", View::Kind::Diffuse},
+                            {"specular", View::Kind::Specular},
+                            {"r", View::Kind::R},
+                            {"g", View::Kind::G},
+                            {"b", View::Kind::B},
+                            {"irradiance", View::Kind::Irradiance},
+                            {"stretch", View::Kind::Stretch}};
 }  // namespace
 
 std::string View::name() const {
@@ -39,8 +43,9 @@ const std::vector<std::string>& viewNames() {
 }
 
 const std::string& viewGrammar() {
-    static const std::string g = fmt::format(
-        "final, diffuse, specular, r, g, b, irradiance, blur:K (K = 1 to {}), stretch", kMaxProfileGaussians);
+    static const std::string g =
+        fmt::format("final, diffuse, specular, r, g, b, irradiance, blur:K (K = 1 to {}), stretch",
+                    kMaxProfileGaussians);
     return g;
 }
 
@@ -49,21 +54,25 @@ std::optional<View> parseView(std::string_view text, std::string* why) {
         if (text == n.name) return View{n.kind, 0};
     if (text.starts_with("blur:")) {
         const std::string_view k = text.substr(5);
-        const bool digits = !k.empty() && k.size() <= 2 && k[0] != '0' &&
-                            std::all_of(k.begin(), k.end(), [](char c) { return c >= '0' && c <= '9'; });
+        const bool digits =
+            !k.empty() && k.size() <= 2 && k[0] != '0' &&
+            std::all_of(k.begin(), k.end(), [](char c) { return c >= '0' && c <= '9'; });
         const int level = digits ? std::stoi(std::string(k)) : 0;
-        if (digits && level >= 1 && level <= kMaxProfileGaussians) return View{View::Kind::Blur, level};
+        if (digits && level >= 1 && level <= kMaxProfileGaussians)
+            return View{View::Kind::Blur, level};
     }
     if (why) {
         if (text == "transmission")
-            *why = "'transmission' needs translucent shadow maps, which dermis does not implement yet; one of: " +
-                   viewGrammar();
-        else
-        {
+            *why =
+                "'transmission' needs translucent shadow maps, which dermis does not implement "
+                "yet; one of: " +
+                viewGrammar();
+        else {
             const std::string guess = closestMatch(text, viewNames());
             const bool clip = text.size() > 60;
-            *why = fmt::format("unknown value '{}{}'{}; expected one of: {}", text.substr(0, clip ? 57 : text.size()),
-                               clip ? "..." : "", guess.empty() ? "" : fmt::format(" (did you mean '{}'?)", guess),
+            *why = fmt::format("unknown value '{}{}'{}; expected one of: {}",
+                               text.substr(0, clip ? 57 : text.size()), clip ? "..." : "",
+                               guess.empty() ? "" : fmt::format(" (did you mean '{}'?)", guess),
                                viewGrammar());
         }
     }

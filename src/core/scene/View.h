@@ -18,7 +18,9 @@ struct View {
     int level = 0;  // blur:K; 0 for the other views (irradiance is level 0)
 
     // True for the views that show a UV-space texture instead of the composite.
-    bool isUvSpace() const { return kind == Kind::Irradiance || kind == Kind::Stretch || kind == Kind::Blur; }
+    bool isUvSpace() const {
+        return kind == Kind::Irradiance || kind == Kind::Stretch || kind == Kind::Blur;
+    }
     // The irradiance level a UV-space view shows (irradiance: 0, blur:K: K).
     int irradianceLevel() const { return kind == Kind::Blur ? level : 0; }
     std::string name() const;

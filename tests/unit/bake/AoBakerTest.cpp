@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "core/physics/Error.h"
 #include "core/bake/AoBaker.h"
 #include "core/io/MeshLoader.h"
+#include "core/physics/Error.h"
 #include "support/TestSupport.h"
 
 using namespace dermis;

@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "core/physics/Error.h"
 #include "core/io/Image.h"
 #include "core/io/MeshLoader.h"
+#include "core/physics/Error.h"
 #include "support/TestSupport.h"
 
 using namespace dermis;
@@ -40,7 +40,8 @@ void writeText(const fs::path& p, const std::string& text) {
 }
 
 std::string base64(const std::vector<uint8_t>& data) {
-    static const char* kAlphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    static const char* kAlphabet =
+        "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
     std::string out;
     for (size_t i = 0; i < data.size(); i += 3) {
         const uint32_t b0 = data[i], b1 = i + 1 < data.size() ? data[i + 1] : 0,
@@ -66,9 +67,9 @@ struct Triangle {
     int positionComponentType = 5126;  // FLOAT; 5123 UNSIGNED_SHORT
     bool positionNormalized = false;
     std::vector<uint16_t> quantizedPositions{0, 0, 0, 0, 2, 0, 0, 0, 0, 2, 0, 0};  // with padding
-    std::string top;                   // more top-level members, each ending in ','
-    std::string bufferUri;             // "" → a data URI
-    std::string positionCount = "3";   // what the accessor claims
+    std::string top;                  // more top-level members, each ending in ','
+    std::string bufferUri;            // "" → a data URI
+    std::string positionCount = "3";  // what the accessor claims
     bool positionView = true;
 
     std::vector<uint8_t> bin() const {
@@ -88,7 +89,8 @@ struct Triangle {
         const std::string posView =
             positionComponentType == 5126
                 ? fmt::format(R"({{"buffer":0,"byteOffset":0,"byteLength":{}}})", posBytes)
-                : fmt::format(R"({{"buffer":0,"byteOffset":0,"byteLength":{},"byteStride":8}})", posBytes);
+                : fmt::format(R"({{"buffer":0,"byteOffset":0,"byteLength":{},"byteStride":8}})",
+                              posBytes);
         const std::string uri =
             bufferUri.empty() ? "data:application/octet-stream;base64," + base64(data) : bufferUri;
         return fmt::format(
@@ -146,14 +148,17 @@ TEST(HostileFiles, SizeLimitIsCheckedBeforeReading) {
     writeText(big, "{}");
     fs::resize_file(big, kMaxDocumentFileBytes + (uint64_t(1) << 20));
     std::string m;
-    const double s = secondsOf([&] { m = errorOf([&] { readFileBytes(big, kMaxDocumentFileBytes); }); });
+    const double s =
+        secondsOf([&] { m = errorOf([&] { readFileBytes(big, kMaxDocumentFileBytes); }); });
     EXPECT_NE(m.find("big.json: file is too large"), std::string::npos) << m;
     EXPECT_NE(m.find("256 MiB"), std::string::npos) << m;
     EXPECT_LT(s, 1.0);
     writeText(dir / "small.bin", std::string(100, 'x'));
     EXPECT_EQ(readFileBytes(dir / "small.bin", 100).size(), 100u);
     m = errorOf([&] { readFileBytes(dir / "small.bin", 99); });
-    EXPECT_NE(m.find("small.bin: file is too large (100 bytes; the limit is 99 bytes)"), std::string::npos) << m;
+    EXPECT_NE(m.find("small.bin: file is too large (100 bytes; the limit is 99 bytes)"),
+              std::string::npos)
+        << m;
 }
 
 // ---- atomic writes -------------------------------------------------------------------
@@ -224,10 +229,12 @@ TEST(HostileGltf, ClaimedCountIsCheckedBeforeAllocating) {
 TEST(HostileGltf, UnsupportedRequiredExtensionIsRefused) {
     const fs::path dir = dermis::test::scratchDir("HostileGltfExtension");
     Triangle t;
-    t.top = R"("extensionsUsed":["KHR_texture_basisu"],"extensionsRequired":["KHR_texture_basisu"],)";
+    t.top =
+        R"("extensionsUsed":["KHR_texture_basisu"],"extensionsRequired":["KHR_texture_basisu"],)";
     writeText(dir / "ext.gltf", t.json());
     const std::string m = errorOf([&] { loadMesh(dir / "ext.gltf"); });
-    EXPECT_NE(m.find("ext.gltf: glTF requires extension 'KHR_texture_basisu', which dermis does not support"),
+    EXPECT_NE(m.find("ext.gltf: glTF requires extension 'KHR_texture_basisu', which dermis does "
+                     "not support"),
               std::string::npos)
         << m;
     // Used but not required: the file loads.
@@ -307,14 +314,16 @@ TEST(HostileGltf, QuantizedPositionNeedsTheExtension) {
     t.positionComponentType = 5123;  // UNSIGNED_SHORT
     writeText(dir / "q.gltf", t.json());
     const std::string m = errorOf([&] { loadMesh(dir / "q.gltf"); });
-    EXPECT_NE(m.find("q.gltf: accessor 0 (POSITION) has component type UNSIGNED_SHORT; POSITION must "
-                     "be FLOAT unless the file declares KHR_mesh_quantization"),
-              std::string::npos)
+    EXPECT_NE(
+        m.find("q.gltf: accessor 0 (POSITION) has component type UNSIGNED_SHORT; POSITION must "
+               "be FLOAT unless the file declares KHR_mesh_quantization"),
+        std::string::npos)
         << m;
     EXPECT_EQ(m.find("TEXCOORD"), std::string::npos) << m;
 
     // Declared: integer positions as they are, normalized ones divided by 65535.
-    t.top = R"("extensionsUsed":["KHR_mesh_quantization"],"extensionsRequired":["KHR_mesh_quantization"],)";
+    t.top =
+        R"("extensionsUsed":["KHR_mesh_quantization"],"extensionsRequired":["KHR_mesh_quantization"],)";
     writeText(dir / "q.gltf", t.json());
     Mesh mesh;
     ASSERT_EQ(errorOf([&] { mesh = loadMesh(dir / "q.gltf"); }), "");
@@ -336,33 +345,38 @@ const char* const kObjTail = "vt 0 0\nvt 1 0\nvt 0 1\nvn 0 0 1\n";
 
 TEST(HostileObj, IndentedNanIsAnError) {
     const fs::path dir = dermis::test::scratchDir("HostileObjNan");
-    writeText(dir / "nan.obj", std::string("v 0 0 0\n  v nan nan nan\nv 0 1 0\n") + kObjTail + "f 1/1/1 2/2/1 3/3/1\n");
+    writeText(dir / "nan.obj", std::string("v 0 0 0\n  v nan nan nan\nv 0 1 0\n") + kObjTail +
+                                   "f 1/1/1 2/2/1 3/3/1\n");
     std::string m = errorOf([&] { loadMesh(dir / "nan.obj"); });
     EXPECT_NE(m.find("nan.obj: line 2: 'nan' is a NaN or Inf number"), std::string::npos) << m;
-    writeText(dir / "tab.obj", std::string("v 0 0 0\n\tvn inf 0 0\nv 1 0 0\nv 0 1 0\n") + kObjTail + "f 1/1/1 3/2/1 4/3/1\n");
+    writeText(dir / "tab.obj", std::string("v 0 0 0\n\tvn inf 0 0\nv 1 0 0\nv 0 1 0\n") + kObjTail +
+                                   "f 1/1/1 3/2/1 4/3/1\n");
     m = errorOf([&] { loadMesh(dir / "tab.obj"); });
     EXPECT_NE(m.find("tab.obj: line 2: 'inf' is a NaN or Inf number"), std::string::npos) << m;
 }
 
 TEST(HostileObj, FaceIndexBeyondIntIsAnError) {
     const fs::path dir = dermis::test::scratchDir("HostileObjIndex");
-    writeText(dir / "idx.obj",
-              std::string("v 0 0 0\nv 1 0 0\nv 0 1 0\n") + kObjTail + "f 1/1/1 2/2/1 99999999999999999999/3/1\n");
+    writeText(dir / "idx.obj", std::string("v 0 0 0\nv 1 0 0\nv 0 1 0\n") + kObjTail +
+                                   "f 1/1/1 2/2/1 99999999999999999999/3/1\n");
     std::string m = errorOf([&] { loadMesh(dir / "idx.obj"); });
-    EXPECT_NE(m.find("idx.obj: line 8: face index '99999999999999999999/3/1' is out of range"), std::string::npos)
+    EXPECT_NE(m.find("idx.obj: line 8: face index '99999999999999999999/3/1' is out of range"),
+              std::string::npos)
         << m;
-    writeText(dir / "neg.obj", std::string("v 0 0 0\nv 1 0 0\nv 0 1 0\n") + kObjTail + "f 1/1/1 2/2/1 3/3/-2147483649\n");
+    writeText(dir / "neg.obj", std::string("v 0 0 0\nv 1 0 0\nv 0 1 0\n") + kObjTail +
+                                   "f 1/1/1 2/2/1 3/3/-2147483649\n");
     m = errorOf([&] { loadMesh(dir / "neg.obj"); });
     EXPECT_NE(m.find("out of range"), std::string::npos) << m;
     // Relative and ordinary indices still load.
-    writeText(dir / "ok.obj", std::string("v 0 0 0\nv 1 0 0\nv 0 1 0\n") + kObjTail + "  f -3/1/1 2/2/1 3/-1/-1\n");
+    writeText(dir / "ok.obj",
+              std::string("v 0 0 0\nv 1 0 0\nv 0 1 0\n") + kObjTail + "  f -3/1/1 2/2/1 3/-1/-1\n");
     EXPECT_EQ(errorOf([&] { loadMesh(dir / "ok.obj"); }), "");
 }
 
 TEST(HostileObj, HugeTokensAreClippedInMessages) {
     const fs::path dir = dermis::test::scratchDir("HostileObjClip");
-    writeText(dir / "huge.obj", "v 1" + std::string(1000000, '0') + " 0 0\n" + "v 1 0 0\nv 0 1 0\n" + kObjTail +
-                                    "f 1/1/1 2/2/1 3/3/1\n");
+    writeText(dir / "huge.obj", "v 1" + std::string(1000000, '0') + " 0 0\n" +
+                                    "v 1 0 0\nv 0 1 0\n" + kObjTail + "f 1/1/1 2/2/1 3/3/1\n");
     const std::string m = errorOf([&] { loadMesh(dir / "huge.obj"); });
     EXPECT_NE(m.find("huge.obj: line 1: '1000"), std::string::npos) << m;
     EXPECT_NE(m.find("...'"), std::string::npos) << m;

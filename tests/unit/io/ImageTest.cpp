@@ -13,8 +13,8 @@
 #include <random>
 #include <string>
 
-#include "core/physics/Error.h"
 #include "core/io/Image.h"
+#include "core/physics/Error.h"
 #include "support/TestSupport.h"
 
 using namespace dermis::io;

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "core/physics/Error.h"
 #include "core/io/MeshLoader.h"
+#include "core/physics/Error.h"
 #include "support/TestSupport.h"
 
 using namespace dermis;

@@ -4,8 +4,8 @@
 #include <numeric>
 #include <vector>
 
-#include "core/physics/Error.h"
 #include "core/physics/BlurKernel.h"
+#include "core/physics/Error.h"
 
 using namespace dermis::physics;
 

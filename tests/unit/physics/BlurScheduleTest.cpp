@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "core/physics/Error.h"
 #include "core/physics/BlurSchedule.h"
+#include "core/physics/Error.h"
 
 using namespace dermis::physics;
 

@@ -29,7 +29,8 @@ TEST(GaussianSum, TalkWidthsAreStandardDeviations) {
     const auto talk = gdc2007SkinProfile();
     const auto book = gpuGems3SkinProfile();
     for (size_t i = 1; i < 6; ++i)
-        EXPECT_NEAR(std::sqrt(talk.terms[i].varianceMm2), std::sqrt(book.terms[i].varianceMm2), 0.002);
+        EXPECT_NEAR(std::sqrt(talk.terms[i].varianceMm2), std::sqrt(book.terms[i].varianceMm2),
+                    0.002);
 }
 
 TEST(GaussianSum, NormalizeToWhiteKeepsZeroChannels) {

@@ -4,8 +4,8 @@
 #include <memory>
 #include <numbers>
 
-#include "core/physics/Error.h"
 #include "core/physics/Dipole.h"
+#include "core/physics/Error.h"
 #include "core/physics/Layered.h"
 #include "core/physics/MaterialPresets.h"
 

@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "core/physics/Error.h"
 #include "core/physics/Dipole.h"
+#include "core/physics/Error.h"
 #include "core/physics/Layered.h"
 #include "core/physics/MaterialPresets.h"
 

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/physics/Error.h"
 #include "core/physics/Dipole.h"
+#include "core/physics/Error.h"
 #include "core/physics/Multipole.h"
 
 using namespace dermis::physics;

@@ -112,7 +112,8 @@ TEST(SceneFiles, HeadSceneParses) {
     ASSERT_EQ(s.objects.size(), 1u);
     // resolveAsset returns a lexically normal path; the asset folder may be given as
     // "checkout/../shared/assets", so compare the files, not the spellings.
-    EXPECT_TRUE(fs::equivalent(fs::path(s.objects[0].mesh), fs::path(*assets) / "lee-perry-smith/LeePerrySmith.glb"))
+    EXPECT_TRUE(fs::equivalent(fs::path(s.objects[0].mesh),
+                               fs::path(*assets) / "lee-perry-smith/LeePerrySmith.glb"))
         << s.objects[0].mesh;
     const MaterialDesc& skin = s.materials.at(s.objects[0].material);
     EXPECT_FALSE(skin.albedoMap.empty());

@@ -45,8 +45,10 @@ TEST(SceneHostile, DeepNestingFailsBeforeTheTreeIsBuilt) {
 TEST(SceneHostile, DeepSetValueFails) {
     const std::string value = nested(60000);
     const std::string msg = parseError("{}", {"materials.skin.albedo=" + value});
-    EXPECT_NE(msg.find("--set: 'materials.skin.albedo=[[[["), std::string::npos) << msg.substr(0, 200);
-    EXPECT_NE(msg.find("nested more than 256 levels deep"), std::string::npos) << msg.substr(0, 200);
+    EXPECT_NE(msg.find("--set: 'materials.skin.albedo=[[[["), std::string::npos)
+        << msg.substr(0, 200);
+    EXPECT_NE(msg.find("nested more than 256 levels deep"), std::string::npos)
+        << msg.substr(0, 200);
     EXPECT_LT(msg.size(), 300u);
 }
 
@@ -85,9 +87,10 @@ TEST(SceneHostile, SceneFileMustBeARegularFileOfBoundedSize) {
 TEST(SceneHostile, ProfileChannelWithOnlyZeroWeightsIsRefused) {
     const std::string msg = parseError(
         R"({"materials": {"skin": {"profile": {"gaussians": [{"variance_mm2": 0.1, "weights": [1, 0, 1]}]}}}})");
-    EXPECT_EQ(msg,
-              "head.json: materials.skin.profile.gaussians: every green weight is 0; each channel is "
-              "renormalised to sum 1, so it needs a weight > 0 in some term");
+    EXPECT_EQ(
+        msg,
+        "head.json: materials.skin.profile.gaussians: every green weight is 0; each channel is "
+        "renormalised to sum 1, so it needs a weight > 0 in some term");
     // Zero in one term only is fine.
     EXPECT_EQ(parseError(R"({"materials": {"skin": {"profile": {"gaussians": [
                 {"variance_mm2": 0.1, "weights": [1, 0, 1]}, {"variance_mm2": 1, "weights": [0, 1, 0]}]}}}})"),

@@ -166,8 +166,9 @@ TEST(SceneValidation, LightGeometry) {
               "head.json: lights[0].outer_cone_deg: must be in (0, 90), got 90");
     std::string many = R"({"lights": [{})";
     for (int i = 1; i <= kMaxSceneLights; ++i) many += ", {}";
-    EXPECT_EQ(parseError(many + "]}"), fmt::format("head.json: lights: must have 0 to {} elements, got {}",
-                                                   kMaxSceneLights, kMaxSceneLights + 1));
+    EXPECT_EQ(parseError(many + "]}"),
+              fmt::format("head.json: lights: must have 0 to {} elements, got {}", kMaxSceneLights,
+                          kMaxSceneLights + 1));
 }
 
 TEST(SceneValidation, MaterialReferences) {

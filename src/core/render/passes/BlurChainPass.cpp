@@ -7,9 +7,12 @@
 namespace dermis {
 
 BlurChainPass::BlurChainPass(const gl::ShaderLibrary& library)
-    : mBlur(library, {.label = "separable blur", .vertex = "common/fullscreen.vert", .fragment = "blur/separable.frag"}),
-      mAccumulate(library,
-                  {.label = "diffusion seed", .vertex = "common/fullscreen.vert", .fragment = "blur/accumulate.frag"}) {
+    : mBlur(library, {.label = "separable blur",
+                      .vertex = "common/fullscreen.vert",
+                      .fragment = "blur/separable.frag"}),
+      mAccumulate(library, {.label = "diffusion seed",
+                            .vertex = "common/fullscreen.vert",
+                            .fragment = "blur/accumulate.frag"}) {
     const auto weights = physics::sevenTapWeights();
     static_assert(DERMIS_BLUR_TAPS == 7);
     float w[DERMIS_BLUR_TAPS];
@@ -18,7 +21,8 @@ BlurChainPass::BlurChainPass(const gl::ShaderLibrary& library)
     mBlur.set("uSpacingScale", static_cast<float>(physics::kSpacingCompensation));
 }
 
-void BlurChainPass::blurStep(const Step& in, const gl::Framebuffer& scratch, const gl::Texture& scratchTexture,
+void BlurChainPass::blurStep(const Step& in, const gl::Framebuffer& scratch,
+                             const gl::Texture& scratchTexture,
                              const gl::Framebuffer& destination) {
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_CULL_FACE);

@@ -27,17 +27,17 @@ public:
 
     struct Step {
         const gl::Texture* source;
-        const gl::Texture* stretch;        // spacing source; null → uniformStretch
+        const gl::Texture* stretch;  // spacing source; null → uniformStretch
         glm::vec2 uniformStretchTexelsPerMm{0.0f};
-        const gl::Texture* coverage;       // with useMask: taps outside the charts rejected
+        const gl::Texture* coverage;  // with useMask: taps outside the charts rejected
         bool useMask = false;
         double deltaSigmaMm = 0.0;
         glm::vec3 accumulateWeight{0.0f};  // added to the diffusion by the V pass (second buffer)
     };
     // destination = V(U(source)) through the scratch framebuffer. Throws dermis::Error
     // if a draw would sample a texture its framebuffer writes.
-    void blurStep(const Step& step, const gl::Framebuffer& scratch, const gl::Texture& scratchTexture,
-                  const gl::Framebuffer& destination);
+    void blurStep(const Step& step, const gl::Framebuffer& scratch,
+                  const gl::Texture& scratchTexture, const gl::Framebuffer& destination);
 
 private:
     gl::Program mBlur, mAccumulate;

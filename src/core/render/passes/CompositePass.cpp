@@ -6,12 +6,13 @@
 namespace dermis {
 
 CompositePass::CompositePass(const gl::ShaderLibrary& library)
-    : mComposite(library, {.label = "composite", .vertex = "composite/composite.vert",
+    : mComposite(library, {.label = "composite",
+                           .vertex = "composite/composite.vert",
                            .fragment = "composite/composite.frag"}) {}
 
 void CompositePass::run(const std::vector<ObjectInputs>& objects, const CameraMatrices& camera,
-                        const FrameLighting& lighting, const LookupTables& tables, const RenderDesc& render,
-                        CompositeView view, ScreenTargets& screen) {
+                        const FrameLighting& lighting, const LookupTables& tables,
+                        const RenderDesc& render, CompositeView view, ScreenTargets& screen) {
     gl::DebugGroup group("composite");
     screen.hdrFb.bind();
     glEnable(GL_DEPTH_TEST);
@@ -26,7 +27,8 @@ void CompositePass::run(const std::vector<ObjectInputs>& objects, const CameraMa
     mComposite.use();
     mComposite.set("uViewProj", camera.proj * camera.view);
     mComposite.set("uEyeWorld", camera.eyeWorld);
-    mComposite.set("uViewDirWorld", glm::vec4(camera.toCameraWorld, camera.orthographic ? 1.0f : 0.0f));
+    mComposite.set("uViewDirWorld",
+                   glm::vec4(camera.toCameraWorld, camera.orthographic ? 1.0f : 0.0f));
     mComposite.set("uView", static_cast<int>(view));
     mComposite.set("uSeamRenormalize", render.seams == SeamMode::Mask ? 1 : 0);
     lighting.apply(mComposite);
@@ -34,7 +36,8 @@ void CompositePass::run(const std::vector<ObjectInputs>& objects, const CameraMa
         mComposite.set("uModel", o.object->model);
         mComposite.set("uNormalMatrix", o.object->normalMatrix);
         applyMaterial(mComposite, *o.gpuMaterial, *o.material, tables, render);
-        mComposite.set("uRimColor", o.material->rim.color * o.material->rim.intensity);  // rim: screen only
+        mComposite.set("uRimColor",
+                       o.material->rim.color * o.material->rim.intensity);  // rim: screen only
         mComposite.set("uRimPower", o.material->rim.power);
         mComposite.set("uDiffusion", o.uv ? 1 : 0);
         if (o.uv) {

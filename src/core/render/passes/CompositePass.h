@@ -23,10 +23,11 @@ public:
         const GpuObject* object;
         const GpuMaterial* gpuMaterial;
         const MaterialDesc* material;
-        const UvTargets* uv;           // null: profile "none" (per-pixel diffuse)
+        const UvTargets* uv;  // null: profile "none" (per-pixel diffuse)
     };
-    void run(const std::vector<ObjectInputs>& objects, const CameraMatrices& camera, const FrameLighting& lighting,
-             const LookupTables& tables, const RenderDesc& render, CompositeView view, ScreenTargets& screen);
+    void run(const std::vector<ObjectInputs>& objects, const CameraMatrices& camera,
+             const FrameLighting& lighting, const LookupTables& tables, const RenderDesc& render,
+             CompositeView view, ScreenTargets& screen);
 
 private:
     gl::Program mComposite;

@@ -5,12 +5,14 @@
 namespace dermis {
 
 IrradiancePass::IrradiancePass(const gl::ShaderLibrary& library)
-    : mIrradiance(library, {.label = "irradiance", .vertex = "irradiance/uv_space.vert",
+    : mIrradiance(library, {.label = "irradiance",
+                            .vertex = "irradiance/uv_space.vert",
                             .fragment = "irradiance/irradiance.frag"}),
       mMaterialSampler(GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, GL_REPEAT, "uv-space material") {}
 
-void IrradiancePass::run(const GpuObject& object, const GpuMaterial& gpuMaterial, const MaterialDesc& material,
-                         const FrameLighting& lighting, const LookupTables& tables, const RenderDesc& render,
+void IrradiancePass::run(const GpuObject& object, const GpuMaterial& gpuMaterial,
+                         const MaterialDesc& material, const FrameLighting& lighting,
+                         const LookupTables& tables, const RenderDesc& render,
                          const glm::vec3& clearColor, UvTargets& t) {
     gl::DebugGroup group("irradiance");
     const bool dilate = render.seams == SeamMode::Dilate;
@@ -29,8 +31,9 @@ void IrradiancePass::run(const GpuObject& object, const GpuMaterial& gpuMaterial
     lighting.apply(mIrradiance);
     // One fragment per texel: an anisotropic footprint would blur the maps by up to a
     // texel before the diffusion even starts, so the material maps use an isotropic sampler.
-    static constexpr GLuint kMaterialUnits[] = {DERMIS_UNIT_ALBEDO, DERMIS_UNIT_NORMAL, DERMIS_UNIT_SPECULAR,
-                                                DERMIS_UNIT_AO, DERMIS_UNIT_ROUGHNESS};
+    static constexpr GLuint kMaterialUnits[] = {DERMIS_UNIT_ALBEDO, DERMIS_UNIT_NORMAL,
+                                                DERMIS_UNIT_SPECULAR, DERMIS_UNIT_AO,
+                                                DERMIS_UNIT_ROUGHNESS};
     for (GLuint unit : kMaterialUnits) glBindSampler(unit, mMaterialSampler.id());
     object.mesh.draw();
     for (GLuint unit : kMaterialUnits) glBindSampler(unit, 0);

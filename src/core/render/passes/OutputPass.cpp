@@ -8,11 +8,15 @@
 namespace dermis {
 
 OutputPass::OutputPass(const gl::ShaderLibrary& library)
-    : mOutput(library, {.label = "output", .vertex = "common/fullscreen.vert", .fragment = "output/output.frag"}),
-      mTextureView(library, {.label = "texture view", .vertex = "common/fullscreen.vert",
+    : mOutput(library, {.label = "output",
+                        .vertex = "common/fullscreen.vert",
+                        .fragment = "output/output.frag"}),
+      mTextureView(library, {.label = "texture view",
+                             .vertex = "common/fullscreen.vert",
                              .fragment = "output/texture_view.frag"}) {}
 
-void OutputPass::showTexture(const gl::Texture& texture, const glm::vec4& scale, ScreenTargets& screen) {
+void OutputPass::showTexture(const gl::Texture& texture, const glm::vec4& scale,
+                             ScreenTargets& screen) {
     gl::DebugGroup group("texture view");
     screen.hdrColourFb.checkNotSampling({&texture});
     screen.hdrColourFb.bind();

@@ -6,9 +6,12 @@
 namespace dermis {
 
 SeamDilatePass::SeamDilatePass(const gl::ShaderLibrary& library)
-    : mDilate(library, {.label = "seam dilation", .vertex = "common/fullscreen.vert", .fragment = "blur/dilate.frag"}) {}
+    : mDilate(library, {.label = "seam dilation",
+                        .vertex = "common/fullscreen.vert",
+                        .fragment = "blur/dilate.frag"}) {}
 
-void SeamDilatePass::run(const gl::Texture& source, const UvTargets& t, const gl::Framebuffer& destination) {
+void SeamDilatePass::run(const gl::Texture& source, const UvTargets& t,
+                         const gl::Framebuffer& destination) {
     gl::DebugGroup group("seam dilation");
     destination.checkNotSampling({&source, &t.nearestCovered, &t.coverage});
     glDisable(GL_DEPTH_TEST);

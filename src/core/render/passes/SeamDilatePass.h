@@ -13,7 +13,8 @@ namespace dermis {
 class SeamDilatePass {
 public:
     explicit SeamDilatePass(const gl::ShaderLibrary& library);
-    void run(const gl::Texture& source, const UvTargets& targets, const gl::Framebuffer& destination);
+    void run(const gl::Texture& source, const UvTargets& targets,
+             const gl::Framebuffer& destination);
 
 private:
     gl::Program mDilate;

@@ -1,9 +1,8 @@
 #include "core/render/passes/ShadowPass.h"
 
-#include <glm/gtc/matrix_transform.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "core/gl/Debug.h"
 
@@ -12,11 +11,13 @@ namespace dermis {
 ShadowPass::ShadowPass(const gl::ShaderLibrary& library)
     : mDepth(library, {.label = "shadow depth", .vertex = "shadow/depth.vert"}) {}
 
-std::vector<ShadowView> ShadowPass::run(const Scene& scene, const GpuScene& gpu, const ShadowTargets& targets) {
+std::vector<ShadowView> ShadowPass::run(const Scene& scene, const GpuScene& gpu,
+                                        const ShadowTargets& targets) {
     gl::DebugGroup group("shadow");
     std::vector<ShadowView> views(scene.lights.size());
     const glm::vec3 centre = 0.5f * (gpu.boundsMinWorld + gpu.boundsMaxWorld);
-    const float radius = std::max(0.5f * glm::length(gpu.boundsMaxWorld - gpu.boundsMinWorld), 1e-3f);
+    const float radius =
+        std::max(0.5f * glm::length(gpu.boundsMaxWorld - gpu.boundsMinWorld), 1e-3f);
     const int size = targets.maps.width();
     int layer = 0;
     glEnable(GL_DEPTH_TEST);
@@ -43,15 +44,19 @@ std::vector<ShadowView> ShadowPass::run(const Scene& scene, const GpuScene& gpu,
             // holds the bounding sphere): exact while the light is outside the objects.
             const glm::vec3 toCentre = centre - l.position;
             const float dist = std::max(glm::length(toCentre), radius * 1.01f);
-            const glm::vec3 dir = glm::normalize(l.type == LightType::Spot ? l.direction : toCentre);
+            const glm::vec3 dir =
+                glm::normalize(l.type == LightType::Spot ? l.direction : toCentre);
             const glm::vec3 up = std::abs(dir.y) > 0.99f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
             float halfAngle = std::asin(std::min(radius / dist, 0.999f));
             if (l.type == LightType::Spot)
-                halfAngle = std::min(halfAngle + std::acos(std::clamp(glm::dot(dir, glm::normalize(toCentre)), -1.0f, 1.0f)),
-                                     glm::radians(l.outerConeDeg));
+                halfAngle = std::min(
+                    halfAngle +
+                        std::acos(std::clamp(glm::dot(dir, glm::normalize(toCentre)), -1.0f, 1.0f)),
+                    glm::radians(l.outerConeDeg));
             view = glm::lookAt(l.position, l.position + dir, up);
             const float nearPlane = std::max(dist - radius, dist * 0.01f);
-            proj = glm::perspective(2.0f * std::min(halfAngle, 1.5f), 1.0f, nearPlane, dist + radius);
+            proj =
+                glm::perspective(2.0f * std::min(halfAngle, 1.5f), 1.0f, nearPlane, dist + radius);
             texelWorld = 2.0f * std::tan(halfAngle) * dist / float(size);
         }
         ShadowView& v = views[i];

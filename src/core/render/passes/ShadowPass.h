@@ -17,7 +17,8 @@ public:
     explicit ShadowPass(const gl::ShaderLibrary& library);
     // Fits each shadowed light's frustum tightly around the scene bounds (tight near/far
     // keeps depth precision) and renders all objects. Returns one view per scene light.
-    std::vector<ShadowView> run(const Scene& scene, const GpuScene& gpu, const ShadowTargets& targets);
+    std::vector<ShadowView> run(const Scene& scene, const GpuScene& gpu,
+                                const ShadowTargets& targets);
 
 private:
     gl::Program mDepth;

@@ -3,14 +3,15 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/physics/Error.h"
 #include "core/gl/Debug.h"
+#include "core/physics/Error.h"
 
 namespace dermis {
 
 // ---- nearest covered texel (seam dilation) ----------------------------------------
 
-std::vector<float> computeNearestCovered(const std::vector<float>& coverage, int size, double reachTexels) {
+std::vector<float> computeNearestCovered(const std::vector<float>& coverage, int size,
+                                         double reachTexels) {
     const double inf = 1e20;
     const size_t n = static_cast<size_t>(size);
     // Pass 1, columns: for each texel the nearest covered row in its column.
@@ -78,7 +79,9 @@ std::vector<float> computeNearestCovered(const std::vector<float>& coverage, int
 // ---- StretchPass ----------------------------------------------------------------
 
 StretchPass::StretchPass(const gl::ShaderLibrary& library)
-    : mStretch(library, {.label = "stretch", .vertex = "irradiance/uv_space.vert", .fragment = "stretch/stretch.frag"}) {}
+    : mStretch(library, {.label = "stretch",
+                         .vertex = "irradiance/uv_space.vert",
+                         .fragment = "stretch/stretch.frag"}) {}
 
 void StretchPass::run(const GpuObject& object, double unitsMm, bool dilated, UvTargets& t) {
     gl::DebugGroup group("stretch");
@@ -111,8 +114,9 @@ void StretchPass::run(const GpuObject& object, double unitsMm, bool dilated, UvT
         }
     }
     if (count == 0)
-        throw Error("{}: the mesh covers no texel of its {}² UV space (UVs outside [0,1] or degenerate)",
-                    object.mesh.name, size);
+        throw Error(
+            "{}: the mesh covers no texel of its {}² UV space (UVs outside [0,1] or degenerate)",
+            object.mesh.name, size);
     t.meanStretchTexelsPerMm = glm::vec2(sum / double(count));
 
     // Nearest-covered map for the dilation, reach = the widest kernel in texels at the
