@@ -133,4 +133,4 @@ INSTANTIATE_TEST_SUITE_P(
                    {"render.width=192", "render.height=192", "render.irradiance_size=256",
                     "render.shadow_size=512"},
                    false}),
-    [](const auto& info) { return std::string(info.param.name); });
+    [](const auto& param) { return std::string(param.param.name); });

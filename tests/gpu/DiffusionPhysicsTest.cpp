@@ -110,4 +110,4 @@ INSTANTIATE_TEST_SUITE_P(
     Profiles, EdgeResponse,
     ::testing::Values(EdgeCase{"gpu_gems_3", physics::gpuGems3SkinProfile()},
                       EdgeCase{"single_gaussian", physics::GaussianSum{{{1.0, {1.0, 1.0, 1.0}}}}}),
-    [](const auto& info) { return std::string(info.param.name); });
+    [](const auto& param) { return std::string(param.param.name); });

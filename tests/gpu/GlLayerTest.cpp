@@ -199,7 +199,7 @@ INSTANTIATE_TEST_SUITE_P(
         SceneEdit{"profile", "/materials/skin/profile", "gdc-2007", false, true},
         SceneEdit{"seams", "/render/seams", "dilate", false, true},
         SceneEdit{"albedo_reupload", "/materials/skin/albedo", {0.2, 0.7, 0.4}, false, false}),
-    [](const auto& info) { return std::string(info.param.name); });
+    [](const auto& param) { return std::string(param.param.name); });
 
 TEST_F(GpuTest, FailedSetSceneKeepsThePreviousScene) {
     auto doc = test::flatPlaneScene(16, 32);

@@ -96,8 +96,8 @@ TEST_P(BlackAlbedoStep, MatchesStepResponse) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Mix, BlackAlbedoStep, ::testing::Values(0.0, 0.5, 1.0),
-                         [](const auto& info) {
-                             return "mix_" + std::to_string(int(std::lround(info.param * 100)));
+                         [](const auto& param) {
+                             return "mix_" + std::to_string(int(std::lround(param.param * 100)));
                          });
 
 // ---- 2. seams diagonal to the texel grid ------------------------------------------
@@ -185,7 +185,7 @@ INSTANTIATE_TEST_SUITE_P(Seams, DiagonalSeam,
                                            SeamCase{"rotated_30deg_512px", 512, 30.0},
                                            SeamCase{"rotated_45deg_128px", 128, 45.0},
                                            SeamCase{"rotated_45deg_512px", 512, 45.0}),
-                         [](const auto& info) { return std::string(info.param.name); });
+                         [](const auto& param) { return std::string(param.param.name); });
 
 // ---- 3. the largest counts the scene keys accept ----------------------------------
 
@@ -353,4 +353,30 @@ TEST_F(GpuTest, BlurStepMatchesCpuReference) {
             spacingTexels, useMask ? "on" : "off", maxErr);
         EXPECT_LE(maxErr, 3e-3);
     }
+}
+
+// ---- hostile sizes: UV targets beyond the memory budget --------------------------------
+
+// 200 diffusing objects at 1024² would take about 20 GiB of UV-space targets: refused
+// when the scene is set, naming the key, before any of it is allocated.
+TEST_F(GpuTest, UvTargetsBeyondTheBudgetAreRefusedBeforeAllocation) {
+    auto doc = test::flatPlaneScene(16, 1024);
+    doc["materials"]["skin"]["profile"] = "gpu-gems-3";
+    nlohmann::json objects = nlohmann::json::array();
+    for (int i = 0; i < 200; ++i)
+        objects.push_back(
+            {{"mesh", "builtin:plane"},
+             {"transform", {{"scale", 10}, {"translate", {i % 10 * 10 - 45, i / 10 * 5 - 45, 0}}}},
+             {"material", "skin"}});
+    doc["objects"] = objects;
+    try {
+        Renderer r(parseScene(doc, {}), library());
+        FAIL() << "200 objects at 1024² were allocated";
+    } catch (const Error& e) {
+        const std::string msg = e.what();
+        EXPECT_NE(msg.find("render.irradiance_size"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("200 diffusing objects"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("GiB"), std::string::npos) << msg;
+    }
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
 }

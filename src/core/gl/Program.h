@@ -20,11 +20,11 @@
 namespace dermis::gl {
 
 struct ProgramDesc {
-    std::string label;
-    std::string vertex;    // path under shaders/, e.g. "irradiance/uv_space.vert"
-    std::string fragment;  // may be empty for depth-only programs
-    std::string compute;   // compute-only program when set
-    std::vector<std::string> defines;
+    std::string label{};
+    std::string vertex{};    // path under shaders/, e.g. "irradiance/uv_space.vert"
+    std::string fragment{};  // may be empty for depth-only programs
+    std::string compute{};   // compute-only program when set
+    std::vector<std::string> defines{};
 };
 
 // Strict uniform checks: on by default in builds without NDEBUG.

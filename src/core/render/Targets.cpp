@@ -108,7 +108,7 @@ void ScreenTargets::allocate(int w, int h, bool gammaOn) {
     depth = gl::Texture({.internalFormat = GL_DEPTH_COMPONENT32F, .width = w, .height = h},
                         "scene depth");
     output = gl::Texture(
-        {.internalFormat = gammaOn ? GL_SRGB8_ALPHA8 : GL_RGBA8, .width = w, .height = h},
+        {.internalFormat = GLenum(gammaOn ? GL_SRGB8_ALPHA8 : GL_RGBA8), .width = w, .height = h},
         "output");
     hdrFb = gl::Framebuffer({{GL_COLOR_ATTACHMENT0, &hdr}, {GL_DEPTH_ATTACHMENT, &depth}},
                             "scene hdr + depth");
