@@ -1,4 +1,5 @@
 // dermis bench: per-pass timings over N frames after a warm-up (README §Commands).
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -88,6 +89,13 @@ int runBench(const BenchOptions& o) {
     std::printf("%-24s %10.3f\n", "total", totalMedian);
     std::printf("%-24s %10.3f   (once per UV layout, when the scene is set: stretch chains)\n",
                 "layout", renderer.layoutMs());
+    // Peak resident memory of the whole process (host side; on llvmpipe the textures
+    // live here too), and what the UV-space targets take on the GPU.
+    struct rusage usage {};
+    getrusage(RUSAGE_SELF, &usage);
+    const double peakMiB = double(usage.ru_maxrss) / 1024.0;
+    const double uvMiB = double(renderer.uvTargetBytes()) / double(1 << 20);
+    std::printf("peak host memory %.1f MiB; UV-space targets %.1f MiB\n", peakMiB, uvMiB);
     if (!o.json.empty()) {
         nlohmann::json doc = {{"renderer", context->rendererName()},
                               {"width", r.width},
@@ -97,7 +105,9 @@ int runBench(const BenchOptions& o) {
                               {"timer", timer.gpuTimersWork() ? "gpu" : "cpu"},
                               {"passes", passes},
                               {"total_ms", totalMedian},
-                              {"layout_ms", renderer.layoutMs()}};
+                              {"layout_ms", renderer.layoutMs()},
+                              {"peak_rss_mib", peakMiB},
+                              {"uv_targets_mib", uvMiB}};
         const std::string text = doc.dump(2) + "\n";
         io::writeFileAtomic(
             o.json,
@@ -126,7 +136,7 @@ void registerBenchCommand(CLI::App& root, CommandAction& action) {
         ->check(CLI::Range(1, 16384));
     cmd->add_option("--json", opts->json,
                     "Also write {renderer, width, height, frames, passes: [{name, ms}], total_ms, "
-                    "layout_ms} to FILE");
+                    "layout_ms, peak_rss_mib, uv_targets_mib} to FILE");
     addSetOption(cmd, opts->overrides);
     cmd->callback([&action, opts] { action = [opts] { return runBench(*opts); }; });
 }

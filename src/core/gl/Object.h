@@ -6,10 +6,20 @@
 // built by their constructors; a default-constructed wrapper is empty.
 #include <epoxy/gl.h>
 
+#include <atomic>
 #include <string_view>
 #include <utility>
 
 namespace dermis::gl {
+
+namespace detail {
+inline std::atomic<long> gLiveObjects{0};
+}  // namespace detail
+// GL objects currently owned by wrappers, all kinds together: what a leak check counts
+// (a renderer that renders and re-sets scenes must keep it constant).
+inline long liveObjectCount() {
+    return detail::gLiveObjects.load(std::memory_order_relaxed);
+}
 
 // Attaches a KHR_debug label so RenderDoc and driver messages show our names.
 void setLabel(GLenum identifier, GLuint id, std::string_view label);
@@ -32,15 +42,23 @@ public:
     GLuint id() const { return mId; }
     explicit operator bool() const { return mId != 0; }
     // Gives up ownership without deleting (for handing a name to foreign code).
-    GLuint release() { return std::exchange(mId, 0); }
+    GLuint release() {
+        if (mId) detail::gLiveObjects.fetch_sub(1, std::memory_order_relaxed);
+        return std::exchange(mId, 0);
+    }
     void reset() {
-        if (mId) Delete(mId);
+        if (mId) {
+            Delete(mId);
+            detail::gLiveObjects.fetch_sub(1, std::memory_order_relaxed);
+        }
         mId = 0;
     }
 
 protected:
     // Takes ownership of a name the derived constructor created.
-    explicit Object(GLuint id) : mId(id) {}
+    explicit Object(GLuint id) : mId(id) {
+        if (mId) detail::gLiveObjects.fetch_add(1, std::memory_order_relaxed);
+    }
 
 private:
     GLuint mId = 0;

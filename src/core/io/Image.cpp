@@ -239,6 +239,14 @@ ImageF loadExr(const fs::path& path, std::span<const uint8_t> bytes) {
     std::unique_ptr<EXRHeader, void (*)(EXRHeader*)> headerGuard(
         &header, [](EXRHeader* h) { FreeEXRHeader(h); });
     if (ret != TINYEXR_SUCCESS) throwCorrupt(path, "EXR image", err.text(ret));
+    // Reject absurd sizes from the header before tinyexr allocates for them (the same
+    // 2^28-texel limit as the other formats).
+    {
+        const int64_t w = int64_t(header.data_window.max_x) - header.data_window.min_x + 1;
+        const int64_t h = int64_t(header.data_window.max_y) - header.data_window.min_y + 1;
+        if (w > 0 && h > 0 && w * h > (int64_t(1) << 28))
+            throw Error("{}: EXR image of {}x{} is too large", path.string(), w, h);
+    }
 
     for (int c = 0; c < header.num_channels; ++c)
         if (header.pixel_types[c] == TINYEXR_PIXELTYPE_HALF)

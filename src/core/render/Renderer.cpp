@@ -109,6 +109,7 @@ void Renderer::allocateUvTargets() {
             diffusing, mScene.render.irradianceSize, double(bytes) / double(1u << 30),
             kMaxUvTargetBytes >> 30);
     mUv.clear();
+    mUvTargetBytes = bytes;
     for (size_t i = 0; i < mGpu.objects.size(); ++i) {
         if (plans[i].levelCount() == 0) {
             mUv.push_back(nullptr);

@@ -69,6 +69,8 @@ public:
     const UvTargets* uvTargets(size_t object) const;
     // CPU milliseconds the last setScene spent on per-layout work (stretch chains).
     double layoutMs() const { return mLayoutMs; }
+    // GPU bytes the UV-space targets of all objects take (counted against kMaxUvTargetBytes).
+    uint64_t uvTargetBytes() const { return mUvTargetBytes; }
 
 private:
     void apply(const Scene& old, bool first);
@@ -96,6 +98,7 @@ private:
     std::vector<std::unique_ptr<UvTargets>> mUv;  // per object; null for profile "none"
     ScreenTargets mScreen;
     double mLayoutMs = 0.0;
+    uint64_t mUvTargetBytes = 0;
 };
 
 }  // namespace dermis
