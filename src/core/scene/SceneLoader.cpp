@@ -113,9 +113,47 @@ static bool isIndex(const std::string& s) {
            std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
 }
 
+// Well-formed UTF-8 (RFC 3629: no overlong forms, no surrogates, at most U+10FFFF), what
+// the JSON parser demands of a scene file and what nlohmann::json::dump() needs to write it.
+static bool isValidUtf8(const std::string& text) {
+    size_t i = 0;
+    while (i < text.size()) {
+        const auto c = static_cast<unsigned char>(text[i]);
+        size_t n = 0;
+        unsigned char lo = 0x80, hi = 0xbf;  // the range of the second byte
+        if (c < 0x80) {
+            ++i;
+            continue;
+        } else if (c >= 0xc2 && c <= 0xdf) {
+            n = 1;
+        } else if (c >= 0xe0 && c <= 0xef) {
+            n = 2;
+            if (c == 0xe0) lo = 0xa0;
+            if (c == 0xed) hi = 0x9f;
+        } else if (c >= 0xf0 && c <= 0xf4) {
+            n = 3;
+            if (c == 0xf0) lo = 0x90;
+            if (c == 0xf4) hi = 0x8f;
+        } else {
+            return false;
+        }
+        if (text.size() - i <= n) return false;
+        for (size_t k = 1; k <= n; ++k) {
+            const auto b = static_cast<unsigned char>(text[i + k]);
+            if (b < (k == 1 ? lo : 0x80) || b > (k == 1 ? hi : 0xbf)) return false;
+        }
+        i += n + 1;
+    }
+    return true;
+}
+
 // applyOverride, returning the key path as messages write it ("lights[0].intensity").
 static std::string applyOverrideTracked(json& doc, const std::string& assignment,
                                         const std::string& what) {
+    // A value taken as text must be as valid as a scene file's strings (fuzzing found
+    // `--set objects.0.mesh=<invalid UTF-8>` accepted, and sceneToJson(...).dump() throwing).
+    if (!isValidUtf8(assignment))
+        throw Error("{}: {}: not valid UTF-8 text", what, quoted(assignment));
     const size_t eq = assignment.find('=');
     if (eq == std::string::npos)
         throw Error("{}: {}: expected key.path=value", what, quoted(assignment));

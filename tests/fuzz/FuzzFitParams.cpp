@@ -1,0 +1,17 @@
+// The `dermis fit --params` file: dermis::app::parseParamsText (src/app/FitParams.cpp,
+// the code FitCommand runs after reading the file).
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "app/FitParams.h"
+#include "core/physics/Error.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+    try {
+        (void)dermis::app::parseParamsText(std::string(reinterpret_cast<const char*>(data), size),
+                                           "params.json");
+    } catch (const dermis::Error&) {
+    }
+    return 0;
+}

@@ -1,0 +1,17 @@
+// Meshes: dermis::io::loadMesh on a .gltf file (tinygltf / tinyobjloader, then dermis's
+// own validation, conversion and MikkTSpace tangents).
+#include <cstddef>
+#include <cstdint>
+
+#include "FuzzSupport.h"
+#include "core/io/MeshLoader.h"
+#include "core/physics/Error.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+    const auto path = dermis::fuzz::writeInput("input.gltf", data, size);
+    try {
+        (void)dermis::io::loadMesh(path);
+    } catch (const dermis::Error&) {
+    }
+    return 0;
+}

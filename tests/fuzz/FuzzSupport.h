@@ -1,0 +1,54 @@
+#pragma once
+// Shared by the libFuzzer targets in this folder (docs/architecture.md §Tests, "Fuzzing").
+//
+// dermis's loaders take file paths, so each input is written to a file in a private
+// folder of this process (under /dev/shm when it exists, else $TMPDIR or /tmp), then
+// loaded. The folder is removed at exit. DERMIS_ASSET_PATH is cleared so that scene
+// asset lookups only ever see that (empty) folder.
+//
+// A dermis::Error is the expected answer to bad input; anything else (a crash, a
+// sanitizer report, another exception escaping, a hang) is a finding.
+#include <unistd.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <system_error>
+
+namespace dermis::fuzz {
+
+inline const std::filesystem::path& workDir() {
+    static const std::filesystem::path dir = [] {
+        ::unsetenv("DERMIS_ASSET_PATH");
+        std::error_code ec;
+        std::filesystem::path base = "/dev/shm";
+        if (!std::filesystem::is_directory(base, ec)) {
+            const char* tmp = std::getenv("TMPDIR");
+            base = tmp && *tmp ? tmp : "/tmp";
+        }
+        std::filesystem::path d = base / ("dermis-fuzz-" + std::to_string(::getpid()));
+        std::filesystem::create_directories(d);
+        static const std::filesystem::path removeAtExit = d;
+        std::atexit([] {
+            std::error_code ignored;
+            std::filesystem::remove_all(removeAtExit, ignored);
+        });
+        return d;
+    }();
+    return dir;
+}
+
+// Writes the input to workDir()/name (replacing it) and returns the path.
+inline std::filesystem::path writeInput(const char* name, const uint8_t* data, size_t size) {
+    const std::filesystem::path path = workDir() / name;
+    FILE* f = std::fopen(path.c_str(), "wb");
+    if (!f) std::abort();
+    if (size && std::fwrite(data, 1, size, f) != size) std::abort();
+    std::fclose(f);
+    return path;
+}
+
+}  // namespace dermis::fuzz
