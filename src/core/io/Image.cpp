@@ -246,6 +246,18 @@ ImageF loadExr(const fs::path& path, std::span<const uint8_t> bytes) {
         const int64_t h = int64_t(header.data_window.max_y) - header.data_window.min_y + 1;
         if (w > 0 && h > 0 && w * h > (int64_t(1) << 28))
             throw Error("{}: EXR image of {}x{} is too large", path.string(), w, h);
+        // Nor more pixel data than the file can hold: no compression tinyexr reads packs
+        // more than ~1032:1 (deflate's limit; RLE 64:1, PIZ less than deflate), so a file
+        // claiming more is corrupt. Fuzzing found a 457-byte file claiming 5243003x3
+        // RGBA pixels, which tinyexr "decoded" for seconds into hundreds of MB.
+        int64_t bytesPerPixel = 0;
+        for (int c = 0; c < header.num_channels; ++c)
+            bytesPerPixel += header.pixel_types[c] == TINYEXR_PIXELTYPE_HALF ? 2 : 4;
+        if (w > 0 && h > 0 &&
+            w * h * bytesPerPixel > int64_t(bytes.size()) * 1100 + (int64_t(1) << 20))
+            throwCorrupt(path, "EXR image",
+                         fmt::format("{}x{} pixels claimed, more than {} bytes can hold", w, h,
+                                     bytes.size()));
     }
 
     for (int c = 0; c < header.num_channels; ++c)

@@ -84,3 +84,18 @@ TEST(FuzzRegression, ImageFInputsLoadOrThrowError) {
         EXPECT_FALSE(io::findNonFinite(image).has_value());
     });
 }
+
+// tests/fuzz/regressions/imagef/exr-claims-more-pixels-than-file.exr: 457 bytes whose
+// header claims 5243003x3 RGBA pixels (under the 2^28 limit); tinyexr "decoded" it for
+// seconds into hundreds of MB. A file cannot hold more than ~1100 bytes of pixels per byte.
+TEST(FuzzRegression, ExrClaimingMorePixelsThanTheFileHoldsIsRefused) {
+    const fs::path input =
+        kFuzzDir / "regressions" / "imagef" / "exr-claims-more-pixels-than-file.exr";
+    try {
+        io::loadImageF(input);
+        ADD_FAILURE() << "loaded";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("more than 457 bytes can hold"), std::string::npos)
+            << e.what();
+    }
+}
