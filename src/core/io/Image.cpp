@@ -224,12 +224,50 @@ struct ExrErrorMessage {
     }
 };
 
+// Debian's libtinyexr is built with assertions, and ParseEXRHeaderFromMemory asserts (aborts
+// the process) when the "type" attribute is not one it knows or disagrees with the tiled flag.
+// Fuzzing found it; so the attributes are walked here first, as tinyexr's ReadAttribute walks
+// them, and such a "type" is an Error. A walk that fails is left to tinyexr, which fails too.
+void checkExrTypeAttribute(const fs::path& path, std::span<const uint8_t> bytes,
+                           const EXRVersion& version) {
+    size_t pos = 8;  // magic and version
+    bool hasTiles = false;
+    std::string type;
+    for (int n = 0; n < TINYEXR_MAX_HEADER_ATTRIBUTES && pos < bytes.size() && bytes[pos]; ++n) {
+        auto cString = [&](std::string& out) {
+            const auto* start = reinterpret_cast<const char*>(bytes.data() + pos);
+            const size_t len = strnlen(start, bytes.size() - pos);
+            if (len == bytes.size() - pos) return false;
+            out.assign(start, len);
+            pos += len + 1;
+            return true;
+        };
+        std::string name, attrType;
+        if (!cString(name) || !cString(attrType) || bytes.size() - pos < 4) break;
+        uint32_t len = 0;
+        std::memcpy(&len, bytes.data() + pos, 4);  // little endian, as tinyexr assumes here
+        pos += 4;
+        if (bytes.size() - pos < len) break;
+        if (name == "tiles") hasTiles = true;
+        if (name == "type" && len > 0 && bytes[pos] != 0)
+            type = oneLine(
+                std::string(reinterpret_cast<const char*>(bytes.data() + pos),
+                            strnlen(reinterpret_cast<const char*>(bytes.data() + pos), len)));
+        pos += len;
+    }
+    const bool tiled = version.tiled && hasTiles;
+    if (!type.empty() && type != (tiled ? "tiledimage" : "scanlineimage"))
+        throwCorrupt(path, "EXR image",
+                     fmt::format("type '{}' in a {} image", type, tiled ? "tiled" : "scanline"));
+}
+
 ImageF loadExr(const fs::path& path, std::span<const uint8_t> bytes) {
     EXRVersion version;
     int ret = ParseEXRVersionFromMemory(&version, bytes.data(), bytes.size());
     if (ret != TINYEXR_SUCCESS) throwCorrupt(path, "EXR image", "bad version header");
     if (version.multipart || version.non_image)
         throw Error("{}: multi-part and deep OpenEXR files are not supported", path.string());
+    checkExrTypeAttribute(path, bytes, version);
 
     EXRHeader header;
     InitEXRHeader(&header);

@@ -99,3 +99,16 @@ TEST(FuzzRegression, ExrClaimingMorePixelsThanTheFileHoldsIsRefused) {
             << e.what();
     }
 }
+
+// tests/fuzz/regressions/imagef/exr-unknown-type-attribute.exr: an EXR whose "type"
+// attribute is not one tinyexr knows; Debian's libtinyexr asserts on it, aborting the
+// process. It is an Error now, found before tinyexr parses the header.
+TEST(FuzzRegression, ExrWithAnUnknownTypeAttributeIsRefused) {
+    const fs::path input = kFuzzDir / "regressions" / "imagef" / "exr-unknown-type-attribute.exr";
+    try {
+        io::loadImageF(input);
+        ADD_FAILURE() << "loaded";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("type '"), std::string::npos) << e.what();
+    }
+}
