@@ -225,7 +225,8 @@ struct ExrErrorMessage {
 };
 
 // Debian's libtinyexr is built with assertions, and ParseEXRHeaderFromMemory asserts (aborts
-// the process) when the "type" attribute is not one it knows or disagrees with the tiled flag.
+// the process) when the "type" attribute is not one it knows or disagrees with the tiled flag,
+// or when a tiled image's "tiles" attribute is not 9 bytes long.
 // Fuzzing found it; so the attributes are walked here first, as tinyexr's ReadAttribute walks
 // them, and such a "type" is an Error. A walk that fails is left to tinyexr, which fails too.
 void checkExrTypeAttribute(const fs::path& path, std::span<const uint8_t> bytes,
@@ -249,6 +250,9 @@ void checkExrTypeAttribute(const fs::path& path, std::span<const uint8_t> bytes,
         pos += 4;
         if (bytes.size() - pos < len) break;
         if (name == "tiles") hasTiles = true;
+        // tinyexr asserts a tile description of 9 bytes, too (fuzzing found that also).
+        if (name == "tiles" && version.tiled && len != 9)
+            throwCorrupt(path, "EXR image", fmt::format("a tiles attribute of {} bytes", len));
         if (name == "type" && len > 0 && bytes[pos] != 0)
             type = oneLine(
                 std::string(reinterpret_cast<const char*>(bytes.data() + pos),

@@ -112,3 +112,16 @@ TEST(FuzzRegression, ExrWithAnUnknownTypeAttributeIsRefused) {
         EXPECT_NE(std::string(e.what()).find("type '"), std::string::npos) << e.what();
     }
 }
+
+// tests/fuzz/regressions/imagef/exr-tiles-attribute-wrong-size.exr: a tiled EXR whose
+// "tiles" attribute is not 9 bytes; libtinyexr asserts on it. An Error now.
+TEST(FuzzRegression, ExrWithAMalformedTilesAttributeIsRefused) {
+    const fs::path input =
+        kFuzzDir / "regressions" / "imagef" / "exr-tiles-attribute-wrong-size.exr";
+    try {
+        io::loadImageF(input);
+        ADD_FAILURE() << "loaded";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("tiles attribute"), std::string::npos) << e.what();
+    }
+}
