@@ -160,6 +160,16 @@ ImageF loadRadiance(const fs::path& path, std::span<const uint8_t> bytes) {
     if (width <= 0 || height <= 0) throw Error("{}: image has zero size", path.string());
     if (width > (1 << 16) || height > (1 << 16) || int64_t(width) * height > (int64_t(1) << 28))
         throw Error("{}: HDR image of {}x{} is too large", path.string(), width, height);
+    // Nor more rows than the data can hold, checked before allocating (fuzzing found a
+    // 38-byte file claiming 47771x3885 pixels, 2.2 GB): a flat row takes 4 bytes a pixel,
+    // a run-length row at least 4 + 4 channels x 2 bytes per run of up to 127 pixels.
+    {
+        const bool rleWidth = width >= 8 && width < 32768;
+        const uint64_t minRow =
+            rleWidth ? 4 + 8 * ((uint64_t(width) + 126) / 127) : 4 * uint64_t(width);
+        if (uint64_t(bytes.size() - pos) < minRow * uint64_t(height))
+            corrupt("the data ends early");
+    }
 
     auto next = [&]() -> uint8_t {
         if (pos >= bytes.size()) corrupt("the data ends early");

@@ -125,3 +125,16 @@ TEST(FuzzRegression, ExrWithAMalformedTilesAttributeIsRefused) {
         EXPECT_NE(std::string(e.what()).find("tiles attribute"), std::string::npos) << e.what();
     }
 }
+
+// tests/fuzz/regressions/imagef/hdr-claims-more-rows-than-file.hdr: 38 bytes claiming
+// 47771x3885 pixels; 2.2 GB were allocated before the data ran out. Refused first now.
+TEST(FuzzRegression, HdrClaimingMoreRowsThanTheFileHoldsIsRefused) {
+    const fs::path input =
+        kFuzzDir / "regressions" / "imagef" / "hdr-claims-more-rows-than-file.hdr";
+    try {
+        io::loadImageF(input);
+        ADD_FAILURE() << "loaded";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("the data ends early"), std::string::npos) << e.what();
+    }
+}
