@@ -26,12 +26,14 @@ TEST(CliDeterminism, TwoProcessesRenderTheSameBytes) {
 TEST(CliDeterminism, BakeAoIsTheSameWithOneAndTwoThreads) {
     const fs::path dir = testDir();
     // A bent quad strip, so rays are occluded and the map is not uniform.
-    writeText(dir / "fold.obj",
-              "v -1 -1 0\nv 0 -1 0\nv 0 1 0\nv -1 1 0\nv 1 -1 1\nv 1 1 1\n"
-              "vt 0 0\nvt 0.5 0\nvt 0.5 1\nvt 0 1\nvt 1 0\nvt 1 1\nvn 0 0 1\n"
-              "f 1/1/1 2/2/1 3/3/1\nf 1/1/1 3/3/1 4/4/1\nf 2/2/1 5/5/1 6/6/1\nf 2/2/1 6/6/1 3/3/1\n");
+    writeText(
+        dir / "fold.obj",
+        "v -1 -1 0\nv 0 -1 0\nv 0 1 0\nv -1 1 0\nv 1 -1 1\nv 1 1 1\n"
+        "vt 0 0\nvt 0.5 0\nvt 0.5 1\nvt 0 1\nvt 1 0\nvt 1 1\nvn 0 0 1\n"
+        "f 1/1/1 2/2/1 3/3/1\nf 1/1/1 3/3/1 4/4/1\nf 2/2/1 5/5/1 6/6/1\nf 2/2/1 6/6/1 3/3/1\n");
     const fs::path one = dir / "one.png", two = dir / "two.png";
-    const std::string bake = "bake ao " + q(dir / "fold.obj") + " --size 32 --rays 32 -q --threads ";
+    const std::string bake =
+        "bake ao " + q(dir / "fold.obj") + " --size 32 --rays 32 -q --threads ";
     ASSERT_EQ(runDermis(bake + "1 --out " + q(one)).exitCode, 0);
     ASSERT_EQ(runDermis(bake + "2 --out " + q(two)).exitCode, 0);
     EXPECT_TRUE(readAll(one) == readAll(two)) << "the AO map depends on the thread count";

@@ -42,7 +42,8 @@ private:
                                     const GLchar* message, const void* self) {
         if (severity != GL_DEBUG_SEVERITY_HIGH && severity != GL_DEBUG_SEVERITY_MEDIUM) return;
         auto* counter = static_cast<DebugCounter*>(const_cast<void*>(self));
-        counter->mMessages.push_back(fmt::format("type 0x{:x}: {}", type, std::string(message, size_t(length))));
+        counter->mMessages.push_back(
+            fmt::format("type 0x{:x}: {}", type, std::string(message, size_t(length))));
     }
     std::vector<std::string> mMessages;
 };
@@ -50,8 +51,8 @@ private:
 // Every scene file in scenes/ (not the profile fits beside them).
 std::vector<std::filesystem::path> shippedScenes() {
     std::vector<std::filesystem::path> out;
-    for (const auto& e :
-         std::filesystem::recursive_directory_iterator(std::filesystem::path(DERMIS_SOURCE_DIR) / "scenes"))
+    for (const auto& e : std::filesystem::recursive_directory_iterator(
+             std::filesystem::path(DERMIS_SOURCE_DIR) / "scenes"))
         if (e.path().extension() == ".json") {
             std::ifstream in(e.path());
             const auto doc = nlohmann::json::parse(in, nullptr, false, true);
@@ -79,8 +80,8 @@ TEST_F(GpuTest, DebugCounterSeesErrors) {
 }
 
 TEST_F(GpuTest, EveryShippedSceneAndViewRendersWithoutGlErrors) {
-    const std::vector<std::string> small = {"render.width=48", "render.height=48", "render.irradiance_size=128",
-                                            "render.shadow_size=256"};
+    const std::vector<std::string> small = {"render.width=48", "render.height=48",
+                                            "render.irradiance_size=128", "render.shadow_size=256"};
     std::set<std::string> rendered, skipped;
     DebugCounter counter;
     for (const auto& file : shippedScenes()) {
@@ -97,7 +98,8 @@ TEST_F(GpuTest, EveryShippedSceneAndViewRendersWithoutGlErrors) {
         std::vector<std::string> views = {"final", "diffuse", "specular", "r", "g", "b"};
         if (const UvTargets* uv = r.uvTargets(0)) {
             views.insert(views.end(), {"irradiance", "stretch"});
-            for (int k = 1; k < uv->plan.levelCount(); ++k) views.push_back("blur:" + std::to_string(k));
+            for (int k = 1; k < uv->plan.levelCount(); ++k)
+                views.push_back("blur:" + std::to_string(k));
         }
         for (const auto& view : views) {
             Scene s = scene;
@@ -106,7 +108,8 @@ TEST_F(GpuTest, EveryShippedSceneAndViewRendersWithoutGlErrors) {
             r.render();
             (void)r.readOutput8();
             EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR)) << file << " view " << view;
-            for (const auto& m : counter.messages()) ADD_FAILURE() << file << " view " << view << ": " << m;
+            for (const auto& m : counter.messages())
+                ADD_FAILURE() << file << " view " << view << ": " << m;
             counter.clear();
             rendered.insert(file.filename().string() + " " + view);
         }
@@ -146,9 +149,12 @@ TEST_F(GpuTest, RepeatedRenderAndSetSceneLeakNothing) {
         }
     }
     const long growthKiB = residentKiB() - kibAfterWarmup;
-    std::printf("[ measure  ] 200 setScene + render: %ld live GL objects throughout, host memory %+ld KiB after "
-                "the warm-up\n",
-                objectsAfterWarmup, growthKiB);
+    std::printf(
+        "[ measure  ] 200 setScene + render: %ld live GL objects throughout, host memory %+ld KiB "
+        "after "
+        "the warm-up\n",
+        objectsAfterWarmup, growthKiB);
     EXPECT_GT(objectsAfterWarmup, 0);
-    EXPECT_LT(growthKiB, 16 * 1024) << "host memory grew by " << growthKiB << " KiB over 180 iterations";
+    EXPECT_LT(growthKiB, 16 * 1024)
+        << "host memory grew by " << growthKiB << " KiB over 180 iterations";
 }
