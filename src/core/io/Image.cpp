@@ -585,9 +585,12 @@ Image8 loadImage8(const fs::path& path, int desiredChannels) {
     }
     // Reject absurd sizes from the header before stb allocates for them.
     int width = 0, height = 0, fileChannels = 0;
+    // stb reports a top-down BMP's height as negative: compare magnitudes (a 77-byte BMP
+    // claiming 19778 x -32836 passed as a negative product, then allocated 1.9 GB).
     if (stbi_info_from_memory(bytes.data(), int(bytes.size()), &width, &height, &fileChannels) &&
-        int64_t(width) * int64_t(height) > (int64_t(1) << 28))
-        throw Error("{}: image of {}x{} is too large", path.string(), width, height);
+        std::abs(int64_t(width)) * std::abs(int64_t(height)) > (int64_t(1) << 28))
+        throw Error("{}: image of {}x{} is too large", path.string(), std::abs(int64_t(width)),
+                    std::abs(int64_t(height)));
 
     StbReader reader{bytes.data(), bytes.size()};
     std::unique_ptr<stbi_uc, StbFree> data(stbi_load_from_callbacks(
