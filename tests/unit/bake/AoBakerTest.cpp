@@ -15,17 +15,11 @@
 using namespace dermis;
 using namespace dermis::bake;
 
-namespace {
+using dermis::test::base64;
+using dermis::test::thrownMessage;
+using dermis::test::writeText;
 
-template <typename F>
-std::string errorOf(F&& f) {
-    try {
-        f();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "";
-}
+namespace {
 
 // Appends the quad a b c d (counter-clockwise seen from the side its normal faces) with
 // the given UVs; a UV of all zeros makes it an occluder that owns no texels.
@@ -214,7 +208,7 @@ TEST(AoBaker, MeshWithoutUvsIsRejectedByTheLoader) {
     const auto dir = test::scratchDir("AoBaker.MeshWithoutUvs");
     const auto path = dir / "no-uv.obj";
     std::ofstream(path) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1\n";
-    const std::string message = errorOf([&] { io::loadMesh(path); });
+    const std::string message = thrownMessage([&] { io::loadMesh(path); });
     EXPECT_NE(message.find("no-uv.obj"), std::string::npos) << message;
     EXPECT_NE(message.find("UVs"), std::string::npos) << message;
     EXPECT_EQ(message.find('\n'), std::string::npos) << message;
@@ -227,35 +221,37 @@ TEST(AoBaker, BadInputThrowsErrorNamingTheMesh) {
 
     Mesh empty;
     empty.name = "empty.glb";
-    EXPECT_NE(errorOf([&] {
+    EXPECT_NE(thrownMessage([&] {
                   computeAmbientOcclusion(empty, o);
               }).find("empty.glb: mesh has no triangles"),
               std::string::npos);
 
     Mesh flatUvs = openTopBox(1.0f);  // every UV (0, 0): nothing to rasterise
     for (auto& v : flatUvs.vertices) v.uv = {0.0f, 0.0f};
-    EXPECT_NE(errorOf([&] { computeAmbientOcclusion(flatUvs, o); }).find("box: no texel centre"),
-              std::string::npos);
+    EXPECT_NE(
+        thrownMessage([&] { computeAmbientOcclusion(flatUvs, o); }).find("box: no texel centre"),
+        std::string::npos);
 
     Mesh outside = openTopBox(1.0f);  // UVs far outside [0, 1]² and huge: no overflow, no texels
     for (auto& v : outside.vertices) v.uv = v.uv * 1e30f + glm::vec2(1e30f);
-    EXPECT_NE(errorOf([&] { computeAmbientOcclusion(outside, o); }).find("no texel centre"),
+    EXPECT_NE(thrownMessage([&] { computeAmbientOcclusion(outside, o); }).find("no texel centre"),
               std::string::npos);
 
     Mesh badIndex = openTopBox(1.0f);
     badIndex.indices[4] = 999;
-    EXPECT_NE(errorOf([&] { computeAmbientOcclusion(badIndex, o); }).find("index 999 out of range"),
-              std::string::npos);
+    EXPECT_NE(
+        thrownMessage([&] { computeAmbientOcclusion(badIndex, o); }).find("index 999 out of range"),
+        std::string::npos);
 
     Mesh nanPosition = openTopBox(1.0f);
     nanPosition.vertices[2].posObject.x = std::nanf("");
-    EXPECT_NE(errorOf([&] { computeAmbientOcclusion(nanPosition, o); }).find("non-finite"),
+    EXPECT_NE(thrownMessage([&] { computeAmbientOcclusion(nanPosition, o); }).find("non-finite"),
               std::string::npos);
 
     // Finite floats whose distances would overflow float ray arithmetic.
     Mesh huge = openTopBox(1.0f);
     huge.vertices[0].posObject = glm::vec3(3e38f, -3e38f, 3e38f);
-    EXPECT_NE(errorOf([&] { computeAmbientOcclusion(huge, o); }).find("too large"),
+    EXPECT_NE(thrownMessage([&] { computeAmbientOcclusion(huge, o); }).find("too large"),
               std::string::npos);
 
     const Mesh box = openTopBox(1.0f);
@@ -269,7 +265,7 @@ TEST(AoBaker, BadInputThrowsErrorNamingTheMesh) {
              [](AoBakeOptions& x) { x.threads = -3; }}) {
         AoBakeOptions bad = o;
         change(bad);
-        EXPECT_NE(errorOf([&] { computeAmbientOcclusion(box, bad); }).find("box: AO bake"),
+        EXPECT_NE(thrownMessage([&] { computeAmbientOcclusion(box, bad); }).find("box: AO bake"),
                   std::string::npos);
     }
 }

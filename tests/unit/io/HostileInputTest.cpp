@@ -22,38 +22,11 @@ using namespace dermis;
 using namespace dermis::io;
 namespace fs = std::filesystem;
 
+using dermis::test::base64;
+using dermis::test::thrownMessage;
+using dermis::test::writeText;
+
 namespace {
-
-template <typename F>
-std::string errorOf(F&& f) {
-    try {
-        f();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "";
-}
-
-void writeText(const fs::path& p, const std::string& text) {
-    std::ofstream out(p, std::ios::binary);
-    out << text;
-}
-
-std::string base64(const std::vector<uint8_t>& data) {
-    static const char* kAlphabet =
-        "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string out;
-    for (size_t i = 0; i < data.size(); i += 3) {
-        const uint32_t b0 = data[i], b1 = i + 1 < data.size() ? data[i + 1] : 0,
-                       b2 = i + 2 < data.size() ? data[i + 2] : 0;
-        const uint32_t triple = (b0 << 16) | (b1 << 8) | b2;
-        out += kAlphabet[(triple >> 18) & 63];
-        out += kAlphabet[(triple >> 12) & 63];
-        out += i + 1 < data.size() ? kAlphabet[(triple >> 6) & 63] : '=';
-        out += i + 2 < data.size() ? kAlphabet[triple & 63] : '=';
-    }
-    return out;
-}
 
 template <typename T>
 void put(std::vector<uint8_t>& out, const std::vector<T>& values) {
@@ -127,17 +100,17 @@ double secondsOf(const std::function<void()>& f) {
 TEST(HostileFiles, DevicesAndFifosAreRefusedBeforeReading) {
     const fs::path dir = dermis::test::scratchDir("HostileDevices");
     std::string m;
-    const double s = secondsOf([&] { m = errorOf([] { readFileBytes("/dev/zero"); }); });
+    const double s = secondsOf([&] { m = thrownMessage([] { readFileBytes("/dev/zero"); }); });
     EXPECT_NE(m.find("/dev/zero: is not a regular file"), std::string::npos) << m;
     EXPECT_LT(s, 1.0);
     ASSERT_EQ(::mkfifo((dir / "pipe.obj").c_str(), 0600), 0);
-    m = errorOf([&] { loadMesh(dir / "pipe.obj"); });  // must not block on the open
+    m = thrownMessage([&] { loadMesh(dir / "pipe.obj"); });  // must not block on the open
     EXPECT_NE(m.find("pipe.obj: is not a regular file"), std::string::npos) << m;
     fs::create_symlink("/dev/zero", dir / "zero.obj");
-    m = errorOf([&] { loadMesh(dir / "zero.obj"); });
+    m = thrownMessage([&] { loadMesh(dir / "zero.obj"); });
     EXPECT_NE(m.find("zero.obj: is not a regular file"), std::string::npos) << m;
     fs::create_directory(dir / "folder.png");
-    m = errorOf([&] { loadImage8(dir / "folder.png"); });
+    m = thrownMessage([&] { loadImage8(dir / "folder.png"); });
     EXPECT_NE(m.find("folder.png: is a folder"), std::string::npos) << m;
 }
 
@@ -149,13 +122,13 @@ TEST(HostileFiles, SizeLimitIsCheckedBeforeReading) {
     fs::resize_file(big, kMaxDocumentFileBytes + (uint64_t(1) << 20));
     std::string m;
     const double s =
-        secondsOf([&] { m = errorOf([&] { readFileBytes(big, kMaxDocumentFileBytes); }); });
+        secondsOf([&] { m = thrownMessage([&] { readFileBytes(big, kMaxDocumentFileBytes); }); });
     EXPECT_NE(m.find("big.json: file is too large"), std::string::npos) << m;
     EXPECT_NE(m.find("256 MiB"), std::string::npos) << m;
     EXPECT_LT(s, 1.0);
     writeText(dir / "small.bin", std::string(100, 'x'));
     EXPECT_EQ(readFileBytes(dir / "small.bin", 100).size(), 100u);
-    m = errorOf([&] { readFileBytes(dir / "small.bin", 99); });
+    m = thrownMessage([&] { readFileBytes(dir / "small.bin", 99); });
     EXPECT_NE(m.find("small.bin: file is too large (100 bytes; the limit is 99 bytes)"),
               std::string::npos)
         << m;
@@ -169,19 +142,19 @@ TEST(HostileWrites, LongNamesSymlinksAndFullDevices) {
     // A legal 244-byte name: the temporary must not add a suffix past NAME_MAX (255).
     const fs::path longName = dir / (std::string(240, 'a') + ".png");
     ASSERT_EQ(longName.filename().string().size(), 244u);
-    EXPECT_EQ(errorOf([&] { writeFileAtomic(longName, bytes); }), "");
+    EXPECT_EQ(thrownMessage([&] { writeFileAtomic(longName, bytes); }), "");
     EXPECT_EQ(readFileBytes(longName), bytes);
 
     // A link to a regular file: the file is replaced, the link kept.
     writeText(dir / "target.json", "old");
     fs::create_symlink("target.json", dir / "link.json");
-    EXPECT_EQ(errorOf([&] { writeFileAtomic(dir / "link.json", bytes); }), "");
+    EXPECT_EQ(thrownMessage([&] { writeFileAtomic(dir / "link.json", bytes); }), "");
     EXPECT_TRUE(fs::is_symlink(dir / "link.json"));
     EXPECT_EQ(readFileBytes(dir / "target.json"), bytes);
 
     // A link to /dev/full: ENOSPC is an error, the link stays a link.
     fs::create_symlink("/dev/full", dir / "full.png");
-    const std::string m = errorOf([&] { writeFileAtomic(dir / "full.png", bytes); });
+    const std::string m = thrownMessage([&] { writeFileAtomic(dir / "full.png", bytes); });
     EXPECT_NE(m.find("full.png: cannot write (No space left on device)"), std::string::npos) << m;
     EXPECT_TRUE(fs::is_symlink(dir / "full.png"));
 
@@ -213,14 +186,14 @@ TEST(HostileGltf, ClaimedCountIsCheckedBeforeAllocating) {
     writeText(dir / "claim.gltf", t.json());
     EXPECT_LT(fs::file_size(dir / "claim.gltf"), 1000u);
     std::string m;
-    const double s = secondsOf([&] { m = errorOf([&] { loadMesh(dir / "claim.gltf"); }); });
+    const double s = secondsOf([&] { m = thrownMessage([&] { loadMesh(dir / "claim.gltf"); }); });
     EXPECT_NE(m.find("claim.gltf: accessor 0 (POSITION) reads bytes"), std::string::npos) << m;
     EXPECT_LT(s, 0.5);
 
     // Without a buffer view the values are zeros: the count is bounded on its own.
     t.positionView = false;
     writeText(dir / "zeros.gltf", t.json());
-    m = errorOf([&] { loadMesh(dir / "zeros.gltf"); });
+    m = thrownMessage([&] { loadMesh(dir / "zeros.gltf"); });
     EXPECT_NE(m.find("zeros.gltf: accessor 0 (POSITION) has 268435456 elements but no buffer view"),
               std::string::npos)
         << m;
@@ -232,7 +205,7 @@ TEST(HostileGltf, UnsupportedRequiredExtensionIsRefused) {
     t.top =
         R"("extensionsUsed":["KHR_texture_basisu"],"extensionsRequired":["KHR_texture_basisu"],)";
     writeText(dir / "ext.gltf", t.json());
-    const std::string m = errorOf([&] { loadMesh(dir / "ext.gltf"); });
+    const std::string m = thrownMessage([&] { loadMesh(dir / "ext.gltf"); });
     EXPECT_NE(m.find("ext.gltf: glTF requires extension 'KHR_texture_basisu', which dermis does "
                      "not support"),
               std::string::npos)
@@ -240,7 +213,7 @@ TEST(HostileGltf, UnsupportedRequiredExtensionIsRefused) {
     // Used but not required: the file loads.
     t.top = R"("extensionsUsed":["KHR_texture_basisu"],)";
     writeText(dir / "used.gltf", t.json());
-    EXPECT_EQ(errorOf([&] { loadMesh(dir / "used.gltf"); }), "");
+    EXPECT_EQ(thrownMessage([&] { loadMesh(dir / "used.gltf"); }), "");
 }
 
 TEST(HostileGltf, UrisStayInsideTheFilesFolder) {
@@ -258,7 +231,7 @@ TEST(HostileGltf, UrisStayInsideTheFilesFolder) {
         u.bufferUri = uri;
         u.top = extraTop;
         writeText(dir / "assets" / "m.gltf", u.json());
-        return errorOf([&] { loadMesh(dir / "assets" / "m.gltf"); });
+        return thrownMessage([&] { loadMesh(dir / "assets" / "m.gltf"); });
     };
     EXPECT_EQ(load("tri.bin"), "");
     EXPECT_EQ(load("sub/../tri.bin"), "");
@@ -297,7 +270,7 @@ TEST(HostileGltf, DeepNestingFailsFast) {
     t.top = "\"extras\":" + std::string(depth, '[') + std::string(depth, ']') + ",";
     writeText(dir / "deep.gltf", t.json());
     std::string m;
-    const double s = secondsOf([&] { m = errorOf([&] { loadMesh(dir / "deep.gltf"); }); });
+    const double s = secondsOf([&] { m = thrownMessage([&] { loadMesh(dir / "deep.gltf"); }); });
     EXPECT_NE(m.find("deep.gltf: arrays and objects are nested more than 256 levels deep"),
               std::string::npos)
         << m;
@@ -305,7 +278,7 @@ TEST(HostileGltf, DeepNestingFailsFast) {
     // 200 levels are fine.
     t.top = "\"extras\":" + std::string(200, '[') + std::string(200, ']') + ",";
     writeText(dir / "ok.gltf", t.json());
-    EXPECT_EQ(errorOf([&] { loadMesh(dir / "ok.gltf"); }), "");
+    EXPECT_EQ(thrownMessage([&] { loadMesh(dir / "ok.gltf"); }), "");
 }
 
 TEST(HostileGltf, QuantizedPositionNeedsTheExtension) {
@@ -313,7 +286,7 @@ TEST(HostileGltf, QuantizedPositionNeedsTheExtension) {
     Triangle t;
     t.positionComponentType = 5123;  // UNSIGNED_SHORT
     writeText(dir / "q.gltf", t.json());
-    const std::string m = errorOf([&] { loadMesh(dir / "q.gltf"); });
+    const std::string m = thrownMessage([&] { loadMesh(dir / "q.gltf"); });
     EXPECT_NE(
         m.find("q.gltf: accessor 0 (POSITION) has component type UNSIGNED_SHORT; POSITION must "
                "be FLOAT unless the file declares KHR_mesh_quantization"),
@@ -326,14 +299,14 @@ TEST(HostileGltf, QuantizedPositionNeedsTheExtension) {
         R"("extensionsUsed":["KHR_mesh_quantization"],"extensionsRequired":["KHR_mesh_quantization"],)";
     writeText(dir / "q.gltf", t.json());
     Mesh mesh;
-    ASSERT_EQ(errorOf([&] { mesh = loadMesh(dir / "q.gltf"); }), "");
+    ASSERT_EQ(thrownMessage([&] { mesh = loadMesh(dir / "q.gltf"); }), "");
     ASSERT_EQ(mesh.vertices.size(), 3u);
     EXPECT_EQ(mesh.vertices[1].posObject, glm::vec3(2, 0, 0));
     EXPECT_EQ(mesh.vertices[2].posObject, glm::vec3(0, 2, 0));
     t.positionNormalized = true;
     t.quantizedPositions = {0, 0, 0, 0, 65535, 0, 0, 0, 0, 32768, 0, 0};
     writeText(dir / "qn.gltf", t.json());
-    ASSERT_EQ(errorOf([&] { mesh = loadMesh(dir / "qn.gltf"); }), "");
+    ASSERT_EQ(thrownMessage([&] { mesh = loadMesh(dir / "qn.gltf"); }), "");
     EXPECT_EQ(mesh.vertices[1].posObject, glm::vec3(1, 0, 0));
     EXPECT_NEAR(mesh.vertices[2].posObject.y, 32768.0f / 65535.0f, 1e-6f);
     EXPECT_EQ(mesh.boundsMax.x, 1.0f);
@@ -347,11 +320,11 @@ TEST(HostileObj, IndentedNanIsAnError) {
     const fs::path dir = dermis::test::scratchDir("HostileObjNan");
     writeText(dir / "nan.obj", std::string("v 0 0 0\n  v nan nan nan\nv 0 1 0\n") + kObjTail +
                                    "f 1/1/1 2/2/1 3/3/1\n");
-    std::string m = errorOf([&] { loadMesh(dir / "nan.obj"); });
+    std::string m = thrownMessage([&] { loadMesh(dir / "nan.obj"); });
     EXPECT_NE(m.find("nan.obj: line 2: 'nan' is a NaN or Inf number"), std::string::npos) << m;
     writeText(dir / "tab.obj", std::string("v 0 0 0\n\tvn inf 0 0\nv 1 0 0\nv 0 1 0\n") + kObjTail +
                                    "f 1/1/1 3/2/1 4/3/1\n");
-    m = errorOf([&] { loadMesh(dir / "tab.obj"); });
+    m = thrownMessage([&] { loadMesh(dir / "tab.obj"); });
     EXPECT_NE(m.find("tab.obj: line 2: 'inf' is a NaN or Inf number"), std::string::npos) << m;
 }
 
@@ -359,25 +332,25 @@ TEST(HostileObj, FaceIndexBeyondIntIsAnError) {
     const fs::path dir = dermis::test::scratchDir("HostileObjIndex");
     writeText(dir / "idx.obj", std::string("v 0 0 0\nv 1 0 0\nv 0 1 0\n") + kObjTail +
                                    "f 1/1/1 2/2/1 99999999999999999999/3/1\n");
-    std::string m = errorOf([&] { loadMesh(dir / "idx.obj"); });
+    std::string m = thrownMessage([&] { loadMesh(dir / "idx.obj"); });
     EXPECT_NE(m.find("idx.obj: line 8: face index '99999999999999999999/3/1' is out of range"),
               std::string::npos)
         << m;
     writeText(dir / "neg.obj", std::string("v 0 0 0\nv 1 0 0\nv 0 1 0\n") + kObjTail +
                                    "f 1/1/1 2/2/1 3/3/-2147483649\n");
-    m = errorOf([&] { loadMesh(dir / "neg.obj"); });
+    m = thrownMessage([&] { loadMesh(dir / "neg.obj"); });
     EXPECT_NE(m.find("out of range"), std::string::npos) << m;
     // Relative and ordinary indices still load.
     writeText(dir / "ok.obj",
               std::string("v 0 0 0\nv 1 0 0\nv 0 1 0\n") + kObjTail + "  f -3/1/1 2/2/1 3/-1/-1\n");
-    EXPECT_EQ(errorOf([&] { loadMesh(dir / "ok.obj"); }), "");
+    EXPECT_EQ(thrownMessage([&] { loadMesh(dir / "ok.obj"); }), "");
 }
 
 TEST(HostileObj, HugeTokensAreClippedInMessages) {
     const fs::path dir = dermis::test::scratchDir("HostileObjClip");
     writeText(dir / "huge.obj", "v 1" + std::string(1000000, '0') + " 0 0\n" +
                                     "v 1 0 0\nv 0 1 0\n" + kObjTail + "f 1/1/1 2/2/1 3/3/1\n");
-    const std::string m = errorOf([&] { loadMesh(dir / "huge.obj"); });
+    const std::string m = thrownMessage([&] { loadMesh(dir / "huge.obj"); });
     EXPECT_NE(m.find("huge.obj: line 1: '1000"), std::string::npos) << m;
     EXPECT_NE(m.find("...'"), std::string::npos) << m;
     EXPECT_LT(m.size(), 300u) << m.size();
@@ -387,7 +360,7 @@ TEST(HostileObj, FileNameWithANewlineStaysOneLine) {
     const fs::path dir = dermis::test::scratchDir("HostileObjName");
     const fs::path file = dir / "two\nlines.obj";
     writeText(file, "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1\n");  // no UVs
-    const std::string m = errorOf([&] { loadMesh(file); });
+    const std::string m = thrownMessage([&] { loadMesh(file); });
     expectOneLine(m);
     EXPECT_NE(m.find("two\\nlines.obj: mesh has no TEXCOORD_0"), std::string::npos) << m;
 }

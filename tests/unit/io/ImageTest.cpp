@@ -20,6 +20,10 @@
 using namespace dermis::io;
 namespace fs = std::filesystem;
 
+using dermis::test::base64;
+using dermis::test::thrownMessage;
+using dermis::test::writeText;
+
 namespace {
 
 Image8 randomImage8(int width, int height, int channels, unsigned seed) {
@@ -46,17 +50,6 @@ std::vector<uint8_t> slurp(const fs::path& p) {
 void writeBytes(const fs::path& p, const std::vector<uint8_t>& bytes, size_t count) {
     std::ofstream out(p, std::ios::binary);
     out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(count));
-}
-
-// The error message of `f()`, or "" when it does not throw dermis::Error.
-template <typename F>
-std::string errorOf(F&& f) {
-    try {
-        f();
-    } catch (const dermis::Error& e) {
-        return e.what();
-    }
-    return "";
 }
 
 size_t countEntries(const fs::path& dir) {
@@ -99,7 +92,7 @@ TEST(Image, DesiredChannelsConvert) {
     const Image8 rgba = loadImage8(file, 4);
     EXPECT_EQ(rgba.channels, 4);
     EXPECT_EQ(rgba.pixels, (std::vector<uint8_t>{10, 10, 10, 255, 200, 200, 200, 255}));
-    EXPECT_NE(errorOf([&] { loadImage8(file, 5); }), "");
+    EXPECT_NE(thrownMessage([&] { loadImage8(file, 5); }), "");
 }
 
 TEST(Image, ExrFloatRoundTripIsExact) {
@@ -134,8 +127,9 @@ TEST(Image, WriteImageDispatchesOnExtension) {
     EXPECT_EQ(loadImage8(dir / "x.PNG").pixels, (std::vector<uint8_t>{188, 0, 255}));
     writeImage(dir / "x.exr", linear);
     EXPECT_EQ(loadImageF(dir / "x.exr").pixels, linear.pixels);
-    EXPECT_NE(errorOf([&] { writeImage(dir / "x.tif", linear); }).find("x.tif"), std::string::npos);
-    EXPECT_NE(errorOf([&] { writeImage(dir / "y.exr", Image8{1, 1, 1, {0}}); }), "");
+    EXPECT_NE(thrownMessage([&] { writeImage(dir / "x.tif", linear); }).find("x.tif"),
+              std::string::npos);
+    EXPECT_NE(thrownMessage([&] { writeImage(dir / "y.exr", Image8{1, 1, 1, {0}}); }), "");
 }
 
 TEST(Image, FailedWriteLeavesNoFile) {
@@ -144,12 +138,13 @@ TEST(Image, FailedWriteLeavesNoFile) {
 
     // Into a folder that does not exist: an Error naming the path, nothing created.
     const fs::path missing = dir / "no-such-folder" / "out.png";
-    const std::string message = errorOf([&] { writePng(missing, image); });
+    const std::string message = thrownMessage([&] { writePng(missing, image); });
     EXPECT_NE(message.find(missing.string()), std::string::npos) << message;
     EXPECT_FALSE(fs::exists(missing));
     EXPECT_FALSE(fs::exists(dir / "no-such-folder"));
-    EXPECT_NE(errorOf([&] { writeExr(dir / "no-such-folder" / "x.exr", rampImageF(2, 2, 3)); }),
-              "");
+    EXPECT_NE(
+        thrownMessage([&] { writeExr(dir / "no-such-folder" / "x.exr", rampImageF(2, 2, 3)); }),
+        "");
 
     // Over an existing file with an invalid image: the old file is left as it was.
     const fs::path existing = dir / "keep.png";
@@ -157,37 +152,38 @@ TEST(Image, FailedWriteLeavesNoFile) {
     const std::vector<uint8_t> before = slurp(existing);
     Image8 bad = image;
     bad.pixels.pop_back();  // size no longer matches width * height * channels
-    EXPECT_NE(errorOf([&] { writePng(existing, bad); }).find("keep.png"), std::string::npos);
-    EXPECT_NE(errorOf([&] { writePng(existing, Image8{0, 0, 3, {}}); }), "");
+    EXPECT_NE(thrownMessage([&] { writePng(existing, bad); }).find("keep.png"), std::string::npos);
+    EXPECT_NE(thrownMessage([&] { writePng(existing, Image8{0, 0, 3, {}}); }), "");
     EXPECT_EQ(slurp(existing), before);
 
     // The destination is a folder: the rename fails, the temporary is removed.
     fs::create_directories(dir / "a-folder.png");
-    EXPECT_NE(errorOf([&] { writePng(dir / "a-folder.png", image); }), "");
+    EXPECT_NE(thrownMessage([&] { writePng(dir / "a-folder.png", image); }), "");
     EXPECT_EQ(countEntries(dir), 2u) << "only keep.png and a-folder.png";
 }
 
 TEST(Image, MissingEmptyAndGarbageFilesThrow) {
     const fs::path dir = dermis::test::scratchDir("ImageBadFiles");
-    std::string m = errorOf([&] { loadImage8(dir / "face.png"); });
+    std::string m = thrownMessage([&] { loadImage8(dir / "face.png"); });
     EXPECT_NE(m.find("face.png: file not found"), std::string::npos) << m;
-    m = errorOf([&] { loadImageF(dir / "env.hdr"); });
+    m = thrownMessage([&] { loadImageF(dir / "env.hdr"); });
     EXPECT_NE(m.find("env.hdr: file not found"), std::string::npos) << m;
 
     writeBytes(dir / "empty.png", {}, 0);
-    m = errorOf([&] { loadImage8(dir / "empty.png"); });
+    m = thrownMessage([&] { loadImage8(dir / "empty.png"); });
     EXPECT_NE(m.find("empty.png"), std::string::npos) << m;
     EXPECT_NE(m.find("empty"), std::string::npos) << m;
 
     writeBytes(dir / "garbage.png", std::vector<uint8_t>(300, 0x5a), 300);
-    m = errorOf([&] { loadImage8(dir / "garbage.png"); });
+    m = thrownMessage([&] { loadImage8(dir / "garbage.png"); });
     EXPECT_NE(m.find("garbage.png: cannot decode image"), std::string::npos) << m;
-    EXPECT_NE(errorOf([&] { loadImageF(dir / "garbage.png"); }), "");
-    EXPECT_NE(errorOf([&] { loadImage8(dir); }), "") << "a folder is not an image";
+    EXPECT_NE(thrownMessage([&] { loadImageF(dir / "garbage.png"); }), "");
+    EXPECT_NE(thrownMessage([&] { loadImage8(dir); }), "") << "a folder is not an image";
     // An 8-bit loader handed an HDR file says where to go.
     std::string hdr = "#?RADIANCE\n\n-Y 1 +X 1\n";
     writeBytes(dir / "x.hdr", std::vector<uint8_t>(hdr.begin(), hdr.end()), hdr.size());
-    EXPECT_NE(errorOf([&] { loadImage8(dir / "x.hdr"); }).find("loadImageF"), std::string::npos);
+    EXPECT_NE(thrownMessage([&] { loadImage8(dir / "x.hdr"); }).find("loadImageF"),
+              std::string::npos);
 }
 
 TEST(Image, TruncatedPngThrows) {
@@ -199,7 +195,7 @@ TEST(Image, TruncatedPngThrows) {
     for (size_t length : {size_t(8), size_t(20), size_t(40), bytes.size() / 2, bytes.size() - 12,
                           bytes.size() - 13}) {
         writeBytes(dir / "cut.png", bytes, length);
-        const std::string m = errorOf([&] { loadImage8(dir / "cut.png"); });
+        const std::string m = thrownMessage([&] { loadImage8(dir / "cut.png"); });
         EXPECT_NE(m.find("cut.png: cannot decode image (truncated or corrupt"), std::string::npos)
             << length << " of " << bytes.size() << " bytes: '" << m << "'";
         EXPECT_EQ(m.find('\n'), std::string::npos) << "one line";
@@ -221,7 +217,7 @@ TEST(Image, TruncatedJpegThrows) {
     EXPECT_EQ(loadImage8(dir / "full.jpg").width, 64) << "the complete file loads";
     for (size_t length : {size_t(100), bytes.size() / 2, bytes.size() - 2}) {
         writeBytes(dir / "cut.jpg", bytes, length);
-        const std::string m = errorOf([&] { loadImage8(dir / "cut.jpg"); });
+        const std::string m = thrownMessage([&] { loadImage8(dir / "cut.jpg"); });
         EXPECT_NE(m.find("cut.jpg: cannot decode image (truncated or corrupt"), std::string::npos)
             << length << " of " << bytes.size() << " bytes: '" << m << "'";
     }
@@ -245,7 +241,7 @@ TEST(Image, RadianceHdrLoadsAndTruncatedThrows) {
     EXPECT_FLOAT_EQ(image.pixels[9], 255.0f / 128.0f);
 
     writeBytes(dir / "cut.hdr", bytes, bytes.size() - 5);
-    const std::string m = errorOf([&] { loadImageF(dir / "cut.hdr"); });
+    const std::string m = thrownMessage([&] { loadImageF(dir / "cut.hdr"); });
     EXPECT_NE(m.find("cut.hdr: cannot decode HDR image (truncated or corrupt"), std::string::npos)
         << m;
 }
@@ -280,14 +276,14 @@ TEST(Image, RunLengthHdrLoadsAndTruncatedThrowsWithoutHanging) {
 
     for (size_t cut : {size_t(1), size_t(2), size_t(7), size_t(20), size_t(30)}) {
         writeBytes(dir / "cut.hdr", bytes, bytes.size() - cut);
-        const std::string m = errorOf([&] { loadImageF(dir / "cut.hdr"); });
+        const std::string m = thrownMessage([&] { loadImageF(dir / "cut.hdr"); });
         EXPECT_NE(m.find("cut.hdr: cannot decode HDR image (truncated or corrupt"),
                   std::string::npos)
             << cut << ": " << m;
     }
     bytes[text.size() + 4] = 128 + 9;  // a run longer than the row
     writeBytes(dir / "bad.hdr", bytes, bytes.size());
-    EXPECT_NE(errorOf([&] { loadImageF(dir / "bad.hdr"); }).find("bad run-length"),
+    EXPECT_NE(thrownMessage([&] { loadImageF(dir / "bad.hdr"); }).find("bad run-length"),
               std::string::npos);
 }
 
@@ -297,7 +293,7 @@ TEST(Image, TruncatedExrThrows) {
     const std::vector<uint8_t> bytes = slurp(dir / "full.exr");
     for (size_t length : {size_t(4), size_t(30), bytes.size() / 2, bytes.size() - 1}) {
         writeBytes(dir / "cut.exr", bytes, length);
-        const std::string m = errorOf([&] { loadImageF(dir / "cut.exr"); });
+        const std::string m = thrownMessage([&] { loadImageF(dir / "cut.exr"); });
         EXPECT_NE(m.find("cut.exr: cannot decode EXR image"), std::string::npos)
             << length << " of " << bytes.size() << " bytes: '" << m << "'";
     }
@@ -310,13 +306,13 @@ TEST(Image, NonFiniteFloatImagesThrowOnLoad) {
     image.pixels[3 * (2 * 4 + 1) + 2] = std::numeric_limits<float>::quiet_NaN();  // (1, 2) blue
     EXPECT_EQ(findNonFinite(image), std::optional<size_t>(3 * (2 * 4 + 1) + 2));
     writeExr(dir / "nan.exr", image);  // writing non-finite data is allowed
-    std::string m = errorOf([&] { loadImageF(dir / "nan.exr"); });
+    std::string m = thrownMessage([&] { loadImageF(dir / "nan.exr"); });
     EXPECT_NE(m.find("nan.exr: image has a NaN or Inf value at pixel (1, 2)"), std::string::npos)
         << m;
     image.pixels[3 * (2 * 4 + 1) + 2] = 0.0f;
     image.pixels[0] = std::numeric_limits<float>::infinity();
     writeExr(dir / "inf.exr", image);
-    EXPECT_NE(errorOf([&] { loadImageF(dir / "inf.exr"); }).find("Inf"), std::string::npos);
+    EXPECT_NE(thrownMessage([&] { loadImageF(dir / "inf.exr"); }).find("Inf"), std::string::npos);
 }
 
 TEST(Image, LoadsDemoAssets) {

@@ -19,42 +19,15 @@ using namespace dermis;
 using namespace dermis::io;
 namespace fs = std::filesystem;
 
+using dermis::test::base64;
+using dermis::test::thrownMessage;
+using dermis::test::writeText;
+
 namespace {
-
-template <typename F>
-std::string errorOf(F&& f) {
-    try {
-        f();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "";
-}
-
-void writeText(const fs::path& p, const std::string& text) {
-    std::ofstream out(p, std::ios::binary);
-    out << text;
-}
 
 void writeBytes(const fs::path& p, const std::vector<uint8_t>& bytes, size_t count) {
     std::ofstream out(p, std::ios::binary);
     out.write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(count));
-}
-
-std::string base64(const std::vector<uint8_t>& data) {
-    static const char* kAlphabet =
-        "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string out;
-    for (size_t i = 0; i < data.size(); i += 3) {
-        const uint32_t b0 = data[i], b1 = i + 1 < data.size() ? data[i + 1] : 0,
-                       b2 = i + 2 < data.size() ? data[i + 2] : 0;
-        const uint32_t triple = (b0 << 16) | (b1 << 8) | b2;
-        out += kAlphabet[(triple >> 18) & 63];
-        out += kAlphabet[(triple >> 12) & 63];
-        out += i + 1 < data.size() ? kAlphabet[(triple >> 6) & 63] : '=';
-        out += i + 2 < data.size() ? kAlphabet[triple & 63] : '=';
-    }
-    return out;
 }
 
 // A tiny glTF made in the test: one primitive with the attributes asked for, its binary
@@ -209,8 +182,8 @@ TEST(MakePlane, LayoutUvsWindingAndTangents) {
     }
     for (size_t t = 0; t < plane.indices.size() / 3; ++t)
         EXPECT_GT(windingAgreement(plane, t), 0.0f) << "triangle " << t << " faces +Z";
-    EXPECT_NE(errorOf([] { makePlane(0.0f, 1.0f, 1, 1); }), "");
-    EXPECT_NE(errorOf([] { makePlane(1.0f, 1.0f, 0, 1); }), "");
+    EXPECT_NE(thrownMessage([] { makePlane(0.0f, 1.0f, 1, 1); }), "");
+    EXPECT_NE(thrownMessage([] { makePlane(1.0f, 1.0f, 0, 1); }), "");
 }
 
 TEST(Tangents, PlaneTangentIsPlusUWithPositiveSign) {
@@ -285,8 +258,8 @@ TEST(MakeSphere, NormalsWindingAndTangents) {
             << "vertex " << i;
         EXPECT_EQ(generated.vertices[i].tangentObject.w, 1.0f) << "vertex " << i;
     }
-    EXPECT_NE(errorOf([] { makeSphere(1.0f, 2, 8); }), "");
-    EXPECT_NE(errorOf([] { makeSphere(-1.0f, 8, 8); }), "");
+    EXPECT_NE(thrownMessage([] { makeSphere(1.0f, 2, 8); }), "");
+    EXPECT_NE(thrownMessage([] { makeSphere(-1.0f, 8, 8); }), "");
 }
 
 // ---- glTF -------------------------------------------------------------------------
@@ -315,7 +288,7 @@ TEST(GltfLoader, MeshWithoutUvsIsAnError) {
     GltfSpec spec;
     spec.withUvs = false;
     const fs::path file = writeGltf(dir, "nouv.gltf", spec);
-    EXPECT_EQ(errorOf([&] { loadMesh(file); }),
+    EXPECT_EQ(thrownMessage([&] { loadMesh(file); }),
               file.string() + ": mesh has no TEXCOORD_0 / vt; texture-space diffusion needs UVs");
 }
 
@@ -324,7 +297,7 @@ TEST(GltfLoader, MeshWithoutNormalsIsAnError) {
     GltfSpec spec;
     spec.withNormals = false;
     const fs::path file = writeGltf(dir, "nonormal.gltf", spec);
-    EXPECT_NE(errorOf([&] { loadMesh(file); }).find(file.string() + ": mesh has no NORMAL"),
+    EXPECT_NE(thrownMessage([&] { loadMesh(file); }).find(file.string() + ": mesh has no NORMAL"),
               std::string::npos);
 }
 
@@ -387,7 +360,7 @@ TEST(GltfLoader, BadDataIsAnError) {
         GltfSpec spec;
         spec.indices = {0, 1, 7};
         const fs::path file = writeGltf(dir, "index.gltf", spec);
-        const std::string m = errorOf([&] { loadMesh(file); });
+        const std::string m = thrownMessage([&] { loadMesh(file); });
         EXPECT_NE(m.find(file.string() + ": "), std::string::npos) << m;
         EXPECT_NE(m.find("out of range"), std::string::npos) << m;
     }
@@ -395,24 +368,24 @@ TEST(GltfLoader, BadDataIsAnError) {
         GltfSpec spec;
         spec.positionCountOverride = 1000;  // reads past the end of its buffer view
         const fs::path file = writeGltf(dir, "overrun.gltf", spec);
-        const std::string m = errorOf([&] { loadMesh(file); });
+        const std::string m = thrownMessage([&] { loadMesh(file); });
         EXPECT_NE(m.find(file.string() + ": "), std::string::npos) << m;
     }
     {
         GltfSpec spec;
         spec.positions[4] = std::numeric_limits<float>::quiet_NaN();
         const fs::path file = writeGltf(dir, "nan.gltf", spec);
-        EXPECT_NE(errorOf([&] { loadMesh(file); }).find("NaN"), std::string::npos);
+        EXPECT_NE(thrownMessage([&] { loadMesh(file); }).find("NaN"), std::string::npos);
         spec.positions[4] = 0;
         spec.uvs[1] = std::numeric_limits<float>::infinity();
-        EXPECT_NE(errorOf([&] { loadMesh(writeGltf(dir, "inf.gltf", spec)); }).find("UV"),
+        EXPECT_NE(thrownMessage([&] { loadMesh(writeGltf(dir, "inf.gltf", spec)); }).find("UV"),
                   std::string::npos);
     }
     {
         GltfSpec spec;
         spec.nodes = R"([{"children":[1]},{"mesh":0,"children":[0]}])";  // a cycle
         const fs::path file = writeGltf(dir, "cycle.gltf", spec);
-        EXPECT_NE(errorOf([&] { loadMesh(file); }).find(file.string()), std::string::npos);
+        EXPECT_NE(thrownMessage([&] { loadMesh(file); }).find(file.string()), std::string::npos);
     }
     {
         GltfSpec spec;
@@ -421,20 +394,22 @@ TEST(GltfLoader, BadDataIsAnError) {
         spec.normals = {};
         spec.uvs = {};
         const fs::path file = writeGltf(dir, "empty.gltf", spec);
-        EXPECT_NE(errorOf([&] { loadMesh(file); }).find(file.string()), std::string::npos);
+        EXPECT_NE(thrownMessage([&] { loadMesh(file); }).find(file.string()), std::string::npos);
     }
     {
         GltfSpec spec;
         spec.bufferUri = "missing.bin";
         const fs::path file = writeGltf(dir, "external.gltf", spec);
-        const std::string m = errorOf([&] { loadMesh(file); });
+        const std::string m = thrownMessage([&] { loadMesh(file); });
         EXPECT_NE(m.find(file.string() + ": cannot parse glTF"), std::string::npos) << m;
         EXPECT_EQ(m.find('\n'), std::string::npos) << "one line: " << m;
     }
-    EXPECT_NE(errorOf([&] { loadMesh(dir / "absent.glb"); }).find("absent.glb: file not found"),
-              std::string::npos);
+    EXPECT_NE(
+        thrownMessage([&] { loadMesh(dir / "absent.glb"); }).find("absent.glb: file not found"),
+        std::string::npos);
     writeText(dir / "mesh.fbx", "x");
-    EXPECT_NE(errorOf([&] { loadMesh(dir / "mesh.fbx"); }).find("unsupported"), std::string::npos);
+    EXPECT_NE(thrownMessage([&] { loadMesh(dir / "mesh.fbx"); }).find("unsupported"),
+              std::string::npos);
 }
 
 TEST(GltfLoader, TruncatedFilesAreErrors) {
@@ -444,7 +419,7 @@ TEST(GltfLoader, TruncatedFilesAreErrors) {
     for (size_t length :
          {size_t(0), size_t(1), text.size() / 3, text.size() / 2, text.size() - 1}) {
         writeText(dir / "cut.gltf", text.substr(0, length));
-        const std::string m = errorOf([&] { loadMesh(dir / "cut.gltf"); });
+        const std::string m = thrownMessage([&] { loadMesh(dir / "cut.gltf"); });
         EXPECT_NE(m.find("cut.gltf: cannot parse glTF"), std::string::npos) << length << ": " << m;
         EXPECT_EQ(m.find('\n'), std::string::npos) << "one line: " << m;
     }
@@ -452,7 +427,7 @@ TEST(GltfLoader, TruncatedFilesAreErrors) {
     for (size_t length :
          {size_t(4), size_t(12), size_t(30), glb.size() / 2, glb.size() - 8, glb.size() - 1}) {
         writeBytes(dir / "cut.glb", glb, length);
-        const std::string m = errorOf([&] { loadMesh(dir / "cut.glb"); });
+        const std::string m = thrownMessage([&] { loadMesh(dir / "cut.glb"); });
         EXPECT_NE(m.find("cut.glb: "), std::string::npos)
             << length << " of " << glb.size() << ": '" << m << "'";
         EXPECT_EQ(m.find('\n'), std::string::npos) << "one line: " << m;
@@ -499,17 +474,18 @@ TEST(ObjLoader, CornersAreDedupedByIndexTriple) {
 TEST(ObjLoader, MissingUvsOrNormalsAreErrors) {
     const fs::path dir = dermis::test::scratchDir("ObjMissing");
     writeText(dir / "nouv.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1\n");
-    EXPECT_EQ(errorOf([&] { loadMesh(dir / "nouv.obj"); }),
+    EXPECT_EQ(thrownMessage([&] { loadMesh(dir / "nouv.obj"); }),
               (dir / "nouv.obj").string() +
                   ": mesh has no TEXCOORD_0 / vt; texture-space diffusion needs UVs");
     writeText(dir / "nonormal.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 3/1\n");
-    EXPECT_NE(errorOf([&] { loadMesh(dir / "nonormal.obj"); }).find("mesh has no NORMAL / vn"),
-              std::string::npos);
+    EXPECT_NE(
+        thrownMessage([&] { loadMesh(dir / "nonormal.obj"); }).find("mesh has no NORMAL / vn"),
+        std::string::npos);
     // vt present in the file but one face has none.
     writeText(
         dir / "partial.obj",
         "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\nf 1/1/1 2/1/1 3/1/1\nf 1//1 2//1 3//1\n");
-    EXPECT_NE(errorOf([&] { loadMesh(dir / "partial.obj"); }).find("TEXCOORD_0 / vt"),
+    EXPECT_NE(thrownMessage([&] { loadMesh(dir / "partial.obj"); }).find("TEXCOORD_0 / vt"),
               std::string::npos);
 }
 
@@ -517,18 +493,19 @@ TEST(ObjLoader, BadFilesAreErrors) {
     const fs::path dir = dermis::test::scratchDir("ObjBad");
     writeText(dir / "range.obj",
               "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvn 0 0 1\nf 1/1/1 2/1/1 9/1/1\n");
-    EXPECT_NE(errorOf([&] { loadMesh(dir / "range.obj"); }).find((dir / "range.obj").string()),
-              std::string::npos);
+    EXPECT_NE(
+        thrownMessage([&] { loadMesh(dir / "range.obj"); }).find((dir / "range.obj").string()),
+        std::string::npos);
     writeText(dir / "empty.obj", "");
-    EXPECT_NE(errorOf([&] { loadMesh(dir / "empty.obj"); }).find("no triangles"),
+    EXPECT_NE(thrownMessage([&] { loadMesh(dir / "empty.obj"); }).find("no triangles"),
               std::string::npos);
     writeText(dir / "points.obj", "v 0 0 0\nv 1 0 0\nvt 0 0\nvn 0 0 1\n");
-    EXPECT_NE(errorOf([&] { loadMesh(dir / "points.obj"); }).find("no triangles"),
+    EXPECT_NE(thrownMessage([&] { loadMesh(dir / "points.obj"); }).find("no triangles"),
               std::string::npos);
     writeText(dir / "inf.obj",
               "v 0 0 0\nv 1e999 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nvn 0 0 1\n"
               "f 1/1/1 2/2/1 3/3/1\n");
-    EXPECT_NE(errorOf([&] { loadMesh(dir / "inf.obj"); }).find("Inf"), std::string::npos);
+    EXPECT_NE(thrownMessage([&] { loadMesh(dir / "inf.obj"); }).find("Inf"), std::string::npos);
     // A zero normal is repaired from the face, not an error.
     writeText(dir / "zero.obj",
               "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nvn 0 0 0\n"
@@ -631,7 +608,7 @@ TEST(DemoAssets, SpotHasNoNormals) {
     // Spot (spot_triangulated.obj) ships without vn: an Error that says so, by policy.
     const auto assets = dermis::test::findAssetDir("spot/spot_triangulated.obj");
     if (!assets) GTEST_SKIP() << "demo assets not found (set DERMIS_ASSET_PATH)";
-    EXPECT_NE(errorOf([&] {
+    EXPECT_NE(thrownMessage([&] {
                   loadMesh(*assets / "spot/spot_triangulated.obj");
               }).find("spot_triangulated.obj: mesh has no NORMAL / vn"),
               std::string::npos);

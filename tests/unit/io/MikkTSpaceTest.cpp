@@ -19,6 +19,10 @@ using namespace dermis;
 using namespace dermis::io;
 namespace fs = std::filesystem;
 
+using dermis::test::base64;
+using dermis::test::thrownMessage;
+using dermis::test::writeText;
+
 namespace {
 
 void clearTangents(Mesh& mesh) {
@@ -72,22 +76,6 @@ Mesh unwelded(const Mesh& mesh) {
         soup.vertices.push_back(mesh.vertices[index]);
     }
     return soup;
-}
-
-std::string base64(const std::vector<uint8_t>& data) {
-    static const char* kAlphabet =
-        "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string out;
-    for (size_t i = 0; i < data.size(); i += 3) {
-        const uint32_t b0 = data[i], b1 = i + 1 < data.size() ? data[i + 1] : 0,
-                       b2 = i + 2 < data.size() ? data[i + 2] : 0;
-        const uint32_t triple = (b0 << 16) | (b1 << 8) | b2;
-        out += kAlphabet[(triple >> 18) & 63];
-        out += kAlphabet[(triple >> 12) & 63];
-        out += i + 1 < data.size() ? kAlphabet[(triple >> 6) & 63] : '=';
-        out += i + 2 < data.size() ? kAlphabet[triple & 63] : '=';
-    }
-    return out;
 }
 
 // A .gltf with one mesh whose primitives are `parts`, each given TANGENT if `tangents`
