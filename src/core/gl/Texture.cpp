@@ -24,6 +24,23 @@ Texture::Texture(const TextureDesc& desc, std::string_view label)
     setWrap(GL_CLAMP_TO_EDGE);
 }
 
+Texture Texture::layerView(const Texture& array, int layer, std::string_view label) {
+    DERMIS_ASSERT(array.isArray() && layer >= 0 && layer < array.layers());
+    // A view needs a name that was generated but never bound (glGenTextures, not
+    // glCreateTextures): glTextureView gives it its target and storage.
+    GLuint id = 0;
+    glGenTextures(1, &id);
+    glTextureView(id, GL_TEXTURE_2D, array.id(), array.format(), 0, array.mDesc.levels,
+                  static_cast<GLuint>(layer), 1);
+    TextureDesc desc = array.mDesc;
+    desc.layers = 0;
+    Texture view(id, desc);
+    setLabel(GL_TEXTURE, view.id(), label);
+    view.setFilter(desc.levels > 1 ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR, GL_LINEAR);
+    view.setWrap(GL_CLAMP_TO_EDGE);
+    return view;
+}
+
 int fullMipLevels(int w, int h) {
     int levels = 1;
     while ((w | h) >> levels) ++levels;

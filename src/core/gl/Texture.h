@@ -20,6 +20,11 @@ public:
     Texture() = default;
     // Linear filtering (trilinear with mips), clamp to edge.
     Texture(const TextureDesc& desc, std::string_view label);
+    // A 2D view of one layer of an array texture (glTextureView): its own name and
+    // sampling state, the array's storage. Passes write and sample the views one layer at a
+    // time (a framebuffer attachment and a sampled texture are then distinct objects, never
+    // a feedback loop), while a later pass samples every layer through the array.
+    static Texture layerView(const Texture& array, int layer, std::string_view label);
     int width() const { return mDesc.width; }
     int height() const { return mDesc.height; }
     GLenum format() const { return mDesc.internalFormat; }
@@ -35,6 +40,7 @@ public:
     std::vector<float> readFloat(int channels, int layer = -1) const;
 
 private:
+    Texture(GLuint id, const TextureDesc& desc) : Object(id), mDesc(desc) {}
     TextureDesc mDesc;
 };
 
