@@ -1135,4 +1135,41 @@ Mesh makeSphere(float radius, int segments, int rings) {
     return mesh;
 }
 
+Mesh makeCube() {
+    struct Face {
+        glm::vec3 normal, tangent;  // tangent: along +u
+        int col, row;               // cell of the 3 × 2 UV atlas
+    };
+    static constexpr float kGutter = 1.0f / 16.0f;  // of a cell, on every side of an island
+    const Face faces[6] = {{{1, 0, 0}, {0, 0, -1}, 0, 0}, {{-1, 0, 0}, {0, 0, 1}, 1, 0},
+                           {{0, 1, 0}, {1, 0, 0}, 2, 0},  {{0, -1, 0}, {1, 0, 0}, 0, 1},
+                           {{0, 0, 1}, {1, 0, 0}, 1, 1},  {{0, 0, -1}, {-1, 0, 0}, 2, 1}};
+    Mesh mesh;
+    mesh.name = "cube";
+    for (const Face& f : faces) {
+        // (tangent, up, normal) is right-handed, so the quad below is counter-clockwise seen
+        // from outside; up = cross(n, t) points toward v = 0, hence w = +1 as for the plane.
+        const glm::vec3 up = glm::cross(f.normal, f.tangent);
+        const glm::vec2 cell(1.0f / 3.0f, 0.5f);
+        const glm::vec2 origin = glm::vec2(f.col, f.row) * cell + kGutter * cell;
+        const glm::vec2 extent = (1.0f - 2.0f * kGutter) * cell;
+        const auto base = static_cast<uint32_t>(mesh.vertices.size());
+        for (int corner = 0; corner < 4; ++corner) {
+            const glm::vec2 local(corner == 1 || corner == 2 ? 1.0f : 0.0f,
+                                  corner >= 2 ? 1.0f : 0.0f);
+            Vertex v;
+            v.posObject = 0.5f * f.normal + (local.x - 0.5f) * f.tangent + (0.5f - local.y) * up;
+            v.normalObject = f.normal;
+            v.uv = origin + local * extent;
+            v.tangentObject = glm::vec4(f.tangent, 1.0f);
+            mesh.vertices.push_back(v);
+        }
+        // Corners: 0 top-left, 1 top-right, 2 bottom-right, 3 bottom-left.
+        mesh.indices.insert(mesh.indices.end(),
+                            {base, base + 3, base + 2, base, base + 2, base + 1});
+    }
+    computeBounds(mesh);
+    return mesh;
+}
+
 }  // namespace dermis::io

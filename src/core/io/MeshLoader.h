@@ -69,4 +69,11 @@ Mesh makePlane(float sizeX, float sizeY, int segX, int segY);
 // per segment (no zero-area triangles). Tangents are exact: along +u, w = +1.
 Mesh makeSphere(float radius, int segments, int rings);
 
+// The unit cube [−0.5, 0.5]³ (scale it to a box or a slab with transform.scale): six
+// flat faces with their own vertices and normals, each its own UV island in a 3 × 2
+// atlas (+X, −X, +Y on the top row, −Y, +Z, −Z below, left to right),
+// islands inset by 1/16 of a cell. Counter-clockwise seen from outside; exact tangents
+// along +u (w = +1).
+Mesh makeCube();
+
 }  // namespace dermis::io

@@ -10,9 +10,11 @@ Mesh loadSceneMesh(const std::string& nameOrPath) {
     if (nameOrPath == "builtin:plane")
         return io::makePlane(1.0f, 1.0f, 1, 1);  // 1 × 1 in XY, facing +Z
     if (nameOrPath == "builtin:sphere") return io::makeSphere(1.0f, 128, 64);  // radius 1
+    if (nameOrPath == "builtin:cube") return io::makeCube();                   // side 1
     if (nameOrPath.starts_with("builtin:"))
-        throw Error("{}: unknown built-in mesh (built-ins: builtin:plane, builtin:sphere)",
-                    nameOrPath);
+        throw Error(
+            "{}: unknown built-in mesh (built-ins: builtin:plane, builtin:sphere, builtin:cube)",
+            nameOrPath);
     return io::loadMesh(nameOrPath);
 }
 

@@ -36,7 +36,8 @@ inline SceneAssets loadSceneAssets(const Scene& scene) {
 }
 
 // Loads a mesh file or a "builtin:NAME" procedural mesh: builtin:plane (1 × 1 scene units
-// in XY, facing +Z, UVs spanning it) or builtin:sphere (radius 1).
+// in XY, facing +Z, UVs spanning it), builtin:sphere (radius 1) or builtin:cube (side 1,
+// one UV island per face: io::makeCube).
 Mesh loadSceneMesh(const std::string& nameOrPath);
 // v → 1 − v for meshes authored with v = 0 at the image bottom; mirroring the UVs
 // reverses the tangent frame's handedness, so the bitangent sign flips too.
