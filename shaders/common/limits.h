@@ -15,6 +15,16 @@
 #define DERMIS_MAX_TEXTURE_SIZE 16384    // render.width/height/irradiance_size/shadow_size
 #define DERMIS_BLUR_TAPS 7               // the separable kernel (technique §3.1)
 
+// ---- encodings -------------------------------------------------------------------
+// Thickness t [mm] through the object toward a light, stored in the irradiance alpha as
+// exp(−k·t) and blurred with the irradiance (technique §6.3; the chapter's exp(−20·t) in
+// its model units is k = 0.2 per mm at its 100 mm per unit). In fp16 the encoding's
+// relative step is ≤ 2⁻¹⁰, a thickness step of 2⁻¹⁰/k: k = 0.5 per mm resolves 0.002 mm,
+// which the narrowest transmitting term needs through 3 mm (its factor changes by 5.3 % per
+// 0.01 mm there), and still covers 0–33 mm (fp16's subnormals end at exp(−16.6)), beyond
+// which no skin term transmits 1e−10 of its light.
+#define DERMIS_THICKNESS_PER_MM 0.5
+
 // ---- texture units -----------------------------------------------------------------
 // Material maps and tables, bound by the lit passes (irradiance, composite).
 #define DERMIS_UNIT_ALBEDO 0
@@ -29,6 +39,14 @@
 // Composite: the combined diffusion Σ w·level (alpha: chart coverage) and the nearest-covered map.
 #define DERMIS_UNIT_DIFFUSION 9
 #define DERMIS_UNIT_NEAREST_COVERED 11
+// Transmission (technique §6): every irradiance level as one array and the chart coverage
+// (composite); the stretch that UV distances are measured with (irradiance: level 0,
+// composite: the widest level) and the translucent shadow maps (both).
+#define DERMIS_UNIT_IRRADIANCE_LEVELS 10
+#define DERMIS_UNIT_TSM_STRETCH 12
+#define DERMIS_UNIT_TSM 13
+#define DERMIS_UNIT_COVERAGE 14
+#define DERMIS_UNIT_TSM_EXITS 15
 // Full-screen UV-space and output passes (blur, dilation, texture view, output).
 #define DERMIS_UNIT_SOURCE 0
 #define DERMIS_UNIT_STRETCH 1

@@ -1,17 +1,21 @@
-// Final pass (technique §4.3 "final combination", §5): the diffusion (the weighted sum of the
-// irradiance levels, renormalised to white) at this fragment's UV, times albedo^(1−mix), times the
-// exit energy term ρdt(N·V), plus unblurred white specular. With "profile: none" the
-// diffuse is the dry baseline albedo·E evaluated per pixel.
+// Final pass (technique §4.3 "final combination", §5, §6.4): the diffusion (the weighted sum of
+// the irradiance levels, renormalised to white) at this fragment's UV plus the light
+// transmitted through thin parts, times albedo^(1−mix), times the exit energy term ρdt(N·V),
+// plus unblurred white specular. With "profile: none" the diffuse is the dry baseline
+// albedo·E evaluated per pixel.
 #include "common/material.glsl"
 #include "common/specular.glsl"
 #include "common/energy.glsl"
 #include "common/irradiance.glsl"
+#include "common/tsm.glsl"
 #define VIEW_FINAL 0
 #define VIEW_DIFFUSE 1
 #define VIEW_SPECULAR 2
 #define VIEW_R 3
 #define VIEW_G 4
 #define VIEW_B 5
+#define VIEW_TRANSMISSION 6
+#define VIEW_THICKNESS 7
 in vec3 vPosWorld;
 in vec3 vNormalWorld;
 in vec4 vTangentWorld;
@@ -20,6 +24,18 @@ in vec2 vUv;
 layout(binding = DERMIS_UNIT_DIFFUSION) uniform sampler2D uDiffusionMap;
 layout(binding = DERMIS_UNIT_NEAREST_COVERED) uniform sampler2D uNearestCovered;  // uv of the nearest covered texel
 uniform int uDiffusion;             // 0: profile "none" (per-pixel albedo·E)
+// Transmission (technique §6.4): every irradiance level (rgb: convolved irradiance, a: the
+// thickness encoding exp(−k·t)), the coverage and the widest stretch level of this object,
+// and the terms that carry transmission (core/physics/Transmission.h).
+layout(binding = DERMIS_UNIT_IRRADIANCE_LEVELS) uniform sampler2DArray uLevels;
+layout(binding = DERMIS_UNIT_COVERAGE) uniform sampler2D uCoverage;
+layout(binding = DERMIS_UNIT_TSM_STRETCH) uniform sampler2D uStretchWidest;
+uniform float uTransmissionStrength;  // materials.*.transmission; 0 with no term or no TSM
+uniform int uTransmitCount;
+uniform int uTransmitLevel[DERMIS_MAX_PROFILE_GAUSSIANS];      // level holding term i
+uniform int uThicknessLevel[DERMIS_MAX_PROFILE_GAUSSIANS];     // level whose alpha is its thickness
+uniform vec3 uTransmitWeight[DERMIS_MAX_PROFILE_GAUSSIANS];    // w_i/Σw per channel
+uniform float uTransmitVariance[DERMIS_MAX_PROFILE_GAUSSIANS]; // v_i, mm²
 // seams = "mask": texels outside the charts hold 0, so a bilinear fetch near a chart
 // border is renormalised by the coverage fetched with the same footprint.
 uniform int uSeamRenormalize;
@@ -44,11 +60,50 @@ vec3 diffusionAt(vec2 uv) {
     return texture(uDiffusionMap, texture(uNearestCovered, uv).rg).rgb;
 }
 
+// Level `level` at uv, renormalised by the coverage fetched with the same footprint (texels
+// outside the charts hold 0 with seams = "mask"; elsewhere the coverage is 1 inside).
+vec4 levelAt(int level, vec2 uv) {
+    vec4 v = texture(uLevels, vec3(uv, float(level)));
+    if (uSeamRenormalize == 0) return v;
+    float c = texture(uCoverage, uv).r;
+    return c > 0.25 ? v / c : texture(uLevels, vec3(texture(uNearestCovered, uv).rg, float(level)));
+}
+
+// Thickness [mm] decoded from a level's alpha; a huge value where nothing transmits.
+float thicknessMm(float transmittance) {
+    return transmittance > 1e-7 ? -log(min(transmittance, 1.0)) / DERMIS_THICKNESS_PER_MM : 1e9;
+}
+
+// The light transmitted through thin parts to this fragment, before the post-scatter albedo
+// (technique §6.2, §6.4): through the thinnest light path (the light whose TSM gives the
+// smallest thickness here, technique §6.5), each transmitting term's level fetched at the
+// light-facing point uv_A, weighted by w_i·exp(−t²/(2v_i)) with t the thickness its
+// level below blurred, and faded in beyond 6σ_i of UV distance between C and A, where the
+// texture-space diffusion has not already carried that light (no double counting).
+vec3 transmittedAt(vec3 posWorld, vec3 geomN, vec2 uv) {
+    if (uTransmissionOn == 0 || uTransmissionStrength <= 0.0 || uTransmitCount == 0) return vec3(0.0);
+    vec2 texelsPerMm = texture(uStretchWidest, uv).rg;
+    int light;
+    vec2 uvA;
+    if (!thinnestPathLight(posWorld, geomN, uv, texelsPerMm, light, uvA)) return vec3(0.0);
+    float apartMm = uvDistanceMm(uvA - uv, texelsPerMm);
+    vec3 sum = vec3(0.0);
+    for (int i = 0; i < uTransmitCount; ++i) {
+        float v = uTransmitVariance[i];
+        float t = thicknessMm(levelAt(uThicknessLevel[i], uv).a);
+        float fade = exp(-t * t / (2.0 * v));
+        float blend = clamp(apartMm / (6.0 * sqrt(v)), 0.0, 1.0);
+        sum += uTransmitWeight[i] * (fade * blend) * levelAt(uTransmitLevel[i], uvA).rgb;
+    }
+    return uTransmissionStrength * sum;
+}
+
 void main() {
     vec3 N = shadingNormal(vNormalWorld, vTangentWorld, vUv);
     // Orthographic cameras look along one direction; perspective ones from a point.
     vec3 V = uViewDirWorld.w > 0.5 ? uViewDirWorld.xyz : normalize(uEyeWorld - vPosWorld);
     vec3 geomN = normalize(vNormalWorld);
+    vec3 outwardN = geomN;  // as the irradiance pass saw it (before the back-face flip)
     if (dot(geomN, V) < 0.0) {  // back faces seen through open meshes (the ogre)
         N = -N;
         geomN = -geomN;
@@ -58,12 +113,18 @@ void main() {
     float roughnessScale = roughnessScaleAt(vUv);
 
     vec3 diffuse;
+    vec3 transmitted = vec3(0.0);
     if (uDiffusion != 0) {
-        diffuse = diffusionAt(vUv) * albedoPower(albedo, 1.0 - uMix);
+        // The post-scatter albedo and the exit energy term apply to the transmitted light too.
+        vec3 post = albedoPower(albedo, 1.0 - uMix);
+        transmitted = transmittedAt(vPosWorld, outwardN, vUv) * post;
+        diffuse = diffusionAt(vUv) * post + transmitted;
     } else {
         diffuse = surfaceIrradiance(vPosWorld, N, geomN, vUv, rhoS, roughnessScale) * albedo;
     }
-    diffuse *= rhoDt(max(dot(N, V), 0.0), rhoS, roughnessScale);  // energy leaving the skin (technique §4.4)
+    float exitEnergy = rhoDt(max(dot(N, V), 0.0), rhoS, roughnessScale);  // technique §4.4
+    diffuse *= exitEnergy;
+    transmitted *= exitEnergy;
 
     vec3 specular = vec3(0.0);
     for (int i = 0; i < uLightCount; ++i) {
@@ -84,5 +145,11 @@ void main() {
     else if (uView == VIEW_R) c = vec3(c.r);
     else if (uView == VIEW_G) c = vec3(c.g);
     else if (uView == VIEW_B) c = vec3(c.b);
+    else if (uView == VIEW_TRANSMISSION) c = transmitted;
+    else if (uView == VIEW_THICKNESS) {
+        // The unblurred thickness encoding exp(−k·t) of level 0: white is thin, black thick
+        // or facing every light (t_mm = −ln(value)/DERMIS_THICKNESS_PER_MM).
+        c = vec3(uDiffusion != 0 ? clamp(levelAt(0, vUv).a, 0.0, 1.0) : 0.0);
+    }
     outRadiance = vec4(c, 1.0);
 }

@@ -77,10 +77,10 @@ void registerRenderCommand(CLI::App& root, CommandAction& action) {
     cmd->add_option(
         "--view", opts->view,
         "What to show (overrides render.view): " + viewGrammar() +
-            ".\nr, g, b: one channel of the final image as grey; irradiance (level 0), blur:K\n"
-            "(irradiance level K) and stretch (texels per mm, U red, V green): UV-space textures "
-            "of\n"
-            "the first object");
+            ".\nr, g, b: one channel of the final image as grey; transmission: the light through\n"
+            "thin parts alone; thickness: its thickness as exp(-0.5 t_mm) (white: thin);\n"
+            "irradiance (level 0), blur:K (irradiance level K) and stretch (texels per mm, U red,\n"
+            "V green): UV-space textures of the first object");
     addSetOption(cmd, opts->overrides);
     cmd->add_flag("--quiet,-q", opts->quiet, "Print nothing on success");
     cmd->callback([&action, opts] { action = [opts] { return runRender(*opts); }; });

@@ -134,6 +134,37 @@ INSTANTIATE_TEST_SUITE_P(
         return n;
     });
 
+// `--view transmission`: a 2 mm slab (builtin:cube) lit only from behind shows, on its
+// front face, the light that crossed it (red: the widest terms carry it); with
+// render.transmission off the view is refused, naming the key, and nothing is written.
+TEST(CliRender, TransmissionViewShowsLightThroughASlab) {
+    const fs::path dir = testDir();
+    auto doc = planeScene();
+    doc["objects"][0]["mesh"] = "builtin:cube";
+    doc["objects"][0]["transform"]["scale"] = {100, 100, 2};
+    doc["lights"][0]["to_light"] = {0, 0, -1};
+    doc["lights"][0]["shadow"] = true;
+    doc["lights"][0]["intensity"] = 4.0;
+    doc["render"]["irradiance_size"] = 256;
+    doc["render"]["shadow_size"] = 512;
+    writeScene(dir / "slab.json", doc);
+    const fs::path out = dir / "transmission.png";
+    auto r =
+        runDermis("render " + q(dir / "slab.json") + " --out " + q(out) + " --view transmission");
+    ASSERT_EQ(r.exitCode, 0) << trace(r);
+    const dermis::io::Image8 img = dermis::io::loadImage8(out, 3);
+    const size_t centre = (size_t(img.height / 2) * img.width + img.width / 2) * 3;
+    EXPECT_GT(int(img.pixels[centre]), 100);                         // red crosses 2 mm
+    EXPECT_GT(int(img.pixels[centre]), 3 * img.pixels[centre + 1]);  // far more than green
+    const fs::path refused = dir / "refused.png";
+    r = runDermis("render " + q(dir / "slab.json") + " --out " + q(refused) +
+                  " --view transmission --set render.transmission=false");
+    EXPECT_EQ(r.exitCode, 1) << trace(r);
+    EXPECT_NE(r.err.find("'transmission' needs render.transmission true"), std::string::npos)
+        << trace(r);
+    EXPECT_FALSE(fs::exists(refused));
+}
+
 TEST(CliRender, SetOverrideChangesTheOutput) {
     const fs::path dir = testDir();
     writeScene(dir / "plane.json", planeScene());

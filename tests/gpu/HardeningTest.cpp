@@ -96,6 +96,10 @@ TEST_F(GpuTest, EveryShippedSceneAndViewRendersWithoutGlErrors) {
         }
         Renderer r(scene, library());
         std::vector<std::string> views = {"final", "diffuse", "specular", "r", "g", "b"};
+        const bool shadowed = std::any_of(scene.lights.begin(), scene.lights.end(),
+                                          [](const LightDesc& l) { return l.shadow; });
+        if (scene.render.transmission && shadowed)
+            views.insert(views.end(), {"transmission", "thickness"});
         if (const UvTargets* uv = r.uvTargets(0)) {
             views.insert(views.end(), {"irradiance", "stretch"});
             for (int k = 1; k < uv->plan.levelCount(); ++k)

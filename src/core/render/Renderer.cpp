@@ -7,6 +7,7 @@
 #include "core/gl/Debug.h"
 #include "core/physics/Error.h"
 #include "core/physics/SphericalHarmonics.h"
+#include "core/physics/Transmission.h"
 #include "core/render/Camera.h"
 
 namespace dermis {
@@ -65,11 +66,30 @@ UvPlan Renderer::planFor(const GpuObject& obj) const {
     for (size_t i = 0; i < white.terms.size(); ++i)
         p.levelWeights[p.plan.termLevel[i]] += glm::vec3(white.terms[i].weightsRgb);
     p.dilationReachMm = 3.0 * std::sqrt(white.terms.back().varianceMm2);
+    for (int term : physics::transmittingTerms(white)) {
+        const int level = p.plan.termLevel[term];
+        p.transmitTerms.push_back({.level = level,
+                                   .thicknessLevel = std::max(level - 1, 0),
+                                   .weight = glm::vec3(white.terms[term].weightsRgb),
+                                   .varianceMm2 = float(white.terms[term].varianceMm2)});
+    }
     DERMIS_ASSERT(p.levelCount() <= kMaxIrradianceLevels);
     return p;
 }
 
 void Renderer::checkView() const {
+    if (mView.kind == View::Kind::Transmission || mView.kind == View::Kind::Thickness) {
+        const bool anyShadowed = std::any_of(mScene.lights.begin(), mScene.lights.end(),
+                                             [](const LightDesc& l) { return l.shadow; });
+        if (!mScene.render.transmission)
+            throw Error("render.view: '{}' needs render.transmission true", mView.name());
+        if (!anyShadowed)
+            throw Error(
+                "render.view: '{}' shows light through thin parts from shadowed lights; no "
+                "light in this scene has shadow true",
+                mView.name());
+        return;
+    }
     if (!mView.isUvSpace()) return;
     const UvTargets* uv = mUv.empty() ? nullptr : mUv[0].get();
     if (!uv)
@@ -172,6 +192,17 @@ void Renderer::apply(const Scene& old, bool first) {
     completeSceneAssets(mScene, mAssets);
     mView = *view;
     checkTextureSize(mScene.render.shadowSize, "render.shadow_size");
+    const int shadowed = static_cast<int>(std::count_if(
+        mScene.lights.begin(), mScene.lights.end(), [](const LightDesc& l) { return l.shadow; }));
+    const uint64_t shadowBytes =
+        ShadowTargets::bytesFor(mScene.render.shadowSize, shadowed, mScene.render.transmission);
+    if (shadowed > 0 && shadowBytes > kMaxShadowTargetBytes)
+        throw Error(
+            "render.shadow_size: {} shadowed lights at {}² need {:.1f} GiB of shadow{} maps, over "
+            "the {} GiB budget; lower render.shadow_size or shadow fewer lights",
+            shadowed, mScene.render.shadowSize, double(shadowBytes) / double(1u << 30),
+            mScene.render.transmission ? " and translucent shadow" : "",
+            kMaxShadowTargetBytes >> 30);
     const Scene& scene = mScene;
     bool reupload = first || old.render.gamma != scene.render.gamma ||
                     old.objects.size() != scene.objects.size();
@@ -236,10 +267,14 @@ void Renderer::render(PassTimer* timer) {
     const int shadowed = static_cast<int>(std::count_if(
         mScene.lights.begin(), mScene.lights.end(), [](const LightDesc& l) { return l.shadow; }));
     if (shadowed > 0) {
-        ScopedPassTime t(timer, "shadow");
-        mShadows.ensure(render.shadowSize, shadowed);
+        ScopedPassTime t(timer, "shadow");  // with the translucent shadow maps when on
+        mShadows.ensure(render.shadowSize, shadowed, render.transmission);
         lighting.shadows = mShadowPass.run(mScene, mGpu, mShadows);
         lighting.shadowMaps = &mShadows.maps;
+        if (render.transmission) {
+            lighting.translucent = &mShadows.translucent;
+            lighting.exits = &mShadows.exits;
+        }
     }
 
     // 2–3 Texture-space diffusion per object.
@@ -260,8 +295,8 @@ void Renderer::render(PassTimer* timer) {
                 typical * glm::pow(gpuMaterial.meanAlbedo, glm::vec3(material.mix));
             {
                 ScopedPassTime t(timer, "irradiance");
-                mIrradiancePass.run(obj, gpuMaterial, material, lighting, mTables, render, clear,
-                                    *uv);
+                mIrradiancePass.run(obj, static_cast<int>(i + 1), gpuMaterial, material, lighting,
+                                    mTables, render, clear, *uv);
                 if (render.seams == SeamMode::Dilate)
                     mSeamDilatePass.run(uv->irradianceRaw, *uv, uv->irradianceFb[0]);
             }
@@ -295,9 +330,15 @@ void Renderer::render(PassTimer* timer) {
             const float aspect = float(render.width) / float(render.height);
             const CameraMatrices camera =
                 cameraMatrices(mScene.camera, aspect, mGpu.boundsMinWorld, mGpu.boundsMaxWorld);
-            static constexpr CompositeView kViews[] = {
-                CompositeView::Final, CompositeView::Diffuse, CompositeView::Specular,
-                CompositeView::R,     CompositeView::G,       CompositeView::B};
+            static constexpr CompositeView kViews[] = {CompositeView::Final,
+                                                       CompositeView::Diffuse,
+                                                       CompositeView::Specular,
+                                                       CompositeView::R,
+                                                       CompositeView::G,
+                                                       CompositeView::B,
+                                                       CompositeView::Transmission,
+                                                       CompositeView::Thickness};
+            static_assert(int(View::Kind::Thickness) == 7 && int(View::Kind::Irradiance) == 8);
             mCompositePass.run(inputs, camera, lighting, mTables, render,
                                kViews[static_cast<int>(mView.kind)], mScreen);
         }

@@ -4,11 +4,14 @@
 //   set up (setScene)   assets uploaded; per diffusing object its level plan, UV targets,
 //                       and, once per rigid layout: StretchPass → [SeamDilatePass] →
 //                       BlurChainPass::runStretchChain (coverage, stretch levels)
-//   1 ShadowPass        light-space depth per shadowed light
-//   2 IrradiancePass    mesh rasterised at its UVs → irradiance level 0
+//   1 ShadowPass        light-space depth per shadowed light; with transmission,
+//     TranslucencyPass  the translucent shadow map in the same draw (light-facing point's
+//                       distance, uv, normal) and the nearest exits
+//   2 IrradiancePass    mesh rasterised at its UVs → irradiance level 0 (alpha: thickness)
 //     SeamDilatePass    (seams = "dilate") raw irradiance pushed past the chart borders
 //   3 BlurChainPass     levels 1..k, separable, stretch-corrected; the diffusion Σ w ⊙ level
-//   4 CompositePass     diffusion × post-scatter albedo + specular on screen → HDR
+//   4 CompositePass     (diffusion + light through thin parts, fetched at the TSM's uv)
+//                       × post-scatter albedo + specular on screen → HDR
 //   5 OutputPass        exposure / tone curve → sRGB
 // Everything that can fail with the scene (assets, views, GL limits, memory, a mesh
 // that covers no texel) fails in the constructor or setScene, never in render().
@@ -40,6 +43,9 @@ namespace dermis {
 // GPU memory the UV-space targets of all objects together may take (render.irradiance_size
 // × the diffusing objects × their levels); a scene beyond it is refused before allocation.
 inline constexpr uint64_t kMaxUvTargetBytes = uint64_t(4) << 30;
+// GPU memory the shadow maps may take (render.shadow_size² × the shadowed lights × 4 bytes,
+// + 16 bytes for the translucent shadow maps with render.transmission).
+inline constexpr uint64_t kMaxShadowTargetBytes = uint64_t(4) << 30;
 
 class Renderer {
 public:

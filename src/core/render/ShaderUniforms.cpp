@@ -77,6 +77,17 @@ void FrameLighting::apply(const gl::Program& p) const {
     if (shadowMaps) glBindTextureUnit(DERMIS_UNIT_SHADOW_MAPS, shadowMaps->id());
 }
 
+void FrameLighting::applyTransmission(const gl::Program& p) const {
+    float texels[kMaxSceneLights] = {};
+    for (size_t i = 0; i < shadows.size() && i < size_t(kMaxSceneLights); ++i)
+        texels[i] = shadows[i].texelWorld;
+    p.set("uTransmissionOn", translucent ? 1 : 0);
+    glProgramUniform1fv(p.id(), p.location("uShadowTexelWorld"), kMaxSceneLights, texels);
+    p.set("uUnitsMm", static_cast<float>(scene->unitsMm));
+    if (translucent) glBindTextureUnit(DERMIS_UNIT_TSM, translucent->id());
+    if (exits) glBindTextureUnit(DERMIS_UNIT_TSM_EXITS, exits->id());
+}
+
 void applyMaterial(const gl::Program& p, const GpuMaterial& gpu, const MaterialDesc& desc,
                    const LookupTables& tables, const RenderDesc& render) {
     glBindTextureUnit(DERMIS_UNIT_ALBEDO, gpu.albedo.id());

@@ -20,6 +20,7 @@ struct ShadowView {
     glm::mat4 viewProj{1.0f};        // world → light clip
     glm::mat4 textureMatrix{1.0f};   // world → [0,1]³ shadow texture space
     float normalOffsetWorld = 0.0f;  // receiver offset, ≈ 1.5 shadow texels in world units
+    float texelWorld = 0.0f;         // one shadow texel in world units (at the scene for spots)
 };
 
 // The constant tables every lit pass samples (technique §4.4, §5.2).
@@ -31,10 +32,15 @@ struct LookupTables {
 
 struct FrameLighting {
     const Scene* scene = nullptr;
-    std::vector<ShadowView> shadows;          // one per scene light (layer −1: unshadowed)
-    const gl::Texture* shadowMaps = nullptr;  // DEPTH32F array
+    std::vector<ShadowView> shadows;           // one per scene light (layer −1: unshadowed)
+    const gl::Texture* shadowMaps = nullptr;   // DEPTH32F array
+    const gl::Texture* translucent = nullptr;  // RGBA32UI TSM array; null: no transmission
+    const gl::Texture* exits = nullptr;        // R32F TSM exit distances
     const std::array<glm::vec3, 9>* environmentSh = nullptr;  // shader-form SH irradiance, or none
     void apply(const gl::Program& program) const;
+    // The transmission uniforms and the TSM binding (common/tsm.glsl), for the passes that
+    // include it: whether TSMs exist this frame, the shadow texel sizes, units_mm.
+    void applyTransmission(const gl::Program& program) const;
 };
 
 // Binds the material's maps and the tables (DERMIS_UNIT_*) and sets its uniforms.

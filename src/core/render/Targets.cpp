@@ -45,9 +45,13 @@ void UvTargets::allocate(int size, const UvPlan& p, bool dilate) {
     nearestCovered.setFilter(GL_NEAREST, GL_NEAREST);
     stretch.clear();
     irradiance.clear();
+    irradianceLevels =
+        gl::Texture({.internalFormat = GL_RGBA16F, .width = size, .height = size, .layers = levels},
+                    "irradiance levels");
     for (int i = 0; i < levels; ++i) {
         stretch.push_back(texture(GL_RG16F, "stretch " + std::to_string(i)));
-        irradiance.push_back(texture(GL_RGBA16F, "irradiance " + std::to_string(i)));
+        irradiance.push_back(
+            gl::Texture::layerView(irradianceLevels, i, "irradiance " + std::to_string(i)));
     }
     stretchScratch = texture(GL_RG16F, "stretch scratch");
     scratch = texture(GL_RGBA16F, "blur scratch");
@@ -83,18 +87,53 @@ void UvTargets::allocate(int size, const UvPlan& p, bool dilate) {
                : gl::Framebuffer{};
 }
 
-void ShadowTargets::ensure(int size, int layers) {
+uint64_t ShadowTargets::bytesFor(int size, int layers, bool withTranslucent) {
+    // DEPTH32F, plus RGBA32UI and R32F for the translucent shadow maps.
+    return uint64_t(size) * uint64_t(size) * uint64_t(std::max(layers, 1)) *
+           (4 + (withTranslucent ? 20 : 0));
+}
+
+void ShadowTargets::ensure(int size, int layers, bool withTranslucent) {
     layers = std::max(layers, 1);
-    if (maps && maps.width() == size && maps.layers() == layers) return;
+    if (maps && maps.width() == size && maps.layers() == layers &&
+        bool(translucent) == withTranslucent)
+        return;
+    translucent =
+        withTranslucent
+            ? gl::Texture(
+                  {.internalFormat = GL_RGBA32UI, .width = size, .height = size, .layers = layers},
+                  "translucent shadow maps")
+            : gl::Texture{};
+    if (translucent) translucent.setFilter(GL_NEAREST, GL_NEAREST);  // integer: never filtered
+    exits = withTranslucent
+                ? gl::Texture(
+                      {.internalFormat = GL_R32F, .width = size, .height = size, .layers = layers},
+                      "tsm exits")
+                : gl::Texture{};
+    if (exits) exits.setFilter(GL_NEAREST, GL_NEAREST);
     maps = gl::Texture(
         {.internalFormat = GL_DEPTH_COMPONENT32F, .width = size, .height = size, .layers = layers},
         "shadow maps");
     glTextureParameteri(maps.id(), GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
     glTextureParameteri(maps.id(), GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
     layerFb.clear();
-    for (int i = 0; i < layers; ++i)
-        layerFb.emplace_back(std::initializer_list<gl::Attachment>{{GL_DEPTH_ATTACHMENT, &maps, i}},
-                             "shadow map " + std::to_string(i));
+    exitFb.clear();
+    for (int i = 0; i < layers; ++i) {
+        const std::string n = std::to_string(i);
+        if (exits)
+            exitFb.emplace_back(
+                std::initializer_list<gl::Attachment>{{GL_COLOR_ATTACHMENT0, &exits, i}},
+                "tsm exits " + n);
+        if (translucent)
+            layerFb.emplace_back(
+                std::initializer_list<gl::Attachment>{{GL_COLOR_ATTACHMENT0, &translucent, i},
+                                                      {GL_DEPTH_ATTACHMENT, &maps, i}},
+                "shadow map + tsm " + n);
+        else
+            layerFb.emplace_back(
+                std::initializer_list<gl::Attachment>{{GL_DEPTH_ATTACHMENT, &maps, i}},
+                "shadow map " + n);
+    }
 }
 
 void ScreenTargets::allocate(int w, int h, bool gammaOn) {

@@ -22,6 +22,16 @@ struct UvPlan {
     // of the terms that read it: what the level adds to the diffusion.
     std::vector<glm::vec3> levelWeights;
     double dilationReachMm = 0.0;  // 3σ of the widest term (seams = "dilate")
+    // The terms that carry light through thin parts (physics/Transmission.h): each is
+    // fetched at the light-facing point's uv from its level, faded by the thickness that
+    // the level below it blurred (technique §6.4: G4 with level 3's alpha, and so on).
+    struct TransmitTerm {
+        int level = 0;           // the level holding this term's convolved irradiance
+        int thicknessLevel = 0;  // the level whose alpha gives its thickness
+        glm::vec3 weight{0.0f};  // w_i/Σw per channel (the white-normalised weight)
+        float varianceMm2 = 0.0f;
+    };
+    std::vector<TransmitTerm> transmitTerms;
     int levelCount() const { return static_cast<int>(plan.steps.size()); }  // steps[0] = level 0
 };
 
@@ -29,12 +39,16 @@ struct UvPlan {
 struct UvTargets {
     int sizeTexels = 0;
     UvPlan plan;
-    gl::Texture coverage;                 // R8: 1 inside the UV charts (static per layout)
-    gl::Texture nearestCovered;           // RGBA16F: uv of nearest covered texel, b = within reach
-    std::vector<gl::Texture> stretch;     // RG16F per level: texels per mm along U, V
-    gl::Texture stretchScratch;           // RG16F: U-pass output; undilated stretch with "dilate"
-    gl::Texture irradianceRaw;            // RGBA16F, only for seams = "dilate"
-    std::vector<gl::Texture> irradiance;  // RGBA16F per level; 0 = unblurred
+    gl::Texture coverage;              // R8: 1 inside the UV charts (static per layout)
+    gl::Texture nearestCovered;        // RGBA16F: uv of nearest covered texel, b = within reach
+    std::vector<gl::Texture> stretch;  // RG16F per level: texels per mm along U, V
+    gl::Texture stretchScratch;        // RG16F: U-pass output; undilated stretch with "dilate"
+    gl::Texture irradianceRaw;         // RGBA16F, only for seams = "dilate"
+    // RGBA16F, one layer per level (0 = unblurred): rgb = subsurface irradiance, a = the
+    // thickness encoding exp(−k·t) of technique §6.3 (0 without transmission). The
+    // composite samples every level through this array (transmission, technique §6.4).
+    gl::Texture irradianceLevels;
+    std::vector<gl::Texture> irradiance;  // per level: a 2D view of irradianceLevels' layer
     gl::Texture scratch;                  // RGBA16F, the U pass output
     gl::Texture diffusion;  // RGBA16F: Σ_levels weight ⊙ level, what the composite reads
     glm::vec2 meanStretchTexelsPerMm{0.0f};  // over covered texels (uniform-blur mode)
@@ -58,12 +72,25 @@ struct UvTargets {
     void allocate(int size, const UvPlan& plan, bool dilate);
 };
 
-// The shadow maps: one DEPTH32F layer per shadowed light, a framebuffer per layer.
+// The shadow maps: one DEPTH32F layer per shadowed light, a framebuffer per layer. With
+// transmission, each layer's framebuffer also writes that light's modified translucent
+// shadow map (technique §6.1) in the same draw: an RGBA32UI layer holding, for the surface
+// nearest the light, x = its distance along the light's path (float bits, scene units),
+// y = its uv (packUnorm2x16), z = its normal (octahedral, packSnorm2x16), w = object
+// index + 1 (0: no surface). Layout and decoding: shaders/common/tsm.glsl. A second
+// R32F layer per light holds the nearest distance at which the light's path leaves any
+// surface (the nearest surface facing away from the light): a shaded point farther than
+// that is behind an air gap, which the thickness must not count as tissue.
 struct ShadowTargets {
     gl::Texture maps;
+    gl::Texture translucent;  // RGBA32UI array, empty without transmission
+    gl::Texture exits;        // R32F array, empty without transmission
     std::vector<gl::Framebuffer> layerFb;
-    // (Re)allocates when the size or layer count changed; no-op otherwise.
-    void ensure(int size, int layers);
+    std::vector<gl::Framebuffer> exitFb;  // per layer, with transmission
+    // GPU bytes ensure() takes for this size and layer count.
+    static uint64_t bytesFor(int size, int layers, bool translucent);
+    // (Re)allocates when the size, layer count or TSM need changed; no-op otherwise.
+    void ensure(int size, int layers, bool withTranslucent);
 };
 
 struct ScreenTargets {

@@ -13,5 +13,6 @@ inline constexpr int kMaxSpecularLobes = DERMIS_MAX_SPECULAR_LOBES;
 inline constexpr int kMaxProfileGaussians = DERMIS_MAX_PROFILE_GAUSSIANS;
 inline constexpr int kMaxIrradianceLevels = DERMIS_MAX_LEVELS;
 inline constexpr int kMaxDetailTiles = DERMIS_MAX_DETAIL_TILES;
+inline constexpr double kThicknessPerMm = DERMIS_THICKNESS_PER_MM;  // technique §6.3 encoding
 
 }  // namespace dermis

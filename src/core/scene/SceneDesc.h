@@ -116,6 +116,9 @@ struct MaterialDesc {
     std::string aoMap;                   // ambient occlusion (linear, grey)
     std::string roughnessMap;            // multiplies every lobe's roughness m (linear, grey)
     float mix = 0.5f;                    // pre-scatter exponent, [0, 1] (technique §4.3)
+    // Scales the light transmitted through thin parts (technique §6), ≥ 0; 0: none for
+    // this material. 1 is the physical amount of the profile's terms.
+    float transmission = 1.0f;
     ProfileDesc profile;
     SpecularDesc specular;
     RimDesc rim;
@@ -128,16 +131,18 @@ enum class Tonemap { None, Reinhard, Aces };
 struct RenderDesc {
     int width = 1024;  // output pixels
     int height = 1024;
-    int irradianceSize = 1024;        // texels per side of the UV-space targets
-    int shadowSize = 2048;            // texels per side of each shadow map
-    bool stretchCorrection = true;    // technique §3.3; false: one average stretch everywhere
-    bool energyConservation = true;   // technique §4.4
-    bool gamma = true;                // technique §7; false: no linearisation, no encoding
+    int irradianceSize = 1024;       // texels per side of the UV-space targets
+    int shadowSize = 2048;           // texels per side of each shadow map
+    bool stretchCorrection = true;   // technique §3.3; false: one average stretch everywhere
+    bool energyConservation = true;  // technique §4.4
+    bool gamma = true;               // technique §7; false: no linearisation, no encoding
+    // Light through thin parts by translucent shadow maps (technique §6), for every
+    // shadowed light; false: no TSM is rendered and no thickness computed.
+    bool transmission = true;
     SeamMode seams = SeamMode::Mask;  // technique §3.5
     float exposure = 0.0f;            // EV stops applied before tone mapping (PNG only)
     Tonemap tonemap = Tonemap::None;
-    std::string view =
-        "final";  // final|irradiance|stretch|blur:K|diffuse|specular|transmission|r|g|b
+    std::string view = "final";  // one of viewGrammar() (core/scene/View.h)
     glm::vec3 background{0.0f};  // linear RGB behind the objects
 };
 

@@ -977,6 +977,10 @@ const Schema<MaterialDesc>& materialSchema() {
             describeSchema(profileObjectSchema(), ProfileDesc{ProfileKind::Custom, {}}, p, out);
         };
         m.fields.push_back(std::move(profile));
+        m.fields.push_back(
+            number("transmission", &MaterialDesc::transmission, atLeast(0), "—", "technique §6",
+                   "Scales the light transmitted through thin parts (ears, nostrils); 1 is the "
+                   "profile's physical amount, 0 none for this material."));
         m.fields.push_back(object("specular", &MaterialDesc::specular, &specularSchema,
                                   "technique §5", "Surface reflection, never blurred."));
         m.fields.push_back(object("rim", &MaterialDesc::rim, &rimSchema, "technique §7",
@@ -1010,6 +1014,9 @@ const Schema<RenderDesc>& renderSchema() {
                 boolean(
                     "gamma", &RenderDesc::gamma, "technique §7",
                     "Linearise sRGB maps and encode the output; false: neither (for comparisons)."),
+                boolean("transmission", &RenderDesc::transmission, "technique §6",
+                        "Light through thin parts from every shadowed light (translucent "
+                        "shadow maps); false: no TSM pass and no thickness."),
                 enumeration("seams", &RenderDesc::seams, kSeamModes, "technique §3.5",
                             "How UV seams are kept out of the blurs."),
                 number(

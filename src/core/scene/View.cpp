@@ -21,6 +21,8 @@ constexpr Named kFixed[] = {{"final", View::Kind::Final},
                             {"r", View::Kind::R},
                             {"g", View::Kind::G},
                             {"b", View::Kind::B},
+                            {"transmission", View::Kind::Transmission},
+                            {"thickness", View::Kind::Thickness},
                             {"irradiance", View::Kind::Irradiance},
                             {"stretch", View::Kind::Stretch}};
 }  // namespace
@@ -43,9 +45,10 @@ const std::vector<std::string>& viewNames() {
 }
 
 const std::string& viewGrammar() {
-    static const std::string g =
-        fmt::format("final, diffuse, specular, r, g, b, irradiance, blur:K (K = 1 to {}), stretch",
-                    kMaxProfileGaussians);
+    static const std::string g = fmt::format(
+        "final, diffuse, specular, r, g, b, transmission, thickness, irradiance, blur:K (K = "
+        "1 to {}), stretch",
+        kMaxProfileGaussians);
     return g;
 }
 
@@ -62,19 +65,12 @@ std::optional<View> parseView(std::string_view text, std::string* why) {
             return View{View::Kind::Blur, level};
     }
     if (why) {
-        if (text == "transmission")
-            *why =
-                "'transmission' needs translucent shadow maps, which dermis does not implement "
-                "yet; one of: " +
-                viewGrammar();
-        else {
-            const std::string guess = closestMatch(text, viewNames());
-            const bool clip = text.size() > 60;
-            *why = fmt::format("unknown value '{}{}'{}; expected one of: {}",
-                               text.substr(0, clip ? 57 : text.size()), clip ? "..." : "",
-                               guess.empty() ? "" : fmt::format(" (did you mean '{}'?)", guess),
-                               viewGrammar());
-        }
+        const std::string guess = closestMatch(text, viewNames());
+        const bool clip = text.size() > 60;
+        *why = fmt::format("unknown value '{}{}'{}; expected one of: {}",
+                           text.substr(0, clip ? 57 : text.size()), clip ? "..." : "",
+                           guess.empty() ? "" : fmt::format(" (did you mean '{}'?)", guess),
+                           viewGrammar());
     }
     return std::nullopt;
 }

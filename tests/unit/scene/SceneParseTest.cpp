@@ -47,7 +47,7 @@ const char* kEveryKey = R"({
   ],
   "materials": {
     "skin": {"albedo": "maps/col.jpg", "normal_map": "maps/n.jpg", "specular_map": "maps/s.jpg",
-             "ao_map": "maps/ao.png", "roughness_map": "maps/r.png", "mix": 0.82, "profile": "gdc-2007",
+             "ao_map": "maps/ao.png", "roughness_map": "maps/r.png", "mix": 0.82, "transmission": 0.7, "profile": "gdc-2007",
              "rim": {"intensity": 0.2, "color": [1, 0.9, 0.8], "power": 3},
              "detail": {"tiles": [{"scale": 40, "weight": 0.5}, {"scale": 13, "weight": 1}],
                         "strength": 2048, "seed": 7, "tile_size": 128},
@@ -60,7 +60,7 @@ const char* kEveryKey = R"({
              "specular": {"f0": 0.04}}
   },
   "render": {"width": 640, "height": 480, "irradiance_size": 512, "shadow_size": 1024,
-             "stretch_correction": false, "energy_conservation": false, "gamma": false,
+             "stretch_correction": false, "energy_conservation": false, "gamma": false, "transmission": false,
              "seams": "clear-color", "exposure": -1.5, "tonemap": "aces", "view": "blur:3",
              "background": [0.1, 0.1, 0.2]}
 })";
@@ -106,6 +106,7 @@ TEST(SceneParse, EmptyDocumentGivesTheDocumentedDefaults) {
     ASSERT_EQ(s.materials.size(), 1u);  // the default "skin" material
     const MaterialDesc& skin = s.materials.at("skin");
     EXPECT_FLOAT_EQ(skin.mix, 0.5f);
+    EXPECT_FLOAT_EQ(skin.transmission, 1.0f);
     EXPECT_EQ(skin.profile.kind, ProfileKind::GpuGems3);
     EXPECT_EQ(skin.specular.model, SpecularModel::Ksk);
     EXPECT_FLOAT_EQ(skin.specular.f0, 0.02778f);
@@ -177,6 +178,7 @@ TEST(SceneParse, EveryKeyIsRead) {
     EXPECT_EQ(skin.specularMap, (dir / "maps/s.jpg").string());
     EXPECT_EQ(skin.aoMap, (dir / "maps/ao.png").string());
     EXPECT_FLOAT_EQ(skin.mix, 0.82f);
+    EXPECT_FLOAT_EQ(skin.transmission, 0.7f);
     EXPECT_EQ(skin.profile.kind, ProfileKind::Gdc2007);
     EXPECT_EQ(skin.specular.model, SpecularModel::BlinnPhong);
     EXPECT_FLOAT_EQ(skin.specular.rhoS, 0.3f);
@@ -204,6 +206,7 @@ TEST(SceneParse, EveryKeyIsRead) {
     EXPECT_FALSE(s.render.stretchCorrection);
     EXPECT_FALSE(s.render.energyConservation);
     EXPECT_FALSE(s.render.gamma);
+    EXPECT_FALSE(s.render.transmission);
     EXPECT_EQ(s.render.seams, SeamMode::ClearColor);
     EXPECT_FLOAT_EQ(s.render.exposure, -1.5f);
     EXPECT_EQ(s.render.tonemap, Tonemap::Aces);

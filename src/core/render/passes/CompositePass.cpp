@@ -1,6 +1,7 @@
 #include "core/render/passes/CompositePass.h"
 
 #include "core/gl/Debug.h"
+#include "core/physics/Error.h"
 #include "core/scene/Limits.h"
 
 namespace dermis {
@@ -9,6 +10,33 @@ CompositePass::CompositePass(const gl::ShaderLibrary& library)
     : mComposite(library, {.label = "composite",
                            .vertex = "composite/composite.vert",
                            .fragment = "composite/composite.frag"}) {}
+
+void CompositePass::setTransmission(const ObjectInputs& o, int objectId,
+                                    const FrameLighting& lighting) {
+    constexpr int kMax = kMaxProfileGaussians;
+    int levels[kMax] = {}, thickness[kMax] = {};
+    glm::vec3 weights[kMax] = {};
+    float variances[kMax] = {};
+    int count = 0;
+    if (o.uv && lighting.translucent && o.material->transmission > 0.0f) {
+        for (const auto& term : o.uv->plan.transmitTerms) {
+            DERMIS_ASSERT(count < kMax);
+            levels[count] = term.level;
+            thickness[count] = term.thicknessLevel;
+            weights[count] = term.weight;
+            variances[count] = term.varianceMm2;
+            ++count;
+        }
+    }
+    mComposite.set("uTransmitCount", count);
+    mComposite.set("uTransmissionStrength", count > 0 ? o.material->transmission : 0.0f);
+    glProgramUniform1iv(mComposite.id(), mComposite.location("uTransmitLevel"), kMax, levels);
+    glProgramUniform1iv(mComposite.id(), mComposite.location("uThicknessLevel"), kMax, thickness);
+    mComposite.setArray("uTransmitWeight", weights, kMax);
+    glProgramUniform1fv(mComposite.id(), mComposite.location("uTransmitVariance"), kMax, variances);
+    mComposite.set("uTsmObjectId", objectId);
+    mComposite.set("uUvSizeTexels", static_cast<float>(o.uv ? o.uv->sizeTexels : 1));
+}
 
 void CompositePass::run(const std::vector<ObjectInputs>& objects, const CameraMatrices& camera,
                         const FrameLighting& lighting, const LookupTables& tables,
@@ -32,7 +60,9 @@ void CompositePass::run(const std::vector<ObjectInputs>& objects, const CameraMa
     mComposite.set("uView", static_cast<int>(view));
     mComposite.set("uSeamRenormalize", render.seams == SeamMode::Mask ? 1 : 0);
     lighting.apply(mComposite);
-    for (const auto& o : objects) {
+    lighting.applyTransmission(mComposite);
+    for (size_t i = 0; i < objects.size(); ++i) {
+        const ObjectInputs& o = objects[i];
         mComposite.set("uModel", o.object->model);
         mComposite.set("uNormalMatrix", o.object->normalMatrix);
         applyMaterial(mComposite, *o.gpuMaterial, *o.material, tables, render);
@@ -40,9 +70,13 @@ void CompositePass::run(const std::vector<ObjectInputs>& objects, const CameraMa
                        o.material->rim.color * o.material->rim.intensity);  // rim: screen only
         mComposite.set("uRimPower", o.material->rim.power);
         mComposite.set("uDiffusion", o.uv ? 1 : 0);
+        setTransmission(o, static_cast<int>(i + 1), lighting);
         if (o.uv) {
             glBindTextureUnit(DERMIS_UNIT_DIFFUSION, o.uv->diffusion.id());
             glBindTextureUnit(DERMIS_UNIT_NEAREST_COVERED, o.uv->nearestCovered.id());
+            glBindTextureUnit(DERMIS_UNIT_IRRADIANCE_LEVELS, o.uv->irradianceLevels.id());
+            glBindTextureUnit(DERMIS_UNIT_COVERAGE, o.uv->coverage.id());
+            glBindTextureUnit(DERMIS_UNIT_TSM_STRETCH, o.uv->stretch.back().id());
         }
         o.object->mesh.draw();
     }

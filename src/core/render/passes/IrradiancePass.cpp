@@ -10,7 +10,7 @@ IrradiancePass::IrradiancePass(const gl::ShaderLibrary& library)
                             .fragment = "irradiance/irradiance.frag"}),
       mMaterialSampler(GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, GL_REPEAT, "uv-space material") {}
 
-void IrradiancePass::run(const GpuObject& object, const GpuMaterial& gpuMaterial,
+void IrradiancePass::run(const GpuObject& object, int objectId, const GpuMaterial& gpuMaterial,
                          const MaterialDesc& material, const FrameLighting& lighting,
                          const LookupTables& tables, const RenderDesc& render,
                          const glm::vec3& clearColor, UvTargets& t) {
@@ -29,6 +29,14 @@ void IrradiancePass::run(const GpuObject& object, const GpuMaterial& gpuMaterial
     mIrradiance.set("uNormalMatrix", object.normalMatrix);
     applyMaterial(mIrradiance, gpuMaterial, material, tables, render);
     lighting.apply(mIrradiance);
+    lighting.applyTransmission(mIrradiance);
+    // Thickness only where the composite will use it (technique §6.3).
+    if (material.transmission <= 0.0f || t.plan.transmitTerms.empty())
+        mIrradiance.set("uTransmissionOn", 0);
+    mIrradiance.set("uTsmObjectId", objectId);
+    mIrradiance.set("uUvSizeTexels", static_cast<float>(t.sizeTexels));
+    target.checkNotSampling({&t.stretch[0]});
+    glBindTextureUnit(DERMIS_UNIT_TSM_STRETCH, t.stretch[0].id());
     // One fragment per texel: an anisotropic footprint would blur the maps by up to a
     // texel before the diffusion even starts, so the material maps use an isotropic sampler.
     static constexpr GLuint kMaterialUnits[] = {DERMIS_UNIT_ALBEDO, DERMIS_UNIT_NORMAL,

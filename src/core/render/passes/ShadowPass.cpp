@@ -9,7 +9,8 @@
 namespace dermis {
 
 ShadowPass::ShadowPass(const gl::ShaderLibrary& library)
-    : mDepth(library, {.label = "shadow depth", .vertex = "shadow/depth.vert"}) {}
+    : mDepth(library, {.label = "shadow depth", .vertex = "shadow/depth.vert"}),
+      mTranslucency(library) {}
 
 std::vector<ShadowView> ShadowPass::run(const Scene& scene, const GpuScene& gpu,
                                         const ShadowTargets& targets) {
@@ -27,7 +28,7 @@ std::vector<ShadowView> ShadowPass::run(const Scene& scene, const GpuScene& gpu,
     // receiver-side normal offset (common/shadow.glsl) handles the rest.
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(1.5f, 2.0f);
-    mDepth.use();
+    const bool translucent = bool(targets.translucent);
     for (size_t i = 0; i < scene.lights.size() && i < static_cast<size_t>(kMaxSceneLights); ++i) {
         const LightDesc& l = scene.lights[i];
         if (!l.shadow) continue;
@@ -66,14 +67,20 @@ std::vector<ShadowView> ShadowPass::run(const Scene& scene, const GpuScene& gpu,
                                glm::scale(glm::mat4(1.0f), glm::vec3(0.5f));
         v.textureMatrix = bias * v.viewProj;
         v.normalOffsetWorld = 1.5f * texelWorld;
-        const gl::Framebuffer& fb = targets.layerFb.at(layer);
-        fb.bind();
-        const float one = 1.0f;
-        glClearNamedFramebufferfv(fb.id(), GL_DEPTH, 0, &one);
-        mDepth.set("uLightViewProj", v.viewProj);
-        for (const auto& obj : gpu.objects) {
-            mDepth.set("uModel", obj.model);
-            obj.mesh.draw();
+        v.texelWorld = texelWorld;
+        if (translucent) {
+            mTranslucency.drawLayer(gpu, l, v.viewProj, targets, layer);
+        } else {
+            const gl::Framebuffer& fb = targets.layerFb.at(layer);
+            fb.bind();
+            const float one = 1.0f;
+            glClearNamedFramebufferfv(fb.id(), GL_DEPTH, 0, &one);
+            mDepth.use();
+            mDepth.set("uLightViewProj", v.viewProj);
+            for (const GpuObject& obj : gpu.objects) {
+                mDepth.set("uModel", obj.model);
+                obj.mesh.draw();
+            }
         }
         ++layer;
     }

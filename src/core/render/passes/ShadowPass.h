@@ -1,14 +1,18 @@
 #pragma once
-// Pass 1: shadow maps (technique §7):
+// Pass 1: shadow maps (technique §7) and, with transmission, the modified translucent
+// shadow maps (technique §6.1) in the same draws:
 //   in:  every object, the scene's lights
-//   out: light-space depth for every shadowed light, one layer of a DEPTH32F array each,
-//        and per light the matrices and normal offset the lit passes sample it with
+//   out: light-space depth for every shadowed light, one layer of a DEPTH32F array each;
+//        with targets.translucent, TranslucencyPass draws the layer instead (depth and
+//        TSM in one draw, then the exits); per light the matrices, texel size and normal
+//        offset the lit passes sample them with
 #include <vector>
 
 #include "core/gl/Program.h"
 #include "core/render/GpuScene.h"
 #include "core/render/ShaderUniforms.h"
 #include "core/render/Targets.h"
+#include "core/render/passes/TranslucencyPass.h"
 
 namespace dermis {
 
@@ -21,7 +25,8 @@ public:
                                 const ShadowTargets& targets);
 
 private:
-    gl::Program mDepth;
+    gl::Program mDepth;              // depth only (render.transmission off)
+    TranslucencyPass mTranslucency;  // depth + TSM, and the exits (render.transmission on)
 };
 
 }  // namespace dermis
