@@ -194,6 +194,10 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         SceneEdit{"light_intensity", "/lights/0/intensity", 1.5, true, true},
         SceneEdit{"mix", "/materials/skin/mix", 0.9, true, true},
+        // The shadow pass then allocates the shadow and translucent shadow maps per frame.
+        SceneEdit{"light_shadow", "/lights/0/shadow", true, true, true},
+        SceneEdit{"transmission_off", "/render/transmission", false, true, true},
+        SceneEdit{"material_transmission", "/materials/skin/transmission", 0.0, true, true},
         SceneEdit{"output_width", "/render/width", 24, true, false},
         SceneEdit{"irradiance_size", "/render/irradiance_size", 64, false, true},
         SceneEdit{"profile", "/materials/skin/profile", "gdc-2007", false, true},
