@@ -151,6 +151,29 @@ TEST_F(GpuTest, ThickBoxLitFromBehindStaysDark) {
     EXPECT_LT(worst, 1e-3);
 }
 
+// The most lights a scene accepts, all shadowed, all behind the slab with an eighth of the
+// intensity each: one path per point (the thinnest), whose light-facing irradiance already
+// holds all eight, so the front face shows what one light of the full intensity gives —
+// not eight times it (each light's TSM fetching the same, already summed, irradiance).
+TEST_F(GpuTest, EightShadowedLightsTransmitOnce) {
+    auto doc = slabScene(2.0, true, 32);
+    doc["render"]["shadow_size"] = 512;  // eight layers of TSM and exits
+    Renderer one(parseScene(doc, {}), library());
+    one.render();
+    nlohmann::json light = doc["lights"][0];
+    light["intensity"] = kIntensity / kMaxSceneLights;
+    doc["lights"] = nlohmann::json::array();
+    for (int i = 0; i < kMaxSceneLights; ++i) doc["lights"].push_back(light);
+    Renderer eight(parseScene(doc, {}), library());
+    eight.render();
+    EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+    const glm::dvec3 a = centreMean(one.readRadiance(), 0.3),
+                     b = centreMean(eight.readRadiance(), 0.3);
+    std::printf("[ measure  ] slab 2 mm: one light r %.3f, %d lights of 1/%d each r %.3f\n", a.r,
+                kMaxSceneLights, kMaxSceneLights, b.r);
+    EXPECT_NEAR(b.r / a.r, 1.0, 0.005);
+}
+
 // The transmission and thickness views exist only with transmission and a shadowed light.
 TEST_F(GpuTest, TransmissionViewsNeedTheirInputs) {
     auto doc = slabScene(2.0, true, 16);
