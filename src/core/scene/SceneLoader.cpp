@@ -59,8 +59,41 @@ std::string quotedPath(std::string name) {
     return "'" + name + "'";
 }
 
+// What a path that exists but is no regular file is ("a directory", "a device", ...), or "".
+static std::string notRegularKind(const fs::path& p) {
+    std::error_code ec;
+    const fs::file_status st = fs::status(p, ec);  // follows symlinks, as opening would
+    if (ec || !fs::exists(st)) return "";
+    switch (st.type()) {
+        case fs::file_type::directory:
+            return "a directory";
+        case fs::file_type::character:
+        case fs::file_type::block:
+            return "a device";
+        case fs::file_type::fifo:
+            return "a pipe";
+        case fs::file_type::socket:
+            return "a socket";
+        default:
+            return "a special file";
+    }
+}
+
 std::string assetNotFoundMessage(const std::string& name, const std::vector<fs::path>& looked) {
-    if (fs::path(name).is_absolute()) return fmt::format("{} not found", quotedPath(name));
+    // A name that exists but cannot be an asset (a symlink to /dev/zero, a folder) is
+    // reported as what it is, not as missing.
+    const fs::path p(name);
+    for (const fs::path& candidate : p.is_absolute() ? std::vector<fs::path>{p} : [&] {
+             std::vector<fs::path> c;
+             for (const auto& d : looked) c.push_back(d / p);
+             return c;
+         }()) {
+        const std::string kind = notRegularKind(candidate);
+        if (!kind.empty())
+            return fmt::format("{} is {}, not a regular file",
+                               quotedPath(candidate.lexically_normal().string()), kind);
+    }
+    if (p.is_absolute()) return fmt::format("{} not found", quotedPath(name));
     if (looked.empty())
         return fmt::format(
             "{} not found (no scene folder and DERMIS_ASSET_PATH is empty; set "

@@ -46,7 +46,7 @@ TEST(AssetResolution, NotFoundListsWhereItLooked) {
     const auto root = dermis::test::scratchDir("AssetResolution.NotFound");
     const auto sceneDir = root / "scenes", a = root / "a";
     fs::create_directories(sceneDir);
-    fs::create_directories(a / "LeePerrySmith.glb");  // a folder is not a file
+    fs::create_directories(a);
     {
         AssetPathGuard env(a.string());
         EXPECT_EQ(errorOf([&] {
@@ -54,6 +54,13 @@ TEST(AssetResolution, NotFoundListsWhereItLooked) {
                   }),
                   "head.json: objects[0].mesh: 'LeePerrySmith.glb' not found (looked in: " +
                       sceneDir.string() + ", " + a.string() + "; set DERMIS_ASSET_PATH)");
+        // A folder of that name is not a file, and is named as what it is.
+        fs::create_directories(a / "LeePerrySmith.glb");
+        EXPECT_EQ(errorOf([&] {
+                      resolveAsset("LeePerrySmith.glb", sceneDir, "head.json: objects[0].mesh");
+                  }),
+                  "head.json: objects[0].mesh: '" + (a / "LeePerrySmith.glb").string() +
+                      "' is a directory, not a regular file");
         EXPECT_EQ(errorOf([&] { resolveAsset("/no/such/file.glb", sceneDir); }),
                   "'/no/such/file.glb' not found");
     }

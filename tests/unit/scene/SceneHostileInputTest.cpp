@@ -84,6 +84,23 @@ TEST(SceneHostile, SceneFileMustBeARegularFileOfBoundedSize) {
     EXPECT_EQ(msg, big.string() + ": file is too large (268435457 bytes; the limit is 256 MiB)");
 }
 
+// An asset name that exists but is no file (a symlink to a device, a folder) is named as
+// what it is, not reported as missing.
+TEST(SceneHostile, AssetThatIsNoFileIsNamedAsSuch) {
+    const auto dir = dermis::test::scratchDir("SceneHostile.NoFile");
+    std::filesystem::create_symlink("/dev/zero", dir / "zero.glb");
+    std::filesystem::create_directory(dir / "folder.png");
+    std::ofstream(dir / "scene.json") << R"({"objects": [{"mesh": "zero.glb"}]})";
+    std::string msg = errorOf([&] { loadScene(dir / "scene.json"); });
+    EXPECT_NE(msg.find("objects[0].mesh: '" + (dir / "zero.glb").string() +
+                       "' is a device, not a regular file"),
+              std::string::npos)
+        << msg;
+    std::ofstream(dir / "scene.json") << R"({"materials": {"skin": {"albedo": "folder.png"}}})";
+    msg = errorOf([&] { loadScene(dir / "scene.json"); });
+    EXPECT_NE(msg.find("' is a directory, not a regular file"), std::string::npos) << msg;
+}
+
 TEST(SceneHostile, ProfileChannelWithOnlyZeroWeightsIsRefused) {
     const std::string msg = parseError(
         R"({"materials": {"skin": {"profile": {"gaussians": [{"variance_mm2": 0.1, "weights": [1, 0, 1]}]}}}})");
