@@ -1,8 +1,10 @@
 // Headless OpenGL through EGL. Order of attempts: Mesa's surfaceless platform (CI,
 // llvmpipe), then EGL_EXT_platform_device (NVIDIA without a display), then the
 // default display. Every path must give a 4.5 core context or we explain what to do.
+#include <dlfcn.h>
 #include <epoxy/egl.h>
 #include <epoxy/gl.h>
+#include <link.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -58,6 +60,42 @@ bool hasExtension(const char* list, const char* name) {
         if ((p == list || p[-1] == ' ') && (p[n] == ' ' || p[n] == '\0')) return true;
     }
     return false;
+}
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;  // GCC
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kAddressSanitizer = true;  // clang
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+
+// Under AddressSanitizer (DERMIS_SANITIZE=ON) only: marks every library loaded so far
+// (after eglInitialize: the EGL vendor library, Mesa's swrast_dri.so, LLVM) RTLD_NODELETE,
+// so that eglTerminate's dlclose no longer unmaps them. Mesa 22.3's driver keeps blocks
+// for the life of the process that only its own static data points to (rtasm_execmem.c's
+// exec heap: two 56-byte u_mm blocks); once that data was unmapped, LeakSanitizer's check
+// at exit found them unreferenced and reported 112 bytes leaked, from a module that was
+// gone, so no suppression could name it. Mapped, they stay reachable as in any process,
+// and a real leak in the driver is still reported, with its frames named.
+void keepLoadedLibrariesMappedUnderAsan() {
+    if constexpr (kAddressSanitizer) {
+        std::vector<std::string> names;
+        dl_iterate_phdr(
+            [](dl_phdr_info* info, size_t, void* out) {
+                if (info->dlpi_name && info->dlpi_name[0])
+                    static_cast<std::vector<std::string>*>(out)->emplace_back(info->dlpi_name);
+                return 0;
+            },
+            &names);
+        // The handles are never closed: that is the point.
+        for (const std::string& name : names)
+            (void)dlopen(name.c_str(), RTLD_LAZY | RTLD_NOLOAD | RTLD_NODELETE);
+    }
 }
 
 class EglContext final : public GlContext {
@@ -117,6 +155,7 @@ std::unique_ptr<GlContext> createHeadlessContext(const ContextOptions& options) 
             reasons += " eglInitialize failed;";
             continue;
         }
+        keepLoadedLibrariesMappedUnderAsan();
         const char* exts = eglQueryString(display, EGL_EXTENSIONS);
         if (!hasExtension(exts, "EGL_KHR_surfaceless_context") || !eglBindAPI(EGL_OPENGL_API)) {
             reasons += " display lacks surfaceless desktop GL;";

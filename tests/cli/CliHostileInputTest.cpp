@@ -33,6 +33,20 @@ CommandResult expectRefused(const fs::path& dir, const BadInput& b) {
     return r;
 }
 
+// Whether this build (and so the dermis it starts) runs under AddressSanitizer
+// (DERMIS_SANITIZE=ON, scripts/test-sanitize).
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;  // GCC
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kAddressSanitizer = true;  // clang
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+
 std::string nested(size_t depth) {
     return std::string(depth, '[') + std::string(depth, ']');
 }
@@ -109,6 +123,20 @@ TEST(CliHostile, GltfAccessorClaimingTwoToThe28Vertices) {
     const fs::path out = dir / "ao.png";
     writeText(dir / "claim.gltf", triangleGltf("268435456"));
     ASSERT_LT(fs::file_size(dir / "claim.gltf"), 1000u);
+    const BadInput refused{"POSITION claims 2^28 vertices",
+                           bake(dir / "claim.gltf", out),
+                           "claim.gltf",
+                           {"accessor 0 (POSITION) reads bytes", "truncated"},
+                           out};
+    if (kAddressSanitizer) {
+        // ASan reserves terabytes of address space for its shadow memory at start-up, so
+        // under a 1 GiB RLIMIT_AS the dermis it starts dies before main ("Failed to mmap").
+        // The refusal is checked here; the limit and the time in the normal build.
+        expectRefused(dir, refused);
+        GTEST_SKIP() << "the 1 GiB RLIMIT_AS part cannot run under AddressSanitizer (its "
+                        "shadow memory needs terabytes of address space); it runs in the "
+                        "normal build";
+    }
     // The check must come before the allocation (3 GiB of zeros before, then the error
     // after ~10 s): under a 1 GiB address-space limit the old order was std::bad_alloc.
     rlimit old{};
@@ -117,11 +145,7 @@ TEST(CliHostile, GltfAccessorClaimingTwoToThe28Vertices) {
     limited.rlim_cur = std::min<rlim_t>(old.rlim_max, rlim_t(1) << 30);
     ASSERT_EQ(::setrlimit(RLIMIT_AS, &limited), 0);
     const auto start = std::chrono::steady_clock::now();
-    expectRefused(dir, {"POSITION claims 2^28 vertices",
-                        bake(dir / "claim.gltf", out),
-                        "claim.gltf",
-                        {"accessor 0 (POSITION) reads bytes", "truncated"},
-                        out});
+    expectRefused(dir, refused);
     ::setrlimit(RLIMIT_AS, &old);
     EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 2.0);
 }
