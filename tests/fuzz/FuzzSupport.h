@@ -29,7 +29,11 @@ inline const std::filesystem::path& workDir() {
             const char* tmp = std::getenv("TMPDIR");
             base = tmp && *tmp ? tmp : "/tmp";
         }
-        std::filesystem::path d = base / ("dermis-fuzz-" + std::to_string(::getpid()));
+        // The pid zero-padded to a fixed width: the path's length then never varies, so
+        // neither do the code paths taken on it (scripts/fuzz --runs is reproducible).
+        char name[32];
+        std::snprintf(name, sizeof name, "dermis-fuzz-%010ld", long(::getpid()));
+        std::filesystem::path d = base / name;
         std::filesystem::create_directories(d);
         static const std::filesystem::path removeAtExit = d;
         std::atexit([] {
