@@ -38,6 +38,10 @@ endfunction()
 
 dermis_test_suite(unit/physics unit dermis_physics)
 dermis_test_suite(unit/io unit dermis_io)
+# FuzzRegression.FitParamsInputsParseOrThrowError runs the `fit --params` parser, which
+# lives with the executable's sources (as the fuzz target builds it, tests/fuzz).
+target_sources(dermis_unit_io_tests PRIVATE "${PROJECT_SOURCE_DIR}/src/app/FitParams.cpp")
+target_include_directories(dermis_unit_io_tests PRIVATE "${PROJECT_SOURCE_DIR}/src")
 dermis_test_suite(unit/scene unit dermis_scene)
 dermis_test_suite(unit/bake unit dermis_bake)
 dermis_test_suite(gpu gpu)

@@ -2,14 +2,18 @@
 // seed in tests/fuzz/corpus/<target>/ and every input a fuzzer once crashed on, kept in
 // tests/fuzz/regressions/<target>/, must load or end in a dermis::Error — never a crash,
 // a sanitizer report or another exception. The loaders are called as the fuzz targets call
-// them (tests/fuzz/Fuzz*.cpp); the scene target's inputs are tests/unit/scene's.
+// them (tests/fuzz/Fuzz*.cpp); the scene target's inputs are tests/unit/scene's, the
+// fitparams target's are here (src/app/FitParams.cpp is built into this suite).
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
+#include "app/FitParams.h"
 #include "core/io/Image.h"
 #include "core/io/MeshLoader.h"
 #include "core/physics/Error.h"
@@ -33,6 +37,13 @@ std::vector<fs::path> inputsOf(const std::string& target) {
     }
     std::sort(files.begin(), files.end());
     return files;
+}
+
+std::string readFile(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
 }
 
 // Copies `input` to a temporary file named `name` (the loaders dispatch on the extension,
@@ -82,6 +93,12 @@ TEST(FuzzRegression, ImageFInputsLoadOrThrowError) {
         const io::ImageF image = io::loadImageF(p);
         EXPECT_EQ(image.pixels.size(), image.expectedSize());
         EXPECT_FALSE(io::findNonFinite(image).has_value());
+    });
+}
+
+TEST(FuzzRegression, FitParamsInputsParseOrThrowError) {
+    expectLoadsOrError("fitparams", "params.json", [](const fs::path& p, size_t) {
+        (void)app::parseParamsText(readFile(p), "params.json");
     });
 }
 
