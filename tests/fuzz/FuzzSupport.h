@@ -10,11 +10,13 @@
 // sanitizer report, another exception escaping, a hang) is a finding.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <initializer_list>
 #include <string>
 #include <system_error>
 
@@ -53,6 +55,18 @@ inline std::filesystem::path writeInput(const char* name, const uint8_t* data, s
     if (size && std::fwrite(data, 1, size, f) != size) std::abort();
     std::fclose(f);
     return path;
+}
+
+// The name the image8 target gives an input: input.img when it starts with a PNG, JPEG or
+// BMP signature, else input.tga (loadImage8 knows TGA by its extension alone).
+// tests/unit/io/FuzzRegressionTest.cpp names its inputs the same way.
+inline const char* image8Name(const uint8_t* data, size_t size) {
+    auto startsWith = [&](std::initializer_list<uint8_t> magic) {
+        return size >= magic.size() && std::equal(magic.begin(), magic.end(), data);
+    };
+    const bool signed_ = startsWith({0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'}) ||
+                         startsWith({0xff, 0xd8, 0xff}) || startsWith({'B', 'M'});
+    return signed_ ? "input.img" : "input.tga";
 }
 
 }  // namespace dermis::fuzz

@@ -11,12 +11,14 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "app/FitParams.h"
 #include "core/io/Image.h"
 #include "core/io/MeshLoader.h"
 #include "core/physics/Error.h"
+#include "fuzz/FuzzSupport.h"
 #include "support/TestSupport.h"
 
 using namespace dermis;
@@ -47,16 +49,21 @@ std::string readFile(const fs::path& path) {
 }
 
 // Copies `input` to a temporary file named `name` (the loaders dispatch on the extension,
-// and the fuzz targets name their input so) and runs `load` on it.
-template <typename Load>
-void expectLoadsOrError(const std::string& target, const char* name, Load&& load) {
+// and the fuzz targets name their input so; `name` is a string or a function of the
+// input's bytes) and runs `load` on it.
+template <typename Name, typename Load>
+void expectLoadsOrError(const std::string& target, Name&& name, Load&& load) {
     const std::vector<fs::path> inputs = inputsOf(target);
     ASSERT_FALSE(inputs.empty()) << "no inputs in " << (kFuzzDir / "corpus" / target);
     const fs::path dir = fs::temp_directory_path() / ("dermis-fuzz-regression-" + target);
     fs::create_directories(dir);
     for (const fs::path& input : inputs) {
         SCOPED_TRACE(input.string());
-        const fs::path copy = dir / name;
+        fs::path copy;
+        if constexpr (std::is_invocable_v<Name, const std::string&>)
+            copy = dir / name(readFile(input));
+        else
+            copy = dir / name;
         fs::copy_file(input, copy, fs::copy_options::overwrite_existing);
         try {
             load(copy, fs::file_size(copy));
@@ -82,7 +89,11 @@ TEST(FuzzRegression, ObjInputsLoadOrThrowError) {
 }
 
 TEST(FuzzRegression, Image8InputsLoadOrThrowError) {
-    expectLoadsOrError("image8", "input.img", [](const fs::path& p, size_t size) {
+    // Named as the fuzz target names them: input.tga unless a PNG, JPEG or BMP signature.
+    const auto name = [](const std::string& bytes) {
+        return fuzz::image8Name(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size());
+    };
+    expectLoadsOrError("image8", name, [](const fs::path& p, size_t size) {
         const io::Image8 image = io::loadImage8(p, int(size % 5));
         EXPECT_EQ(image.pixels.size(), image.expectedSize());
     });
@@ -154,4 +165,72 @@ TEST(FuzzRegression, HdrClaimingMoreRowsThanTheFileHoldsIsRefused) {
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find("the data ends early"), std::string::npos) << e.what();
     }
+}
+
+// The image8 findings: headers that claim more pixels than the file can hold, which stb
+// allocated for (and decoded zeros into) before the data ran out. Each is now refused
+// before stb sees the pixels (src/core/io/Image.cpp, checkClaimAgainstFile).
+std::string image8Error(const std::string& name) {
+    const fs::path input = kFuzzDir / "regressions" / "image8" / name;
+    try {
+        io::loadImage8(input);
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "loaded";
+}
+
+// png-chunk-lengths-past-the-end-realloc-2-GiB.png: 510 bytes (seed 3 of the CI run
+// counts); a chunk length past the end of the file desynchronised stb's chunk walk, and
+// an IDAT it then read claimed enough to realloc 2 GiB (libFuzzer: out-of-memory).
+TEST(FuzzRegression, PngChunkRunningPastTheEndIsRefused) {
+    const std::string m = image8Error("png-chunk-lengths-past-the-end-realloc-2-GiB.png");
+    EXPECT_NE(m.find("claims 3907578088 bytes, more than the 434 left in the file"),
+              std::string::npos)
+        << m;
+}
+
+// png-16384x16384-in-74-bytes.png: 1000 zero bytes deflated to 17, claimed as 16384x16384
+// RGBA; stb allocated and filled 1 GiB (3 s under ASan) before finding too few pixels.
+TEST(FuzzRegression, PngClaimingMorePixelsThanItsDataHoldsIsRefused) {
+    const std::string m = image8Error("png-16384x16384-in-74-bytes.png");
+    EXPECT_NE(m.find("16384x16384 pixels claimed, more than 17 bytes of compressed pixel data "
+                     "can hold"),
+              std::string::npos)
+        << m;
+}
+
+// png-16-bit-rgba-16384x16384-in-74-bytes.png: stb sizes its inflate buffer in an int;
+// 16384 x (16384 x 8 + 1) bytes wrapped negative, and malloc was asked for 2^64 - 2^31
+// (AddressSanitizer: allocation-size-too-big).
+TEST(FuzzRegression, Png16BitNearTheTexelLimitIsRefused) {
+    const std::string m = image8Error("png-16-bit-rgba-16384x16384-in-74-bytes.png");
+    EXPECT_NE(m.find("PNG image of 16384x16384 at 16 bits per channel is too large to decode"),
+              std::string::npos)
+        << m;
+}
+
+// jpeg-16384x16384-in-613-bytes.jpg: a 613-byte JPEG whose frame header claims
+// 16384x16384; stb decoded 2^28 pixels of padding before the truncation showed (21 s in
+// the fuzz build, 13 s in a release build).
+TEST(FuzzRegression, JpegClaimingMorePixelsThanTheFileHoldsIsRefused) {
+    const std::string m = image8Error("jpeg-16384x16384-in-613-bytes.jpg");
+    EXPECT_NE(m.find("16384x16384 pixels claimed, more than 613 bytes can hold"), std::string::npos)
+        << m;
+}
+
+// bmp-16384x16384-in-102-bytes.bmp: the same for a BMP (10 s).
+TEST(FuzzRegression, BmpClaimingMorePixelsThanTheFileHoldsIsRefused) {
+    const std::string m = image8Error("bmp-16384x16384-in-102-bytes.bmp");
+    EXPECT_NE(m.find("16384x16384 pixels claimed, more than 102 bytes can hold"), std::string::npos)
+        << m;
+}
+
+// tga-16384x16384-in-58-bytes.tga (by hand, once the image8 target reached TGA): ten
+// run-length packets claimed as 16384x16384; stb allocated 1 GiB and decoded until the
+// truncation showed. TGA has no signature: loadImage8 knows it by the extension.
+TEST(FuzzRegression, TgaClaimingMorePixelsThanTheFileHoldsIsRefused) {
+    const std::string m = image8Error("tga-16384x16384-in-58-bytes.tga");
+    EXPECT_NE(m.find("16384x16384 pixels claimed, more than 58 bytes can hold"), std::string::npos)
+        << m;
 }
