@@ -49,13 +49,19 @@ int runBench(const BenchOptions& o) {
     // renderer takes the scene; its time is reported as layout_ms).
     withSceneContext(loaded, [&] {
         rendererPtr = std::make_unique<Renderer>(loaded.scene, library);
-        for (int i = 0; i < o.warmup; ++i) rendererPtr->render(&timer);
+        for (int i = 0; i < o.warmup; ++i) {
+            rendererPtr->invalidate();
+            rendererPtr->render(&timer);
+        }
     });
     Renderer& renderer = *rendererPtr;
     std::vector<std::string> order;
     std::map<std::string, std::vector<double>> samples;
     std::vector<double> totals;
     for (int f = 0; f < o.frames; ++f) {
+        // Every frame a full frame: the renderer would otherwise reuse the view-independent
+        // passes of the last one (Renderer::render).
+        renderer.invalidate();
         renderer.render(&timer);
         double total = 0.0;
         for (const auto& s : timer.frame()) {

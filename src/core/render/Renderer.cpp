@@ -9,6 +9,7 @@
 #include "core/physics/SphericalHarmonics.h"
 #include "core/physics/Transmission.h"
 #include "core/render/Camera.h"
+#include "core/scene/SceneLoader.h"
 
 namespace dermis {
 
@@ -184,7 +185,23 @@ void Renderer::setScene(const Scene& scene, SceneAssets extraAssets) {
     }
 }
 
+bool Renderer::isViewOnlyChange(const Scene& a, const Scene& b) {
+    // The scene file's writer is the one complete list of what a scene holds, so comparing
+    // its documents cannot miss a field added later.
+    auto strip = [](const Scene& s) {
+        nlohmann::json j = sceneToJson(s);
+        j.erase("camera");
+        for (const char* key : {"width", "height", "view", "exposure", "tonemap", "background"})
+            j["render"].erase(key);
+        return j;
+    };
+    return strip(a) == strip(b);
+}
+
 void Renderer::apply(const Scene& old, bool first) {
+    // Conservative: anything but a view-only change (or an error below, which restores the
+    // previous scene with a full apply) re-runs the view-independent passes.
+    mUvDirty = mUvDirty || first || !isViewOnlyChange(old, mScene);
     std::string why;
     const auto view = parseView(mScene.render.view, &why);
     if (!view) throw Error("render.view: {}", why);
@@ -266,10 +283,14 @@ void Renderer::render(PassTimer* timer) {
     lighting.environmentSh = &mEnvironmentSh;
     const int shadowed = static_cast<int>(std::count_if(
         mScene.lights.begin(), mScene.lights.end(), [](const LightDesc& l) { return l.shadow; }));
+    const bool runUv = mUvDirty;
     if (shadowed > 0) {
-        ScopedPassTime t(timer, "shadow");  // with the translucent shadow maps when on
-        mShadows.ensure(render.shadowSize, shadowed, render.transmission);
-        lighting.shadows = mShadowPass.run(mScene, mGpu, mShadows);
+        if (runUv) {
+            ScopedPassTime t(timer, "shadow");  // with the translucent shadow maps when on
+            mShadows.ensure(render.shadowSize, shadowed, render.transmission);
+            mShadowViews = mShadowPass.run(mScene, mGpu, mShadows);
+        }
+        lighting.shadows = mShadowViews;
         lighting.shadowMaps = &mShadows.maps;
         if (render.transmission) {
             lighting.translucent = &mShadows.translucent;
@@ -285,6 +306,9 @@ void Renderer::render(PassTimer* timer) {
         const GpuMaterial& gpuMaterial = mGpu.materials.at(obj.material);
         CompositePass::ObjectInputs in{&obj, &gpuMaterial, &material, nullptr};
         if (UvTargets* uv = mUv[i].get()) {
+            in.uv = uv;
+            inputs.push_back(in);
+            if (!runUv) continue;  // levels 0..k of the last full frame still hold
             // Clear colour for seams = "clear-color": a typical lit-skin value, the mean
             // albedo^mix under half the directional light plus the ambient (technique §3.5 option
             // 1).
@@ -304,10 +328,11 @@ void Renderer::render(PassTimer* timer) {
                 ScopedPassTime t(timer, "blur chain");
                 mBlurChain.runIrradianceChain(*uv, render);
             }
-            in.uv = uv;
+            continue;
         }
         inputs.push_back(in);
     }
+    mUvDirty = false;
 
     // 4 Composite (or a UV-space texture for the intermediate views; checkView made sure
     // it exists).

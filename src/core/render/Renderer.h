@@ -62,8 +62,16 @@ public:
     const Scene& scene() const { return mScene; }
     const SceneAssets& assets() const { return mAssets; }
 
-    // Renders one frame into the output target. With a timer, every pass is timed.
+    // Renders one frame into the output target. With a timer, every pass that runs is
+    // timed and recorded (PassTimer::ran()). The view-independent passes (shadow,
+    // irradiance, blur chain) run only when something they read changed since the last
+    // frame (a new scene, a setScene that is not view-only, invalidate()); a frame after a
+    // view-only change (isViewOnlyChange) runs just composite and output.
     void render(PassTimer* timer = nullptr);
+    // The next render() runs every pass (bench measures full frames; shader reloads).
+    void invalidate() { mUvDirty = true; }
+    // Whether the next render() will run the view-independent passes.
+    bool uvPassesPending() const { return mUvDirty; }
 
     // The last frame: sRGB-encoded 8-bit (what PNG stores) and linear radiance before
     // exposure and tone mapping (what EXR stores). Row 0 = top.
@@ -77,6 +85,12 @@ public:
     double layoutMs() const { return mLayoutMs; }
     // GPU bytes the UV-space targets of all objects take (counted against kMaxUvTargetBytes).
     uint64_t uvTargetBytes() const { return mUvTargetBytes; }
+
+    // True when `a` and `b` differ at most in what only the composite and output passes
+    // read: the camera, render.width/height/view/exposure/tonemap/background. Shadow maps,
+    // irradiance and its blurs are view-independent (technique §1: the irradiance is
+    // gathered in texture space), so such a change needs none of them again.
+    static bool isViewOnlyChange(const Scene& a, const Scene& b);
 
 private:
     void apply(const Scene& old, bool first);
@@ -100,7 +114,9 @@ private:
     OutputPass mOutputPass;
     GpuScene mGpu;
     ShadowTargets mShadows;
-    std::array<glm::vec3, 9> mEnvironmentSh{};    // × environment_intensity; zeros: none
+    std::vector<ShadowView> mShadowViews;       // the last shadow pass's views, reused while clean
+    bool mUvDirty = true;                       // the view-independent passes must run next frame
+    std::array<glm::vec3, 9> mEnvironmentSh{};  // × environment_intensity; zeros: none
     std::vector<std::unique_ptr<UvTargets>> mUv;  // per object; null for profile "none"
     ScreenTargets mScreen;
     double mLayoutMs = 0.0;
