@@ -82,12 +82,18 @@ file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/generated/DefaultScenes.h.tmp"
     "inline constexpr const char* kProceduralSceneJson = R\"dermis_scene(${DERMIS_PROCEDURAL_SCENE_JSON})dermis_scene\";\n")
 file(COPY_FILE "${CMAKE_CURRENT_BINARY_DIR}/generated/DefaultScenes.h.tmp"
      "${CMAKE_CURRENT_BINARY_DIR}/generated/DefaultScenes.h" ONLY_IF_DIFFERENT)
+if(DERMIS_BUILD_VIEWER)
+    # The viewer's UI (src/app/viewer/): ImGui panels over the renderer, only with GLFW.
+    file(GLOB viewer_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/app/viewer/*.cpp")
+    list(APPEND app_sources ${viewer_sources})
+endif()
 add_executable(dermis ${app_sources})
 target_include_directories(dermis PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")
 target_compile_definitions(dermis PRIVATE DERMIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(dermis PRIVATE dermis_core dermis_platform CLI11::CLI11 dermis_warnings)
 if(DERMIS_BUILD_VIEWER)
     target_link_libraries(dermis PRIVATE dermis_imgui_backends)
+    target_compile_definitions(dermis PRIVATE DERMIS_HAVE_VIEWER=1)
 endif()
 set_target_properties(dermis PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")
 

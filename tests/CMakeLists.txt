@@ -44,9 +44,34 @@ target_sources(dermis_unit_io_tests PRIVATE "${PROJECT_SOURCE_DIR}/src/app/FitPa
 target_include_directories(dermis_unit_io_tests PRIVATE "${PROJECT_SOURCE_DIR}/src")
 dermis_test_suite(unit/scene unit dermis_scene)
 dermis_test_suite(unit/bake unit dermis_bake)
+# The viewer's window-free parts (camera moves, script parsing) live with the executable.
+dermis_test_suite(unit/viewer unit dermis_scene)
+target_sources(dermis_unit_viewer_tests PRIVATE "${PROJECT_SOURCE_DIR}/src/app/viewer/OrbitCamera.cpp"
+               "${PROJECT_SOURCE_DIR}/src/app/viewer/ViewerScript.cpp")
+target_include_directories(dermis_unit_viewer_tests PRIVATE "${PROJECT_SOURCE_DIR}/src")
 dermis_test_suite(gpu gpu)
 dermis_test_suite(golden golden)
 dermis_test_suite(cli cli)
+
+# The viewer in a real window (label "viewer"): each test runs `dermis view --script`
+# under xvfb-run (scripts/setup installs xvfb), one at a time (RESOURCE_LOCK: xvfb-run -a
+# picks a display number by looking, so two at once could pick the same one).
+if(DERMIS_BUILD_VIEWER)
+    add_executable(dermis_viewer_tests ${CMAKE_CURRENT_SOURCE_DIR}/viewer/ViewerTest.cpp
+                   ${CMAKE_CURRENT_SOURCE_DIR}/support/TestSupport.cpp)
+    target_include_directories(dermis_viewer_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(dermis_viewer_tests PRIVATE dermis_core dermis_platform GTest::gtest_main
+                          dermis_warnings)
+    target_compile_definitions(dermis_viewer_tests PRIVATE
+        DERMIS_TEST_DATA_DIR="${DERMIS_TEST_DATA_DIR}"
+        DERMIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+        DERMIS_BINARY_DIR="${PROJECT_BINARY_DIR}"
+        DERMIS_EXECUTABLE="$<TARGET_FILE:dermis>")
+    add_dependencies(dermis_viewer_tests dermis)
+    gtest_discover_tests(dermis_viewer_tests
+        PROPERTIES LABELS viewer TIMEOUT 600 RESOURCE_LOCK xvfb
+        DISCOVERY_TIMEOUT 60)
+endif()
 
 # The installed package: cmake --install, then examples/embed built against it with
 # find_package(dermis) and run (label "embed").

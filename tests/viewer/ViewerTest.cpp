@@ -1,0 +1,256 @@
+// `dermis view --script` in a real window under Xvfb (label "viewer"; xvfb-run comes from
+// scripts/setup). Each test writes a script, runs the viewer on a tiny scene, and checks
+// what it wrote: screenshots against `dermis render` of the scene it saved, the pass
+// record of camera-only frames, GL errors and live GL objects over many edited frames.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "support/TestSupport.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+struct Result {
+    int exitCode = -1;
+    std::string err;
+};
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+fs::path testDir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    return dermis::test::scratchDir(std::string("viewer_") + info->name());
+}
+
+// Runs `dermis ARGS` under a fresh Xvfb display (xvfb-run -a; the tests hold one CTest
+// resource lock, so two never race for a display number).
+Result runUnderXvfb(const fs::path& dir, const std::string& args) {
+    const fs::path errPath = dir / "stderr.txt";
+    const std::string cmd = "cd '" + dir.string() +
+                            "' && xvfb-run -a -s '-screen 0 1280x1024x24' '" DERMIS_EXECUTABLE
+                            "' " +
+                            args + " >/dev/null 2>'" + errPath.string() + "' </dev/null";
+    const int status = std::system(cmd.c_str());
+    Result r;
+    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    r.err = slurp(errPath);
+    return r;
+}
+
+Result runDermisIn(const fs::path& dir, const std::string& args) {
+    const std::string cmd = "cd '" + dir.string() + "' && '" DERMIS_EXECUTABLE "' " + args +
+                            " >/dev/null 2>'" + (dir / "stderr-render.txt").string() +
+                            "' </dev/null";
+    const int status = std::system(cmd.c_str());
+    Result r;
+    r.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    r.err = slurp(dir / "stderr-render.txt");
+    return r;
+}
+
+// builtin:plane under an orthographic camera, lit by one shadowed directional light (so
+// the shadow pass runs), with the GPU Gems 3 profile: every pass of the frame, no assets.
+json planeScene(int irradianceSize) {
+    json s = json::parse(R"({
+      "units_mm": 1.0,
+      "camera": {"projection": "orthographic", "eye": [0,0,100], "target": [0,0,0], "ortho_height": 120},
+      "lights": [{"type": "directional", "to_light": [0.3,0.2,1], "intensity": 1.0, "shadow": true}],
+      "objects": [{"mesh": "builtin:plane", "transform": {"scale": 100}, "material": "skin"}],
+      "materials": {"skin": {"albedo": [0.8,0.5,0.4], "profile": "gpu-gems-3"}},
+      "render": {"shadow_size": 128}
+    })");
+    s["render"]["irradiance_size"] = irradianceSize;
+    return s;
+}
+
+void writeJson(const fs::path& p, const json& j) {
+    std::ofstream(p) << j.dump(2);
+}
+
+json readJson(const fs::path& p) {
+    return json::parse(slurp(p));
+}
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+const std::vector<std::string> kUvPasses = {"shadow", "irradiance", "blur chain"};
+
+}  // namespace
+
+// The viewer's screenshot and `dermis render` of the scene the viewer saved are the same
+// PNG bytes: the same renderer, the same scene (the viewer parses every edit as a file is
+// parsed), the same encoder. Also for a UV-space view, which the viewer renders square.
+TEST(Viewer, ScreenshotEqualsRenderOfSavedScene) {
+    const fs::path dir = testDir();
+    writeJson(dir / "scene.json", planeScene(64));
+    writeJson(dir / "script.json", json::parse(R"({"steps": [
+        {"set": ["materials.skin.mix=0.7", "render.tonemap=aces"]},
+        {"orbit": {"frames": 3, "yaw_deg": 8, "pitch_deg": 4}},
+        {"move_light": {"light": 0, "frames": 2, "yaw_deg": 10}},
+        {"wait": 1},
+        {"screenshot": "shot.png"},
+        {"save_scene": "saved.json"},
+        {"set": "render.view=blur:2"},
+        {"wait": 1},
+        {"screenshot": "shot-uv.png"},
+        {"save_scene": "saved-uv.json"},
+        {"quit": true}]})"));
+    const Result v =
+        runUnderXvfb(dir, "view scene.json --script script.json --width 80 --height 56");
+    ASSERT_EQ(v.exitCode, 0) << v.err;
+
+    const json saved = readJson(dir / "saved.json");
+    EXPECT_EQ(saved["render"]["width"], 80);
+    EXPECT_EQ(saved["render"]["height"], 56);
+    EXPECT_NE(saved["camera"]["eye"], json::parse("[0,0,100]")) << "the orbit reached the file";
+    ASSERT_EQ(runDermisIn(dir, "render saved.json --out render.png -q").exitCode, 0);
+    EXPECT_EQ(slurp(dir / "shot.png"), slurp(dir / "render.png"))
+        << "viewer screenshot and dermis render of the saved scene differ (" << dir << ")";
+
+    const json savedUv = readJson(dir / "saved-uv.json");
+    EXPECT_EQ(savedUv["render"]["width"], 56) << "UV views render square, fitted";
+    EXPECT_EQ(savedUv["render"]["view"], "blur:2");
+    ASSERT_EQ(runDermisIn(dir, "render saved-uv.json --out render-uv.png -q").exitCode, 0);
+    EXPECT_EQ(slurp(dir / "shot-uv.png"), slurp(dir / "render-uv.png")) << dir;
+}
+
+// Orbiting is a view-only change: those frames run composite and output only (the
+// timer's record), and on llvmpipe they take well under a third of a full frame here
+// (UV-space targets 512², screen 64²; the issue's bar is 3×).
+TEST(Viewer, CameraOnlyFramesSkipUvPassesAndAreFaster) {
+    const fs::path dir = testDir();
+    writeJson(dir / "scene.json", planeScene(512));
+    writeJson(dir / "script.json", json::parse(R"({"steps": [
+        {"gui": false},
+        {"wait": 3},
+        {"move_light": {"light": 0, "frames": 8, "yaw_deg": 3}},
+        {"orbit": {"frames": 8, "yaw_deg": 3}},
+        {"stats": "stats.json"}]})"));
+    const Result v =
+        runUnderXvfb(dir, "view scene.json --script script.json --width 64 --height 64");
+    ASSERT_EQ(v.exitCode, 0) << v.err;
+    const json stats = readJson(dir / "stats.json");
+    std::vector<double> full, cameraOnly;
+    for (const auto& f : stats["frames"]) {
+        const auto passes = f["passes"].get<std::vector<std::string>>();
+        const std::string step = f["step"];
+        if (step.find("(orbit)") != std::string::npos) {
+            EXPECT_EQ(passes, (std::vector<std::string>{"composite", "output"}))
+                << "frame " << f["index"] << " of an orbit";
+            cameraOnly.push_back(f["render_ms"]);
+        } else if (step.find("(move_light)") != std::string::npos) {
+            for (const auto& p : kUvPasses)
+                EXPECT_NE(std::find(passes.begin(), passes.end(), p), passes.end())
+                    << "a light move must re-run " << p << " (frame " << f["index"] << ")";
+            full.push_back(f["render_ms"]);
+        }
+    }
+    ASSERT_EQ(full.size(), 8u);
+    ASSERT_EQ(cameraOnly.size(), 8u);
+    const double ratio = median(full) / median(cameraOnly);
+    std::printf("full frame %.2f ms, camera-only %.2f ms: %.1fx\n", median(full),
+                median(cameraOnly), ratio);
+    EXPECT_GE(ratio, 3.0) << "full " << median(full) << " ms, camera-only " << median(cameraOnly)
+                          << " ms";
+}
+
+// 500 frames of orbits, light moves, view switches, profile changes and target
+// reallocations: no GL error in the debug log, and the live GL objects after the last block
+// equal those after the first (both the wrapper registry and a glIs* sweep, which also sees
+// ImGui's objects). Every block ends in the same state, so the counts must match exactly.
+TEST(Viewer, ManyEditedFramesNoGlErrorsNoObjectGrowth) {
+    const fs::path dir = testDir();
+    writeJson(dir / "scene.json", planeScene(64));
+    json block = json::parse(R"([
+        {"orbit": {"frames": 12, "yaw_deg": 4, "pitch_deg": 1}},
+        {"move_light": {"light": 0, "frames": 12, "yaw_deg": 5}},
+        {"set": ["render.view=blur:1", "materials.skin.mix=0.3"]},
+        {"wait": 3},
+        {"set": ["render.view=stretch", "render.irradiance_size=32", "materials.skin.profile=gdc-2007"]},
+        {"wait": 3},
+        {"set": ["render.view=diffuse", "render.shadow_size=64", "materials.skin.specular.model=blinn-phong"]},
+        {"orbit": {"frames": 12, "yaw_deg": -4, "pitch_deg": -1}},
+        {"move_light": {"light": 0, "frames": 12, "yaw_deg": -5}},
+        {"set": ["render.view=final", "render.irradiance_size=64", "render.shadow_size=128",
+                 "materials.skin.profile=gpu-gems-3", "materials.skin.mix=0.5",
+                 "materials.skin.specular.model=ksk"]},
+        {"wait": 2}])");
+    json steps = json::array();
+    int frames = 0;
+    for (int b = 0; b < 9; ++b) {
+        for (const auto& s : block) steps.push_back(s);
+        frames += 12 * 4 + 3 + 3 + 2;
+        if (b == 0) steps.push_back({{"stats", "first.json"}});
+    }
+    steps.push_back({{"stats", "last.json"}});
+    ASSERT_GE(frames, 500);
+    writeJson(dir / "script.json", {{"steps", steps}});
+    const Result v =
+        runUnderXvfb(dir, "view scene.json --script script.json --width 64 --height 64");
+    ASSERT_EQ(v.exitCode, 0) << v.err;
+    const json first = readJson(dir / "first.json"), last = readJson(dir / "last.json");
+    EXPECT_GE(last["frames"].size(), 500u);
+    EXPECT_EQ(last["gl_errors"], 0) << last["gl_error_messages"].dump();
+    EXPECT_EQ(first["live_gl_objects"], last["live_gl_objects"]);
+    EXPECT_EQ(first["gl_object_sweep"], last["gl_object_sweep"]);
+    EXPECT_GT(last["gl_object_sweep"]["total"].get<long>(), 0);
+}
+
+// A bad file opened (as if dropped) is reported in the GUI and the stats; the scene keeps
+// rendering the same image and the viewer exits 0.
+TEST(Viewer, BadFileIsReportedAndTheSceneKeepsRendering) {
+    const fs::path dir = testDir();
+    writeJson(dir / "scene.json", planeScene(64));
+    std::ofstream(dir / "broken.glb") << "not a mesh";
+    std::ofstream(dir / "broken.json") << "{ \"objects\": 3 }";
+    writeJson(dir / "script.json", json::parse(R"({"steps": [
+        {"wait": 1},
+        {"screenshot": "before.png"},
+        {"open": "broken.glb"},
+        {"open": "broken.json"},
+        {"open": "notes.txt"},
+        {"wait": 2},
+        {"screenshot": "after.png"},
+        {"stats": "stats.json"}]})"));
+    const Result v =
+        runUnderXvfb(dir, "view scene.json --script script.json --width 48 --height 48");
+    ASSERT_EQ(v.exitCode, 0) << v.err;
+    const json stats = readJson(dir / "stats.json");
+    ASSERT_EQ(stats["gui_errors"].size(), 3u) << stats["gui_errors"].dump();
+    EXPECT_NE(stats["gui_errors"][0].get<std::string>().find("broken.glb"), std::string::npos);
+    EXPECT_NE(stats["gui_errors"][1].get<std::string>().find("broken.json"), std::string::npos);
+    EXPECT_EQ(slurp(dir / "before.png"), slurp(dir / "after.png"));
+}
+
+// Script errors are setup errors: exit 1 and one line naming the file and the step.
+TEST(Viewer, BadScriptFailsWithOneLine) {
+    const fs::path dir = testDir();
+    writeJson(dir / "scene.json", planeScene(64));
+    writeJson(dir / "script.json", json::parse(R"({"steps": [{"wait": 1}, {"spin": 3}]})"));
+    const Result v = runUnderXvfb(dir, "view scene.json --script script.json");
+    EXPECT_EQ(v.exitCode, 1);
+    EXPECT_NE(v.err.find("script.json: steps[1]: unknown step 'spin'"), std::string::npos) << v.err;
+    writeJson(dir / "script2.json", json::parse(R"({"steps": [{"set": "materials.skin.mix=3"}]})"));
+    const Result s =
+        runUnderXvfb(dir, "view scene.json --script script2.json --width 32 --height 32");
+    EXPECT_EQ(s.exitCode, 1);
+    EXPECT_NE(s.err.find("materials.skin.mix"), std::string::npos) << s.err;
+}
