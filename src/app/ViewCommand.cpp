@@ -38,8 +38,8 @@ void registerViewCommand(CLI::App& root, CommandAction& action) {
     addSetOption(cmd, opts->overrides);
     cmd->add_option("--script", opts->script,
                     "Replay the steps of FILE.json in the window, then quit (set, orbit,\n"
-                    "move_light, wait, screenshot, window_screenshot, save_scene, stats, gui,\n"
-                    "vsync, quit; docs/viewer.md §Scripts). Vsync starts off.");
+                    "move_light, wait, screenshot, window_screenshot, save_scene, stats, open,\n"
+                    "gui, vsync, quit; docs/viewer.md §Scripts). Vsync starts off.");
     cmd->add_option("--width", opts->width,
                     "Window width in pixels; the image renders at the window's size "
                     "(render.width follows it)")

@@ -254,3 +254,28 @@ TEST(Viewer, BadScriptFailsWithOneLine) {
     EXPECT_EQ(s.exitCode, 1);
     EXPECT_NE(s.err.find("materials.skin.mix"), std::string::npos) << s.err;
 }
+
+// Interactive, without a script: the viewer runs (panels, input handling, the file
+// watch) until `timeout` stops it (exit 124: it neither crashed nor quit), and reloads the
+// scene when its file changes on disk.
+TEST(Viewer, InteractiveRunReloadsTheSceneWhenItsFileChanges) {
+    const fs::path dir = testDir();
+    json scene = planeScene(64);
+    writeJson(dir / "scene.json", scene);
+    scene["lights"][0]["intensity"] = 2.0;
+    writeJson(dir / "changed.json", scene);
+    // The change comes 8 s in (the viewer is up within a few seconds even on a loaded CI
+    // machine); the watch polls twice a second; timeout ends the run at 20 s.
+    const std::string cmd =
+        "cd '" + dir.string() +
+        "' && xvfb-run -a -s '-screen 0 1280x1024x24' sh -c \"timeout 20 '" DERMIS_EXECUTABLE
+        "' view scene.json --width 96 --height 96 & pid=\\$!; sleep 8; cp changed.json "
+        "scene.json.new && mv scene.json.new scene.json; wait \\$pid\" >/dev/null "
+        "2>stderr.txt </dev/null";
+    const int status = std::system(cmd.c_str());
+    const int rc = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    const std::string err = slurp(dir / "stderr.txt");
+    EXPECT_EQ(rc, 124) << err;
+    EXPECT_NE(err.find("scene.json changed on disk; reloading"), std::string::npos) << err;
+    EXPECT_EQ(err.find("GL error"), std::string::npos) << err;
+}

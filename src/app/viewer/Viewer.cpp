@@ -650,6 +650,12 @@ void Viewer::panelSettings() {
                                 ImGuiTreeNodeFlags_DefaultOpen)) {
         json edited = mDoc;
         if (mEditor.draw(edited)) {
+            // The image renders at the window's size: an edited render.width/height
+            // resizes the window (a UV-space view stays square inside it).
+            const RenderDesc& r = mRenderer->scene().render;
+            const int w = edited["render"]["width"].get<int>();
+            const int h = edited["render"]["height"].get<int>();
+            if (w != r.width || h != r.height) glfwSetWindowSize(mWindow->handle(), w, h);
             mDoc = edited;
             // A failed parse keeps the edit in the panel (so it can be corrected) and the
             // previous scene on screen.

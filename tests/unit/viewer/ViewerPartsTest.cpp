@@ -2,7 +2,9 @@
 // orbit do) and script parsing.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 
 #include "app/viewer/OrbitCamera.h"
 #include "app/viewer/ViewerScript.h"
