@@ -90,3 +90,28 @@ TEST_F(GpuTest, InvalidateForcesAFullFrame) {
 
 }  // namespace
 }  // namespace dermis
+
+namespace dermis {
+namespace {
+
+// The viewer's ring mode: times come back a few frames later without a wait (or, where
+// timer queries read 0, from the CPU fallback), while ran() is always this frame's.
+TEST_F(GpuTest, RingTimerReportsEveryPassOfAnEarlierFrame) {
+    Renderer r(parseScene(shadowedScene(), {}), library());
+    PassTimer timer(PassTimer::Mode::Ring);
+    for (int i = 0; i < 2 * PassTimer::kRingFrames; ++i) {
+        r.invalidate();
+        r.render(&timer);
+        EXPECT_EQ(timer.ran().size(), 5u) << "frame " << i;
+    }
+    glFinish();
+    r.invalidate();
+    r.render(&timer);
+    ASSERT_EQ(timer.frame().size(), 5u);
+    for (const auto& s : timer.frame()) EXPECT_GT(s.ms(), 0.0) << s.pass;
+    r.render(&timer);  // camera-only from here: the record says so at once
+    EXPECT_EQ(timer.ran(), (std::vector<std::string>{"composite", "output"}));
+}
+
+}  // namespace
+}  // namespace dermis
