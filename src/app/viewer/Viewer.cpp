@@ -253,7 +253,9 @@ bool Viewer::applyDoc(const std::string& what) {
         mRenderer->setScene(scene);
         mError.clear();
         return true;
-    } catch (const Error& e) {
+    } catch (const std::exception& e) {
+        // dermis::Error for any bad value or file; anything else is reported the same way
+        // rather than ending the session.
         reportError(fmt::format("{}: {} (not applied; the previous scene keeps rendering)", what,
                                 e.what()));
         return false;
@@ -1001,7 +1003,14 @@ void Viewer::scriptBeforeFrame() {
                     if (s.light >= int(scene.lights.size()))
                         throw Error("{}: the scene has no light {}", s.label, s.light);
                     LightDesc& l = scene.lights[s.light];
-                    l.toLight = turnDirection(scene.camera, l.toLight, s.yawDeg, s.pitchDeg);
+                    if (l.type == LightType::Directional) {
+                        l.toLight = turnDirection(scene.camera, l.toLight, s.yawDeg, s.pitchDeg);
+                    } else {  // as the right drag: the position about the camera's target
+                        const glm::vec3 off = l.position - scene.camera.target;
+                        l.position = scene.camera.target +
+                                     turnDirection(scene.camera, off, s.yawDeg, s.pitchDeg) *
+                                         glm::length(off);
+                    }
                     mDoc["lights"] = sceneToJson(scene)["lights"];
                     if (!applyDoc(s.label)) throw Error("{}", mError);
                 }
