@@ -14,13 +14,15 @@ uniform int uHasNormalMap;
 
 // Tileable detail bumps (technique §7): heights of up to DERMIS_MAX_DETAIL_TILES procedural tiles are summed at
 // uv, uv + ddx(uv) and uv + ddy(uv), and one normal is derived from the sum:
-// n = normalize(h_c − h_o, s·(h_c − h_u), |ddx uv|·K), s = |ddx uv| / |ddy uv| — never an
-// average of per-tile normals. In the UV-space pass the derivatives are one texel along
+// n = normalize(h_c − h_o, s·(h_c − h_u), |ddx uv|·K), s = |ddx uv| / |ddy uv|. An average
+// of per-tile normals (uDetailAverageNormals, detail.combine = "normals") exists only for
+// the talk's comparison (SPEC §9 row 16): it flattens the bumps. In the UV-space pass the derivatives are one texel along
 // u and v, so the normal is exact there; on screen they follow the pixel footprint.
 layout(binding = DERMIS_UNIT_DETAIL_TILES) uniform sampler2DArray uDetailTileMaps;
 uniform int uDetailCount;
 uniform vec2 uDetailTiles[DERMIS_MAX_DETAIL_TILES];   // (repeats per UV unit, height weight)
 uniform float uDetailStrength;  // K
+uniform int uDetailAverageNormals;  // 1: average per-tile normals (comparison only)
 
 float detailHeight(vec2 uv, vec2 dx, vec2 dy) {
     float h = 0.0;
@@ -36,11 +38,26 @@ vec3 detailNormal(vec2 uv) {
     vec2 dx = dFdx(uv), dy = dFdy(uv);
     float footprint = max(length(dx), 1e-8);
     float s = footprint / max(length(dy), 1e-8);
-    float hc = detailHeight(uv, dx, dy);
-    float ho = detailHeight(uv + dx, dx, dy);
-    float hu = detailHeight(uv + dy, dx, dy);
+    vec3 n;
+    if (uDetailAverageNormals != 0) {
+        // Each tile's own normal (its weighted height alone), then the mean direction.
+        vec3 sum = vec3(0.0);
+        for (int i = 0; i < uDetailCount; ++i) {
+            float scale = uDetailTiles[i].x, w = uDetailTiles[i].y;
+            vec2 sdx = dx * scale, sdy = dy * scale;
+            float tc = w * textureGrad(uDetailTileMaps, vec3(uv * scale, float(i)), sdx, sdy).r;
+            float to = w * textureGrad(uDetailTileMaps, vec3((uv + dx) * scale, float(i)), sdx, sdy).r;
+            float tu = w * textureGrad(uDetailTileMaps, vec3((uv + dy) * scale, float(i)), sdx, sdy).r;
+            sum += normalize(vec3(tc - to, s * (tc - tu), footprint * uDetailStrength));
+        }
+        n = normalize(sum);
+    } else {
+        float hc = detailHeight(uv, dx, dy);
+        float ho = detailHeight(uv + dx, dx, dy);
+        float hu = detailHeight(uv + dy, dx, dy);
+        n = normalize(vec3(hc - ho, s * (hc - hu), footprint * uDetailStrength));
+    }
     // physics/DetailBumps' tangent y runs along +v; our bitangent runs toward −v.
-    vec3 n = normalize(vec3(hc - ho, s * (hc - hu), footprint * uDetailStrength));
     return vec3(n.x, -n.y, n.z);
 }
 

@@ -107,6 +107,7 @@ void applyMaterial(const gl::Program& p, const GpuMaterial& gpu, const MaterialD
     p.set("uDetailCount", detailCount);
     glProgramUniform2fv(p.id(), p.location("uDetailTiles"), kMaxDetailTiles, &detail[0].x);
     p.set("uDetailStrength", desc.detail.strength);
+    p.set("uDetailAverageNormals", desc.detail.combine == DetailCombine::Normals ? 1 : 0);
     p.set("uAlbedoFactor", gpu.albedoFactor);
     p.set("uMix", desc.mix);
     p.set("uHasNormalMap", gpu.hasNormalMap ? 1 : 0);

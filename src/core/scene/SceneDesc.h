@@ -93,19 +93,24 @@ struct RimDesc {
 };
 
 // Tileable detail bumps (technique §7, the talk): heights of several small tiling height maps
-// are summed and one normal is derived from the sum (never averaged normals), then
-// combined with the base normal map. The tiles are procedural pore fields
+// are summed and one normal is derived from the sum (averaging per-tile normals instead
+// is only there for the talk's comparison, SPEC §9 row 16), then combined with the base
+// normal map. The tiles are procedural pore fields
 // (physics/DetailBumps.h), one per entry, each with its own seed. Off without tiles.
 struct DetailTileDesc {
     float scale = 32.0f;  // tile repeats per UV unit, > 0
     float weight = 1.0f;  // height weight of this tile, ≥ 0
 };
+enum class DetailCombine { Heights, Normals };
 struct DetailDesc {
     std::vector<DetailTileDesc> tiles;  // 0–4 tiles; empty = no detail bumps
     float strength =
         4096.0f;   // K: heights per UV unit giving a 45° slope (talk: 4048); larger is flatter
     int seed = 1;  // first tile's pattern; tile i uses seed + i
     int tileSizeTexels = 256;  // side of each generated tile, 16–2048
+    // Heights: the talk's method. Normals: each tile's own normal, averaged (flattens the
+    // bumps; for the comparison only).
+    DetailCombine combine = DetailCombine::Heights;
 };
 
 struct MaterialDesc {
@@ -131,9 +136,12 @@ enum class Tonemap { None, Reinhard, Aces };
 struct RenderDesc {
     int width = 1024;  // output pixels
     int height = 1024;
-    int irradianceSize = 1024;       // texels per side of the UV-space targets
-    int shadowSize = 2048;           // texels per side of each shadow map
-    bool stretchCorrection = true;   // technique §3.3; false: one average stretch everywhere
+    int irradianceSize = 1024;      // texels per side of the UV-space targets
+    int shadowSize = 2048;          // texels per side of each shadow map
+    bool stretchCorrection = true;  // technique §3.3; false: one average stretch everywhere
+    // Technique §3.4: level k's taps use the stretch map blurred like level k; false: every
+    // level uses the raw stretch S₀ (the chapter's comparison; faceting on wide levels).
+    bool blurredStretch = true;
     bool energyConservation = true;  // technique §4.4
     bool gamma = true;               // technique §7; false: no linearisation, no encoding
     // Light through thin parts by translucent shadow maps (technique §6), for every

@@ -600,6 +600,8 @@ const EnumTable<SeamMode> kSeamModes{{"mask", SeamMode::Mask},
                                      {"dilate", SeamMode::Dilate},
                                      {"clear-color", SeamMode::ClearColor},
                                      {"none", SeamMode::None}};
+const EnumTable<DetailCombine> kDetailCombines{{"heights", DetailCombine::Heights},
+                                               {"normals", DetailCombine::Normals}};
 const EnumTable<Tonemap> kTonemaps{
     {"none", Tonemap::None}, {"reinhard", Tonemap::Reinhard}, {"aces", Tonemap::Aces}};
 // Presets only; the object form {"gaussians": [...]} is ProfileKind::Custom.
@@ -895,6 +897,10 @@ const Schema<DetailDesc>& detailSchema() {
                     "Pattern of the first tile; tile i uses seed + i."),
             integer("tile_size", &DetailDesc::tileSizeTexels, closed(16, 2048), "texels",
                     "physics/DetailBumps.h", "Side of each generated tile."),
+            enumeration("combine", &DetailDesc::combine, kDetailCombines, "technique §7",
+                        "heights: sum the tiles' heights, then derive one normal (the talk's "
+                        "method); normals: average each tile's own normal, which flattens the "
+                        "bumps (for the comparison only)."),
         },
         {}};
     return s;
@@ -1009,6 +1015,10 @@ const Schema<RenderDesc>& renderSchema() {
                 boolean(
                     "stretch_correction", &RenderDesc::stretchCorrection, "technique §3.3",
                     "Scale blur taps by the stretch map; false: one average stretch everywhere."),
+                boolean("blurred_stretch", &RenderDesc::blurredStretch, "technique §3.4",
+                        "Level k's taps use the stretch map blurred like level k; false: every "
+                        "level uses the raw stretch map (faceting on the wide levels; for "
+                        "comparisons)."),
                 boolean("energy_conservation", &RenderDesc::energyConservation, "technique §4.4",
                         "Weight diffuse light by rho_dt, the energy the specular did not reflect."),
                 boolean(

@@ -50,7 +50,7 @@ const char* kEveryKey = R"({
              "ao_map": "maps/ao.png", "roughness_map": "maps/r.png", "mix": 0.82, "transmission": 0.7, "profile": "gdc-2007",
              "rim": {"intensity": 0.2, "color": [1, 0.9, 0.8], "power": 3},
              "detail": {"tiles": [{"scale": 40, "weight": 0.5}, {"scale": 13, "weight": 1}],
-                        "strength": 2048, "seed": 7, "tile_size": 128},
+                        "strength": 2048, "seed": 7, "tile_size": 128, "combine": "normals"},
              "specular": {"model": "blinn-phong", "rho_s": 0.3, "ior": 1.5,
                           "lobes": [{"weight": 0.1, "roughness": 0.05}, {"weight": 0.5, "roughness": 0.3}],
                           "lut": false}},
@@ -60,7 +60,7 @@ const char* kEveryKey = R"({
              "specular": {"f0": 0.04}}
   },
   "render": {"width": 640, "height": 480, "irradiance_size": 512, "shadow_size": 1024,
-             "stretch_correction": false, "energy_conservation": false, "gamma": false, "transmission": false,
+             "stretch_correction": false, "blurred_stretch": false, "energy_conservation": false, "gamma": false, "transmission": false,
              "seams": "clear-color", "exposure": -1.5, "tonemap": "aces", "view": "blur:3",
              "background": [0.1, 0.1, 0.2]}
 })";
@@ -159,6 +159,7 @@ TEST(SceneParse, EveryKeyIsRead) {
         EXPECT_FLOAT_EQ(skin.detail.strength, 2048.0f);
         EXPECT_EQ(skin.detail.seed, 7);
         EXPECT_EQ(skin.detail.tileSizeTexels, 128);
+        EXPECT_EQ(skin.detail.combine, DetailCombine::Normals);
     }
 
     ASSERT_EQ(s.objects.size(), 2u);
@@ -204,6 +205,7 @@ TEST(SceneParse, EveryKeyIsRead) {
     EXPECT_EQ(s.render.irradianceSize, 512);
     EXPECT_EQ(s.render.shadowSize, 1024);
     EXPECT_FALSE(s.render.stretchCorrection);
+    EXPECT_FALSE(s.render.blurredStretch);
     EXPECT_FALSE(s.render.energyConservation);
     EXPECT_FALSE(s.render.gamma);
     EXPECT_FALSE(s.render.transmission);

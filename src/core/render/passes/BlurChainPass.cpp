@@ -77,7 +77,10 @@ void BlurChainPass::runIrradianceChain(UvTargets& t, const RenderDesc& render) {
         // The first pass of a level reads the level below; further passes (a wide step
         // split up, physics/BlurSchedule.h) refine the level in place through the scratch.
         in.source = &t.irradiance[pass.firstOfLevel ? pass.level - 1 : pass.level];
-        in.stretch = render.stretchCorrection ? &t.stretch[pass.level] : nullptr;
+        // Technique §3.4: the stretch map blurred like this level; raw S₀ only for the
+        // comparison (render.blurred_stretch = false).
+        in.stretch =
+            render.stretchCorrection ? &t.stretch[render.blurredStretch ? pass.level : 0] : nullptr;
         in.uniformStretchTexelsPerMm = t.meanStretchTexelsPerMm;
         in.coverage = &t.coverage;
         in.useMask = render.seams == SeamMode::Mask;
