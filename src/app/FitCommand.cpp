@@ -21,6 +21,7 @@
 #include "app/FitParams.h"
 #include "app/FitPlot.h"
 #include "app/OutputFile.h"
+#include "app/ProfileJson.h"
 #include "core/io/Image.h"
 #include "core/io/JsonDepth.h"
 #include "core/io/MessageText.h"
@@ -261,22 +262,6 @@ FitTarget makeTarget(const ResolvedModel& m) {
 
 std::string rgbText(const glm::dvec3& v) {
     return fmt::format("{:g}, {:g}, {:g}", v.x, v.y, v.z);
-}
-
-double roundSignificant(double v, int digits) {
-    return std::stod(fmt::format("{:.{}g}", v, digits));
-}
-
-// The scene-file profile object (docs/scene-format.md, `materials.X.profile`).
-json profileJson(const GaussianSum& sum) {
-    json terms = json::array();
-    for (const auto& t : sum.terms) {
-        terms.push_back({{"variance_mm2", roundSignificant(t.varianceMm2, 6)},
-                         {"weights", json::array({roundSignificant(t.weightsRgb.x, 6),
-                                                  roundSignificant(t.weightsRgb.y, 6),
-                                                  roundSignificant(t.weightsRgb.z, 6)})}});
-    }
-    return json{{"gaussians", terms}};
 }
 
 void checkOutputPath(const std::string& path, const char* option) {
