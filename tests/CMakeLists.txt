@@ -44,6 +44,12 @@ target_sources(dermis_unit_io_tests PRIVATE "${PROJECT_SOURCE_DIR}/src/app/FitPa
 target_include_directories(dermis_unit_io_tests PRIVATE "${PROJECT_SOURCE_DIR}/src")
 dermis_test_suite(unit/scene unit dermis_scene)
 dermis_test_suite(unit/bake unit dermis_bake)
+# The gallery's rows, measures and page (app/Gallery.h) are pure C++ in the executable's
+# sources; they need the scene library to check that every panel's --set parses.
+dermis_test_suite(unit/app unit dermis_scene dermis_io)
+target_sources(dermis_unit_app_tests PRIVATE "${PROJECT_SOURCE_DIR}/src/app/Gallery.cpp"
+                                             "${PROJECT_SOURCE_DIR}/src/app/PixelFont.cpp")
+target_include_directories(dermis_unit_app_tests PRIVATE "${PROJECT_SOURCE_DIR}/src")
 dermis_test_suite(gpu gpu)
 dermis_test_suite(golden golden)
 dermis_test_suite(cli cli)

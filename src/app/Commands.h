@@ -14,6 +14,7 @@ void registerRenderCommand(CLI::App& root, CommandAction& action);
 void registerBenchCommand(CLI::App& root, CommandAction& action);
 void registerFitCommand(CLI::App& root, CommandAction& action);
 void registerBakeCommand(CLI::App& root, CommandAction& action);
+void registerGalleryCommand(CLI::App& root, CommandAction& action);
 
 // Text shared by --help and the README: who made the demo assets (CC BY 3.0 needs it).
 extern const char* const kAssetCredits;

@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
     app::registerBenchCommand(root, action);
     app::registerFitCommand(root, action);
     app::registerBakeCommand(root, action);
+    app::registerGalleryCommand(root, action);
     try {
         root.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
