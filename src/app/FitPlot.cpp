@@ -12,6 +12,7 @@
 
 #include "app/OutputFile.h"
 #include "app/PixelFont.h"
+#include "app/XmlEscape.h"
 #include "core/physics/Error.h"
 
 namespace dermis::app {
@@ -197,29 +198,6 @@ std::vector<std::vector<glm::dvec2>> dashes(const std::vector<glm::dvec2>& pts) 
 }
 
 // ---- SVG -------------------------------------------------------------------------
-
-std::string xmlEscape(const std::string& s) {
-    std::string out;
-    for (char c : s) {
-        switch (c) {
-            case '<':
-                out += "&lt;";
-                break;
-            case '>':
-                out += "&gt;";
-                break;
-            case '&':
-                out += "&amp;";
-                break;
-            case '"':
-                out += "&quot;";
-                break;
-            default:
-                out += c;
-        }
-    }
-    return out;
-}
 
 std::string colourText(Rgb c) {
     return fmt::format("rgb({},{},{})", c.r, c.g, c.b);

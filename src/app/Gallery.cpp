@@ -8,6 +8,7 @@
 #include <set>
 
 #include "app/PixelFont.h"
+#include "app/XmlEscape.h"
 #include "core/physics/Error.h"
 
 namespace dermis::app::gallery {
@@ -63,26 +64,7 @@ uint8_t channel(const io::Image8& image, size_t pixel, int c) {
 }
 
 std::string htmlEscape(const std::string& s) {
-    std::string out;
-    for (char c : s) {
-        switch (c) {
-            case '&':
-                out += "&amp;";
-                break;
-            case '<':
-                out += "&lt;";
-                break;
-            case '>':
-                out += "&gt;";
-                break;
-            case '"':
-                out += "&quot;";
-                break;
-            default:
-                out += c;
-        }
-    }
-    return out;
+    return xmlEscape(s);
 }
 
 }  // namespace
