@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
     app::registerFitCommand(root, action);
     app::registerBakeCommand(root, action);
     app::registerViewCommand(root, action);
+    app::registerGalleryCommand(root, action);
     try {
         root.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
