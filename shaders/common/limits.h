@@ -14,6 +14,11 @@
 #define DERMIS_MAX_DETAIL_TILES 4        // materials.*.detail.tiles[]
 #define DERMIS_MAX_TEXTURE_SIZE 16384    // render.width/height/irradiance_size/shadow_size
 #define DERMIS_BLUR_TAPS 7               // the separable kernel (technique §3.1)
+// Deforming meshes (core/scene/Rig.h): joints in one mesh's palette (skin joints + rigid
+// nodes) and morph targets over all its primitives, as the GPU deformation takes them.
+#define DERMIS_MAX_JOINTS 256
+#define DERMIS_MAX_MORPH_TARGETS 32
+#define DERMIS_DEFORM_GROUP 64           // compute work group of the deformation pre-pass
 
 // ---- encodings -------------------------------------------------------------------
 // Thickness t [mm] through the object toward a light, stored in the irradiance alpha as

@@ -6,10 +6,13 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace dermis {
+
+struct Rig;  // core/scene/Rig.h
 
 struct Vertex {
     glm::vec3 posObject{0.0f};      // object space, scene units
@@ -23,6 +26,9 @@ struct Mesh {
     std::vector<Vertex> vertices;
     std::vector<uint32_t> indices;               // triangle list
     glm::vec3 boundsMin{0.0f}, boundsMax{0.0f};  // object space
+    // Skins, morph targets, animations (Rig.h); null for a rigid mesh. The vertices above
+    // are its rest (bind) pose.
+    std::shared_ptr<const Rig> rig;
 };
 
 }  // namespace dermis
