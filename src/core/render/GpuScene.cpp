@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -28,11 +29,47 @@ glm::mat4 modelMatrix(const TransformDesc& t) {
 
 namespace {
 
+// The deformation inputs of a rigged mesh (layouts as shaders/deform/deform.comp reads them).
+void uploadDeform(const Mesh& mesh, GpuMesh& g) {
+    static_assert(sizeof(Vertex) == 12 * sizeof(float));
+    const Rig& rig = *mesh.rig;
+    GpuDeform& d = g.deform;
+    d.rig = mesh.rig;
+    d.rest = std::make_shared<const Mesh>(mesh);
+    d.vertexCount = static_cast<GLsizei>(mesh.vertices.size());
+    d.morphCount = static_cast<int>(rig.morphs.size());
+    const size_t n = mesh.vertices.size();
+    d.restVertices = gl::Buffer(n * sizeof(Vertex), mesh.vertices.data(), 0, mesh.name + " rest");
+    std::vector<glm::vec4> skin(2 * n);
+    for (size_t i = 0; i < n; ++i) {
+        std::memcpy(&skin[2 * i], &rig.joints[i], sizeof(glm::uvec4));
+        skin[2 * i + 1] = rig.weights[i];
+    }
+    d.skin = gl::Buffer(skin.size() * sizeof(glm::vec4), skin.data(), 0, mesh.name + " skin");
+    std::vector<glm::vec4> deltas(std::max<size_t>(1, rig.morphs.size() * n * 3), glm::vec4(0.0f));
+    for (size_t m = 0; m < rig.morphs.size(); ++m) {
+        const MorphTarget& t = rig.morphs[m];
+        for (size_t i = 0; i < n; ++i) {
+            const size_t k = (m * n + i) * 3;
+            if (!t.position.empty()) deltas[k] = glm::vec4(t.position[i], 0.0f);
+            if (!t.normal.empty()) deltas[k + 1] = glm::vec4(t.normal[i], 0.0f);
+            if (!t.tangent.empty()) deltas[k + 2] = glm::vec4(t.tangent[i], 0.0f);
+        }
+    }
+    d.morphDeltas = gl::Buffer(deltas.size() * sizeof(glm::vec4), deltas.data(), 0,
+                               mesh.name + " morph deltas");
+    d.jointMatrices = gl::Buffer(std::max<size_t>(1, rig.palette.size()) * sizeof(glm::mat4),
+                                 nullptr, GL_DYNAMIC_STORAGE_BIT, mesh.name + " joint matrices");
+    d.morphWeights = gl::Buffer(std::max<size_t>(1, rig.morphs.size()) * sizeof(float), nullptr,
+                                GL_DYNAMIC_STORAGE_BIT, mesh.name + " morph weights");
+}
+
 GpuMesh uploadMesh(const Mesh& mesh) {
     GpuMesh g;
     g.name = mesh.name;
     g.vertices = gl::Buffer(mesh.vertices.size() * sizeof(Vertex), mesh.vertices.data(), 0,
                             mesh.name + " vertices");
+    if (mesh.rig) uploadDeform(mesh, g);
     g.indices = gl::Buffer(mesh.indices.size() * sizeof(uint32_t), mesh.indices.data(), 0,
                            mesh.name + " indices");
     g.indexCount = static_cast<GLsizei>(mesh.indices.size());

@@ -4,6 +4,7 @@
 // over by an embedding application); rebuilt when the meshes, maps or render.gamma change.
 #include <glm/mat4x4.hpp>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -11,16 +12,29 @@
 #include "core/gl/Texture.h"
 #include "core/gl/VertexArray.h"
 #include "core/scene/Mesh.h"
+#include "core/scene/Rig.h"
 #include "core/scene/SceneAssets.h"
 #include "core/scene/SceneDesc.h"
 
 namespace dermis {
+
+// A deforming mesh's GPU side (DeformPass): the rest vertices, skin joints and weights, morph
+// deltas, and the per-frame joint matrices and morph weights. The deformed vertices go into
+// GpuMesh::vertices, which the vertex array reads.
+struct GpuDeform {
+    std::shared_ptr<const Rig> rig;    // null: a rigid mesh
+    std::shared_ptr<const Mesh> rest;  // the CPU rest mesh (bounds, the CPU reference)
+    gl::Buffer restVertices, skin, morphDeltas, jointMatrices, morphWeights;
+    GLsizei vertexCount = 0;
+    int morphCount = 0;
+};
 
 struct GpuMesh {
     std::string name;
     gl::VertexArray vertexArray;
     gl::Buffer vertices, indices;
     GLsizei indexCount = 0;
+    GpuDeform deform;
     void draw() const;
 };
 

@@ -26,7 +26,8 @@ Renderer::Renderer(const Scene& scene, SceneAssets assets, const gl::ShaderLibra
       mSeamDilatePass(library),
       mBlurChain(library),
       mCompositePass(library),
-      mOutputPass(library) {
+      mOutputPass(library),
+      mDeformPass(library) {
     apply(Scene{}, true);
 }
 
@@ -47,6 +48,7 @@ void Renderer::loadEnvironment() {
 void Renderer::uploadScene() {
     loadEnvironment();
     mGpu = GpuScene::upload(mScene, mAssets);
+    resolveDeformations();
     mScreen.allocate(mScene.render.width, mScene.render.height, mScene.render.gamma);
     allocateUvTargets();
 }
@@ -146,15 +148,10 @@ void Renderer::allocateUvTargets() {
             "UV-space targets",
             double(bytes) / double(1u << 30));
     checkView();
-    // Once per rigid layout: coverage, stretch level 0 (dilated past the borders with
-    // seams = "dilate") and the blurred stretch chain (technique §3.4).
-    for (size_t i = 0; i < mGpu.objects.size(); ++i) {
-        UvTargets* uv = mUv[i].get();
-        if (!uv) continue;
-        mStretchPass.run(mGpu.objects[i], mScene.unitsMm, dilate, *uv);
-        if (dilate) mSeamDilatePass.run(uv->stretchScratch, *uv, uv->stretchFb[0]);
-        mBlurChain.runStretchChain(*uv, !dilate);
-    }
+    // Once per layout (deforming meshes posed first): coverage, stretch level 0 (dilated past
+    // the borders with seams = "dilate") and the blurred stretch chain (technique §3.4).
+    deformObjects(false);
+    for (size_t i = 0; i < mGpu.objects.size(); ++i) runStretchChain(i);
     glFinish();
     mLayoutMs =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -229,6 +226,9 @@ void Renderer::apply(const Scene& old, bool first) {
         uploadScene();
         return;
     }
+    const std::vector<ObjectDeformation> oldDeform = mDeform;
+    resolveDeformations();
+    const bool deformChanged = oldDeform != mDeform;
     if (old.environment != scene.environment ||
         old.environmentIntensity != scene.environmentIntensity ||
         old.environmentRotationDeg != scene.environmentRotationDeg)
@@ -246,10 +246,65 @@ void Renderer::apply(const Scene& old, bool first) {
             uvChanged = ga.terms[i].varianceMm2 != gb.terms[i].varianceMm2 ||
                         ga.terms[i].weightsRgb != gb.terms[i].weightsRgb;
     }
-    if (uvChanged)
+    if (uvChanged) {
         allocateUvTargets();
-    else
+    } else {
         checkView();
+        if (deformChanged) {
+            deformObjects(false);
+            for (size_t i = 0; i < mGpu.objects.size(); ++i)
+                if (mDeform[i].rig && !mStretchFrozen) runStretchChain(i);
+        }
+    }
+}
+
+// ---- deforming meshes (docs/architecture.md, "Deforming meshes") ------------------------
+
+void Renderer::resolveDeformations() {
+    mDeform.clear();
+    bool first = true;
+    for (size_t i = 0; i < mGpu.objects.size(); ++i) {
+        GpuObject& g = mGpu.objects[i];
+        const GpuDeform& gd = g.mesh.deform;
+        mDeform.push_back(resolveDeformation(mScene.objects[i], gd.rig.get(), i));
+        if (gd.rig) {
+            // The frame's fits (camera, shadows) use the posed mesh's bounds over its clip.
+            glm::vec3 lo, hi;
+            deformedBounds(*gd.rest, mDeform.back(), 16, lo, hi);
+            g.boundsMinWorld = glm::vec3(1e30f);
+            g.boundsMaxWorld = glm::vec3(-1e30f);
+            for (int c = 0; c < 8; ++c) {
+                const glm::vec3 corner{(c & 1) ? hi.x : lo.x, (c & 2) ? hi.y : lo.y,
+                                       (c & 4) ? hi.z : lo.z};
+                const glm::vec3 w = glm::vec3(g.model * glm::vec4(corner, 1.0f));
+                g.boundsMinWorld = glm::min(g.boundsMinWorld, w);
+                g.boundsMaxWorld = glm::max(g.boundsMaxWorld, w);
+            }
+        }
+        mGpu.boundsMinWorld =
+            first ? g.boundsMinWorld : glm::min(mGpu.boundsMinWorld, g.boundsMinWorld);
+        mGpu.boundsMaxWorld =
+            first ? g.boundsMaxWorld : glm::max(mGpu.boundsMaxWorld, g.boundsMaxWorld);
+        first = false;
+    }
+}
+
+void Renderer::deformObjects(bool animatedOnly) {
+    for (size_t i = 0; i < mGpu.objects.size(); ++i) {
+        const ObjectDeformation& d = mDeform[i];
+        if (!d.rig || (animatedOnly && !d.animated())) continue;
+        mDeformPass.run(mGpu.objects[i].mesh, frameAt(d, mTime));
+    }
+    mDeformedTime = mTime;
+}
+
+void Renderer::runStretchChain(size_t i) {
+    UvTargets* uv = mUv[i].get();
+    if (!uv) return;
+    const bool dilate = mScene.render.seams == SeamMode::Dilate;
+    mStretchPass.run(mGpu.objects[i], mScene.unitsMm, dilate, *uv);
+    if (dilate) mSeamDilatePass.run(uv->stretchScratch, *uv, uv->stretchFb[0]);
+    mBlurChain.runStretchChain(*uv, !dilate);
 }
 
 const UvTargets* Renderer::uvTargets(size_t object) const {
@@ -259,6 +314,20 @@ const UvTargets* Renderer::uvTargets(size_t object) const {
 void Renderer::render(PassTimer* timer) {
     if (timer) timer->newFrame();
     const RenderDesc& render = mScene.render;
+
+    // 0 Deforming meshes at the scene time, and their stretch chains (SPEC §1.2).
+    if (mTime != mDeformedTime &&
+        std::any_of(mDeform.begin(), mDeform.end(), [](const auto& d) { return d.animated(); })) {
+        {
+            ScopedPassTime t(timer, "deform");
+            deformObjects(true);
+        }
+        if (!mStretchFrozen) {
+            ScopedPassTime t(timer, "stretch");
+            for (size_t i = 0; i < mGpu.objects.size(); ++i)
+                if (mDeform[i].animated()) runStretchChain(i);
+        }
+    }
 
     // 1 Shadows.
     FrameLighting lighting;

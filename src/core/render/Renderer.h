@@ -2,8 +2,12 @@
 // The frame, top to bottom (docs/architecture.md). The renderer orders the passes and
 // owns the targets between them; passes do not call each other.
 //   set up (setScene)   assets uploaded; per diffusing object its level plan, UV targets,
-//                       and, once per rigid layout: StretchPass → [SeamDilatePass] →
-//                       BlurChainPass::runStretchChain (coverage, stretch levels)
+//                       deforming meshes posed (DeformPass), and, once per layout:
+//                       StretchPass → [SeamDilatePass] → BlurChainPass::runStretchChain
+//                       (coverage, stretch levels)
+//   0 DeformPass        animated meshes only, when the scene time changed: skinned and
+//     + stretch chain   morphed vertices for every later pass, then the stretch chain again
+//                       (SPEC §1.2: a deforming mesh's stretch is recomputed each frame)
 //   1 ShadowPass        light-space depth per shadowed light; with transmission,
 //     TranslucencyPass  the translucent shadow map in the same draw (light-facing point's
 //                       distance, uv, normal) and the nearest exits
@@ -23,12 +27,14 @@
 
 #include "core/gl/ShaderLibrary.h"
 #include "core/io/Image.h"
+#include "core/render/Deformation.h"
 #include "core/render/GpuScene.h"
 #include "core/render/PassTimer.h"
 #include "core/render/ShaderUniforms.h"
 #include "core/render/Targets.h"
 #include "core/render/passes/BlurChainPass.h"
 #include "core/render/passes/CompositePass.h"
+#include "core/render/passes/DeformPass.h"
 #include "core/render/passes/IrradiancePass.h"
 #include "core/render/passes/OutputPass.h"
 #include "core/render/passes/SeamDilatePass.h"
@@ -61,9 +67,20 @@ public:
     void setScene(const Scene& scene, SceneAssets extraAssets);
     const Scene& scene() const { return mScene; }
     const SceneAssets& assets() const { return mAssets; }
+    const GpuScene& gpuScene() const { return mGpu; }
 
     // Renders one frame into the output target. With a timer, every pass is timed.
     void render(PassTimer* timer = nullptr);
+
+    // Scene time in seconds (objects[].animation): the next render() deforms animated meshes
+    // to it and recomputes their stretch chains, when it differs from the last frame's.
+    void setTime(double seconds) { mTime = seconds; }
+    double time() const { return mTime; }
+    // Test-only: keep deforming meshes' stretch chains as they are (stale), to show what
+    // the per-frame stretch corrects.
+    void setStretchFrozen(bool frozen) { mStretchFrozen = frozen; }
+    // Object i's resolved deformation (rig null for a rigid object).
+    const ObjectDeformation& deformation(size_t object) const { return mDeform.at(object); }
 
     // The last frame: sRGB-encoded 8-bit (what PNG stores) and linear radiance before
     // exposure and tone mapping (what EXR stores). Row 0 = top.
@@ -85,6 +102,11 @@ private:
     void checkView() const;
     void loadEnvironment();
     UvPlan planFor(const GpuObject& object) const;
+    // Deformation (Deformation.h): resolve the scene's keys against the rigs, deform to
+    // mTime (all rigged objects, or only the animated ones), recompute one stretch chain.
+    void resolveDeformations();
+    void deformObjects(bool animatedOnly);
+    void runStretchChain(size_t object);
 
     Scene mScene;
     SceneAssets mAssets;
@@ -98,6 +120,7 @@ private:
     BlurChainPass mBlurChain;
     CompositePass mCompositePass;
     OutputPass mOutputPass;
+    DeformPass mDeformPass;
     GpuScene mGpu;
     ShadowTargets mShadows;
     std::array<glm::vec3, 9> mEnvironmentSh{};    // × environment_intensity; zeros: none
@@ -105,6 +128,10 @@ private:
     ScreenTargets mScreen;
     double mLayoutMs = 0.0;
     uint64_t mUvTargetBytes = 0;
+    std::vector<ObjectDeformation> mDeform;  // per object
+    double mTime = 0.0;                      // scene time, s
+    double mDeformedTime = 0.0;              // the time the animated meshes are deformed to
+    bool mStretchFrozen = false;
 };
 
 }  // namespace dermis

@@ -46,6 +46,27 @@ struct TransformDesc {
     glm::vec3 scale{1.0f};
 };
 
+// Which of the mesh's glTF animations plays, and how (core/scene/Rig.h). At scene time T
+// (dermis render --time T, the frames of a sequence) the clip is sampled at
+// time + speed × T, wrapped into its duration when loop is on, else clamped to it.
+struct AnimationDesc {
+    std::string clip;    // the animation's name, or its index as decimal digits; "" = none
+    double time = 0.0;   // s
+    double speed = 1.0;  // clip seconds per scene second
+    bool loop = true;
+    bool operator==(const AnimationDesc&) const = default;
+};
+
+// One joint's pose edit, applied after the animation (or to the rest pose): the rotation
+// multiplies the joint's local rotation on the right (Euler X, then Y, then Z, about the
+// joint's own axes), the translation adds to its local translation (glTF node units).
+struct JointPoseDesc {
+    std::string joint;  // glTF node name
+    glm::vec3 rotateDeg{0.0f};
+    glm::vec3 translate{0.0f};
+    bool operator==(const JointPoseDesc&) const = default;
+};
+
 struct ObjectDesc {
     std::string mesh;  // resolved path (see Scene::resolveAsset) or "builtin:NAME"
     TransformDesc transform;
@@ -53,6 +74,12 @@ struct ObjectDesc {
     // The mesh's UVs put v = 0 at the bottom of the images (OpenGL's convention, e.g. the
     // Lee Perry-Smith GLB, whose maps three.js loads with flipY): v is flipped on load.
     bool flipV = false;
+    AnimationDesc animation;
+    std::vector<JointPoseDesc> pose;
+    // Morph target weights in the mesh's order (its glTF meshes' targets, in file order),
+    // overriding the file's defaults and the animation; fewer than the targets: the rest keep
+    // theirs.
+    std::vector<float> morphWeights;
 };
 
 enum class ProfileKind { GpuGems3, Gdc2007, None, Custom };
