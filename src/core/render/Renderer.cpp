@@ -298,11 +298,11 @@ void Renderer::deformObjects(bool animatedOnly) {
     mDeformedTime = mTime;
 }
 
-void Renderer::runStretchChain(size_t i) {
+void Renderer::runStretchChain(size_t i, bool layout) {
     UvTargets* uv = mUv[i].get();
     if (!uv) return;
     const bool dilate = mScene.render.seams == SeamMode::Dilate;
-    mStretchPass.run(mGpu.objects[i], mScene.unitsMm, dilate, *uv);
+    mStretchPass.run(mGpu.objects[i], mScene.unitsMm, dilate, *uv, layout);
     if (dilate) mSeamDilatePass.run(uv->stretchScratch, *uv, uv->stretchFb[0]);
     mBlurChain.runStretchChain(*uv, !dilate);
 }
@@ -325,7 +325,7 @@ void Renderer::render(PassTimer* timer) {
         if (!mStretchFrozen) {
             ScopedPassTime t(timer, "stretch");
             for (size_t i = 0; i < mGpu.objects.size(); ++i)
-                if (mDeform[i].animated()) runStretchChain(i);
+                if (mDeform[i].animated()) runStretchChain(i, false);
         }
     }
 

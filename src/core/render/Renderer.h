@@ -103,10 +103,11 @@ private:
     void loadEnvironment();
     UvPlan planFor(const GpuObject& object) const;
     // Deformation (Deformation.h): resolve the scene's keys against the rigs, deform to
-    // mTime (all rigged objects, or only the animated ones), recompute one stretch chain.
+    // mTime (all rigged objects, or only the animated ones), recompute one stretch chain
+    // (with `layout`, also its coverage, nearest-covered map and mean: StretchPass::run).
     void resolveDeformations();
     void deformObjects(bool animatedOnly);
-    void runStretchChain(size_t object);
+    void runStretchChain(size_t object, bool layout = true);
 
     Scene mScene;
     SceneAssets mAssets;

@@ -83,7 +83,8 @@ StretchPass::StretchPass(const gl::ShaderLibrary& library)
                          .vertex = "irradiance/uv_space.vert",
                          .fragment = "stretch/stretch.frag"}) {}
 
-void StretchPass::run(const GpuObject& object, double unitsMm, bool dilated, UvTargets& t) {
+void StretchPass::run(const GpuObject& object, double unitsMm, bool dilated, UvTargets& t,
+                      bool layout) {
     gl::DebugGroup group("stretch");
     const int size = t.sizeTexels;
     const gl::Texture& stretch0 = dilated ? t.stretchScratch : t.stretch[0];
@@ -99,6 +100,7 @@ void StretchPass::run(const GpuObject& object, double unitsMm, bool dilated, UvT
     mStretch.set("uNormalMatrix", object.normalMatrix);
     mStretch.set("uUnitsMm", static_cast<float>(unitsMm));
     object.mesh.draw();
+    if (!layout) return;
 
     // Mean stretch over the charts: the single scale of the uniform (uncorrected) blur.
     const std::vector<float> coverage = t.coverage.readFloat(1);

@@ -17,7 +17,11 @@ namespace dermis {
 class StretchPass {
 public:
     explicit StretchPass(const gl::ShaderLibrary& library);
-    void run(const GpuObject& object, double unitsMm, bool dilated, UvTargets& targets);
+    // `layout` false (a deforming mesh's per-frame rerun): only stretch level 0 is redrawn;
+    // coverage, the nearest-covered map and the mean stretch stay those of the layout (the
+    // UVs do not move), which also keeps render() free of this pass's readbacks and errors.
+    void run(const GpuObject& object, double unitsMm, bool dilated, UvTargets& targets,
+             bool layout = true);
 
 private:
     gl::Program mStretch;
