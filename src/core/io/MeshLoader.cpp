@@ -985,7 +985,16 @@ Rig buildRig(const tinygltf::Model& model, const GltfReader& reader,
         }
     }
 
-    // Morph targets: dense deltas, transformed like the vertices were.
+    // Morph targets: dense deltas, transformed like the vertices were. Bounded before any
+    // is allocated: a hostile file with many vertices and targets would otherwise ask for
+    // hundreds of GiB (2^24 vertex-targets: 32 targets of 512 Ki vertices, 0.6 GiB here).
+    size_t targetCount = 0;
+    for (const PrimitiveRecord& r : records) targetCount += r.prim->targets.size();
+    if (targetCount > 0 && double(targetCount) * double(vertexCount) > double(1 << 24))
+        throw Error(
+            "{}: {} morph targets over {} vertices need {} vertex deltas, more than dermis takes "
+            "({})",
+            file, targetCount, vertexCount, double(targetCount) * double(vertexCount), 1 << 24);
     for (const PrimitiveRecord& r : records) {
         const glm::dmat3 linear(r.world);
         const glm::dmat3 normalMatrix = glm::inverseTranspose(linear);

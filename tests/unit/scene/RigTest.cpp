@@ -234,3 +234,27 @@ TEST(RigLoading, FuzzSeedFixturesLoad) {
     EXPECT_TRUE(io::loadMesh(skinned).rig);
     EXPECT_TRUE(io::loadMesh(morph).rig);
 }
+
+// Morph deltas are dense (targets × vertices): a small file that claims many of both (zero
+// accessors without buffer views cost no bytes) is refused before anything is allocated.
+TEST(RigLoading, HugeMorphTargetCountsAreRefusedBeforeAllocation) {
+    const auto dir = test::scratchDir("RigLoadingHugeMorph");
+    test::GltfBuilder b;
+    b.floats({0, 0, 0}, "VEC3");  // a buffer with bytes (an empty data: URI does not parse)
+    auto zeros = [&b](const char* type) {
+        b.doc["accessors"].push_back({{"componentType", 5126}, {"count", 1 << 20}, {"type", type}});
+        return int(b.doc["accessors"].size()) - 1;
+    };
+    nlohmann::json targets = nlohmann::json::array();
+    for (int t = 0; t < 17; ++t) targets.push_back({{"POSITION", zeros("VEC3")}});
+    const int mesh = b.addMesh({{"primitives",
+                                 {{{"attributes",
+                                    {{"POSITION", zeros("VEC3")},
+                                     {"NORMAL", zeros("VEC3")},
+                                     {"TEXCOORD_0", zeros("VEC2")}}},
+                                   {"targets", targets}}}}});
+    const auto path = b.write(dir / "huge-morph.gltf", {b.addNode({{"mesh", mesh}})});
+    const std::string msg = test::thrownMessage([&] { io::loadMesh(path); });
+    EXPECT_NE(msg.find("17 morph targets over 1048576 vertices"), std::string::npos) << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+}
