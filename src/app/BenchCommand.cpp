@@ -25,6 +25,7 @@ struct BenchOptions {
     int width = 0, height = 0;
     std::string json;
     std::vector<std::string> overrides;
+    bool animation = false;
 };
 
 double median(std::vector<double> v) {
@@ -52,15 +53,30 @@ int runBench(const BenchOptions& o) {
         for (int i = 0; i < o.warmup; ++i) rendererPtr->render(&timer);
     });
     Renderer& renderer = *rendererPtr;
+    // --animation: the measured frames sample the scene's animation across one play of its
+    // longest clip, so every frame deforms its meshes and recomputes their stretch chains.
+    double clipSeconds = 0.0;
+    int deforming = 0;
+    for (size_t i = 0; i < loaded.scene.objects.size(); ++i) {
+        const double s = sceneSecondsPerClip(renderer.deformation(i));
+        clipSeconds = std::max(clipSeconds, s);
+        deforming += s > 0.0;
+    }
+    if (o.animation && deforming == 0)
+        throw Error(
+            "bench --animation: no object of the scene plays an animation (objects[].animation "
+            "with a clip and a speed other than 0)");
     std::vector<std::string> order;
-    std::map<std::string, std::vector<double>> samples;
+    std::map<std::string, std::vector<double>> samples, cpuSamples;
     std::vector<double> totals;
     for (int f = 0; f < o.frames; ++f) {
+        if (o.animation) renderer.setTime(clipSeconds * (f + 0.5) / o.frames);
         renderer.render(&timer);
         double total = 0.0;
         for (const auto& s : timer.frame()) {
             if (!samples.count(s.pass)) order.push_back(s.pass);
             samples[s.pass].push_back(s.ms());
+            cpuSamples[s.pass].push_back(s.cpuMs);
             total += s.ms();
         }
         totals.push_back(total);
@@ -75,16 +91,23 @@ int runBench(const BenchOptions& o) {
     std::printf("renderer: %s\n", context->rendererName().c_str());
     std::printf("output %dx%d, irradiance %d², shadow %d², %d frames after %d warm-up; %s\n\n",
                 r.width, r.height, r.irradianceSize, r.shadowSize, o.frames, o.warmup, clock);
-    std::printf("%-24s %10s %10s %10s %7s\n", "pass", "median ms", "min ms", "max ms", "share");
+    if (o.animation)
+        std::printf(
+            "animation: %d deforming object%s, %d frames across %.3f s (deform and "
+            "stretch recomputed every frame)\n\n",
+            deforming, deforming == 1 ? "" : "s", o.frames, clipSeconds);
+    std::printf("%-24s %10s %10s %10s %7s %10s\n", "pass", "median ms", "min ms", "max ms", "share",
+                "wall ms");
     const double totalMedian = median(totals);
     nlohmann::json passes = nlohmann::json::array();
     for (const auto& name : order) {
         const auto& v = samples[name];
         const double m = median(v);
-        std::printf("%-24s %10.3f %10.3f %10.3f %6.1f%%\n", name.c_str(), m,
+        const double wall = median(cpuSamples[name]);
+        std::printf("%-24s %10.3f %10.3f %10.3f %6.1f%% %10.3f\n", name.c_str(), m,
                     *std::min_element(v.begin(), v.end()), *std::max_element(v.begin(), v.end()),
-                    totalMedian > 0 ? 100.0 * m / totalMedian : 0.0);
-        passes.push_back({{"name", name}, {"ms", m}});
+                    totalMedian > 0 ? 100.0 * m / totalMedian : 0.0, wall);
+        passes.push_back({{"name", name}, {"ms", m}, {"wall_ms", wall}});
     }
     std::printf("%-24s %10.3f\n", "total", totalMedian);
     std::printf("%-24s %10.3f   (once per UV layout, when the scene is set: stretch chains)\n",
@@ -134,9 +157,14 @@ void registerBenchCommand(CLI::App& root, CommandAction& action) {
         ->check(CLI::Range(1, 16384));
     cmd->add_option("--height", opts->height, "Output height in pixels (overrides render.height)")
         ->check(CLI::Range(1, 16384));
-    cmd->add_option("--json", opts->json,
-                    "Also write {renderer, width, height, frames, passes: [{name, ms}], total_ms, "
-                    "layout_ms, peak_rss_mib, uv_targets_mib} to FILE");
+    cmd->add_option(
+        "--json", opts->json,
+        "Also write {renderer, width, height, frames, passes: [{name, ms, wall_ms}], total_ms, "
+        "layout_ms, peak_rss_mib, uv_targets_mib} to FILE");
+    cmd->add_flag("--animation", opts->animation,
+                  "Measure over the scene's animation: the N frames sample one play of its\n"
+                  "longest clip, so each deforms the animated meshes (pass \"deform\") and\n"
+                  "recomputes their stretch chains (pass \"stretch\")");
     addSetOption(cmd, opts->overrides);
     cmd->callback([&action, opts] { action = [opts] { return runBench(*opts); }; });
 }

@@ -19,8 +19,12 @@ void PassTimer::end() {
             .count();
     GLuint64 ns = 0;
     glGetQueryObjectui64v(mQuery.id(), GL_QUERY_RESULT, &ns);
-    const double gpuMs = double(ns) * 1e-6;
+    double gpuMs = double(ns) * 1e-6;
     if (gpuMs > 0.0) mGpuTimersWork = true;
+    // The wall-clock time between two glFinish calls bounds the GPU time from above; llvmpipe
+    // reports far more for passes that read back (the stretch pass) and 0 for compute work:
+    // then the wall-clock time stands in.
+    if (gpuMs > cpuMs) gpuMs = cpuMs;
     for (auto& s : mFrame) {
         if (s.pass == mCurrent) {
             s.gpuMs += gpuMs;

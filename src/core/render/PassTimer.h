@@ -1,7 +1,9 @@
 #pragma once
 // Per-pass timing for `dermis bench` and the viewer. GL timer queries where the driver
 // implements them; where they return 0 (llvmpipe), CPU time around glFinish, which
-// serialises the pipeline but measures the same work (README §Commands).
+// serialises the pipeline but measures the same work (README §Commands). A query result
+// above that CPU time (impossible; llvmpipe returns such values for passes that read back)
+// is replaced by the CPU time.
 #include <chrono>
 #include <map>
 #include <string>
