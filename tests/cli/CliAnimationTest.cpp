@@ -13,10 +13,9 @@ std::string trace(const dermis::test::CommandResult& r) {
 
 nlohmann::json morphPlaneScene(const fs::path& dir) {
     auto doc = planeScene();
-    doc["objects"][0] = {
-        {"mesh", dermis::test::writeMorphPlane(dir / "plane.gltf", 4).string()},
-        {"material", "skin"},
-        {"animation", {{"clip", "stretch"}, {"speed", 1}, {"loop", false}}}};
+    doc["objects"][0] = {{"mesh", dermis::test::writeMorphPlane(dir / "plane.gltf", 4).string()},
+                         {"material", "skin"},
+                         {"animation", {{"clip", "stretch"}, {"speed", 1}, {"loop", false}}}};
     return doc;
 }
 }  // namespace
@@ -24,8 +23,8 @@ nlohmann::json morphPlaneScene(const fs::path& dir) {
 TEST(CliAnimation, FramesWriteANumberedSequenceWithProgress) {
     const fs::path dir = testDir();
     writeScene(dir / "anim.json", morphPlaneScene(dir));
-    const auto r = runDermis("render " + q(dir / "anim.json") + " --frames 3 --fps 4 --time 0.25 --out " +
-                             q(dir / "f_%03d.png"));
+    const auto r = runDermis("render " + q(dir / "anim.json") +
+                             " --frames 3 --fps 4 --time 0.25 --out " + q(dir / "f_%03d.png"));
     ASSERT_EQ(r.exitCode, 0) << trace(r);
     for (const char* f : {"f_000.png", "f_001.png", "f_002.png"})
         EXPECT_TRUE(fs::exists(dir / f)) << f << trace(r);
@@ -48,7 +47,8 @@ TEST(CliAnimation, SequenceNamesNeedOneFrameNumber) {
 TEST(CliAnimation, BenchOverTheAnimationListsDeformAndStretch) {
     const fs::path dir = testDir();
     writeScene(dir / "anim.json", morphPlaneScene(dir));
-    const auto r = runDermis("bench " + q(dir / "anim.json") + " --animation --frames 3 --warmup 1");
+    const auto r =
+        runDermis("bench " + q(dir / "anim.json") + " --animation --frames 3 --warmup 1");
     ASSERT_EQ(r.exitCode, 0) << trace(r);
     EXPECT_NE(r.out.find("\ndeform "), std::string::npos) << trace(r);
     EXPECT_NE(r.out.find("\nstretch "), std::string::npos) << trace(r);
