@@ -875,6 +875,7 @@ Rig buildRig(const tinygltf::Model& model, const GltfReader& reader,
     rig.weights.assign(vertexCount, glm::vec4(1, 0, 0, 0));
     std::vector<int> skinBase(model.skins.size(), -1);
     std::unordered_map<int, uint32_t> rigidEntry;
+    int staticEntry = -1;
     for (const PrimitiveRecord& r : records) {
         if (r.skin < 0) continue;
         if (size_t(r.skin) >= model.skins.size())
@@ -942,6 +943,23 @@ Rig buildRig(const tinygltf::Model& model, const GltfReader& reader,
                 "weights per vertex",
                 file, r.node);
         const int jIndex = attribute(p, "JOINTS_0"), wIndex = attribute(p, "WEIGHTS_0");
+        if (jIndex < 0 && wIndex < 0) {
+            // glTF requires both on a skinned primitive; without either, the vertices stay in
+            // the bind pose (as dermis always took skinned meshes): a palette entry that
+            // never moves (node −1).
+            if (staticEntry < 0) {
+                if (rig.palette.size() + 1 > size_t(kMaxJoints))
+                    throw Error(
+                        "{}: the mesh needs more than {} joints, more than the GPU "
+                        "deformation supports",
+                        file, kMaxJoints);
+                staticEntry = int(rig.palette.size());
+                rig.palette.push_back({-1, glm::mat4(1.0f)});
+            }
+            for (uint32_t v = 0; v < r.count; ++v)
+                rig.joints[r.base + v] = glm::uvec4(uint32_t(staticEntry));
+            continue;
+        }
         if (jIndex < 0 || wIndex < 0)
             throw Error("{}: node {} is skinned but its primitive has no {}", file, r.node,
                         jIndex < 0 ? "JOINTS_0" : "WEIGHTS_0");

@@ -130,7 +130,8 @@ RigFrame evaluateRig(const Rig& rig, const RigPose& pose) {
     RigFrame f;
     f.jointMatrices.reserve(rig.palette.size());
     for (const JointRef& j : rig.palette)
-        f.jointMatrices.push_back(global[size_t(j.node)] * j.inverseBind);
+        f.jointMatrices.push_back(j.node >= 0 ? global[size_t(j.node)] * j.inverseBind
+                                              : j.inverseBind);  // −1: never moves
     f.morphWeights.reserve(rig.morphs.size());
     for (const MorphTarget& m : rig.morphs) {
         const auto& w = pose.weights[size_t(m.node)];

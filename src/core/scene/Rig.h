@@ -47,7 +47,7 @@ struct RigNode {
 };
 
 struct JointRef {
-    int node = -1;
+    int node = -1;  // −1: a static entry (skinned primitives without JOINTS_0/WEIGHTS_0)
     glm::mat4 inverseBind{1.0f};
 };
 

@@ -42,7 +42,10 @@ const char* kEveryKey = R"({
   "environment_rotation_deg": 90,
   "objects": [
     {"mesh": "mesh/head.glb", "transform": {"translate": [1, 2, 3], "rotate_deg": [0, 90, 0],
-                                             "scale": [1, 2, 3]}, "material": "lips", "flip_v": true},
+                                             "scale": [1, 2, 3]}, "material": "lips", "flip_v": true,
+     "animation": {"clip": "walk", "time": 0.5, "speed": 2, "loop": false},
+     "pose": [{"joint": "elbow", "rotate_deg": [10, 0, 0], "translate": [0, 1, 0]}],
+     "morph_weights": [0.25, 1]},
     {"mesh": "builtin:sphere", "transform": {"scale": 2}}
   ],
   "materials": {
@@ -147,6 +150,17 @@ TEST(SceneParse, EveryKeyIsRead) {
     EXPECT_FLOAT_EQ(s.environmentRotationDeg, 90.0f);
     EXPECT_TRUE(s.objects[0].flipV);
     EXPECT_FALSE(s.objects[1].flipV);
+    EXPECT_EQ(s.objects[0].animation.clip, "walk");
+    EXPECT_DOUBLE_EQ(s.objects[0].animation.time, 0.5);
+    EXPECT_DOUBLE_EQ(s.objects[0].animation.speed, 2.0);
+    EXPECT_FALSE(s.objects[0].animation.loop);
+    ASSERT_EQ(s.objects[0].pose.size(), 1u);
+    EXPECT_EQ(s.objects[0].pose[0].joint, "elbow");
+    expectVec(s.objects[0].pose[0].rotateDeg, 10, 0, 0);
+    expectVec(s.objects[0].pose[0].translate, 0, 1, 0);
+    EXPECT_EQ(s.objects[0].morphWeights, (std::vector<float>{0.25f, 1.0f}));
+    EXPECT_TRUE(s.objects[1].animation.clip.empty());
+    EXPECT_TRUE(s.objects[1].animation.loop);
     {
         const MaterialDesc& skin = s.materials.at("skin");
         EXPECT_TRUE(skin.roughnessMap.ends_with("maps/r.png"));
