@@ -272,3 +272,29 @@ TEST_F(GpuTest, BentCylinderLightingMatchesItsAnalyticNormal) {
     EXPECT_LE(worstUpper, 0.02 * albedo);
     EXPECT_LE(worstLower, 0.02 * albedo);
 }
+
+// setScene's path for a changed pose (no re-upload: objects[].morph_weights edited) gives
+// the deformed mesh and stretch chain a fresh renderer builds for the same scene.
+TEST_F(GpuTest, PoseEditsInSetSceneMatchAFreshRenderer) {
+    const auto dir = test::scratchDir("DeformSetScenePath");
+    auto doc = test::flatPlaneScene(8, 64);
+    doc["objects"][0] = {{"mesh", test::writeMorphPlane(dir / "plane.gltf").string()},
+                         {"material", "skin"},
+                         {"morph_weights", {0.0}}};
+    doc["materials"]["skin"]["profile"] = "gpu-gems-3";
+    Renderer edited(parseScene(doc, {}), library());
+    edited.render();
+    doc["objects"][0]["morph_weights"] = {0.8};
+    edited.setScene(parseScene(doc, {}));
+    edited.render();
+    Renderer fresh(parseScene(doc, {}), library());
+    fresh.render();
+    const Errors e = compare(readDeformed(edited, 0), cpuReference(fresh, 0));
+    EXPECT_LE(e.position, 1e-4 * e.diagonal);
+    const UvTargets* a = edited.uvTargets(0);
+    const UvTargets* b = fresh.uvTargets(0);
+    ASSERT_TRUE(a && b);
+    ASSERT_EQ(a->stretch.size(), b->stretch.size());
+    for (size_t k = 0; k < a->stretch.size(); ++k)
+        EXPECT_EQ(a->stretch[k].readFloat(2), b->stretch[k].readFloat(2)) << "stretch level " << k;
+}
