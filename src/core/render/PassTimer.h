@@ -2,7 +2,9 @@
 // Per-pass timing for `dermis bench` and the viewer. Two modes:
 //  - Stall (bench): each pass between glFinish calls, with a GL timer query; where the
 //    driver's queries return 0 (llvmpipe), CPU time around glFinish, which serialises the
-//    pipeline but measures the same work (README §Commands). frame() is the current frame.
+//    pipeline but measures the same work (README §Commands). A query result above that CPU
+//    time (impossible; llvmpipe returns such values for passes that read back) is replaced
+//    by the CPU time. frame() is the current frame.
 //  - Ring (viewer): no glFinish; each frame's queries go into one of kRingFrames slots and
 //    are read back kRingFrames - 1 frames later, when GL_QUERY_RESULT_AVAILABLE says they
 //    are done, so reading never waits on the GPU. frame() is then the newest frame whose
