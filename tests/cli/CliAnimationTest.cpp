@@ -60,3 +60,36 @@ TEST(CliAnimation, BenchOverTheAnimationListsDeformAndStretch) {
     EXPECT_NE(bad.err.find("no object of the scene plays an animation"), std::string::npos)
         << trace(bad);
 }
+
+// The demo scenes: scenes/hand.json renders as shipped; scenes/head-cheeks.json renders
+// with the mesh tools/add-cheek-morph.py writes (the tool is the only source of that asset,
+// so it runs here, not only by hand), and the cheeks move between t = 0 and t = 1.
+TEST(CliAnimation, DemoScenesRenderAndTheCheekMorphToolFeedsItsScene) {
+    const auto head = dermis::test::findAssetDir("lee-perry-smith/LeePerrySmith.glb");
+    const auto hand = dermis::test::findAssetDir("generic-hand/right.glb");
+    if (!head || !hand) GTEST_SKIP() << "the head or hand assets are not on DERMIS_ASSET_PATH";
+    if (std::system("python3 --version > /dev/null 2>&1") != 0) GTEST_SKIP() << "no python3";
+    const fs::path dir = testDir();
+    const std::string small =
+        " --width 48 --height 48 --set render.irradiance_size=128 --set render.shadow_size=256";
+    const fs::path src = DERMIS_SOURCE_DIR;
+    const auto handRun = runDermis("render " + q(src / "scenes" / "hand.json") + " --out " +
+                                   q(dir / "hand.png") + small);
+    ASSERT_EQ(handRun.exitCode, 0) << trace(handRun);
+
+    const fs::path assets = dir / "assets";
+    fs::create_directories(assets);
+    const std::string tool = "python3 " + q(src / "tools" / "add-cheek-morph.py") + " " +
+                             q(*head / "lee-perry-smith" / "LeePerrySmith.glb") + " " +
+                             q(assets / "lee-perry-smith-puffed.glb") + " > /dev/null";
+    ASSERT_EQ(std::system(tool.c_str()), 0) << tool;
+    ScopedEnv env("DERMIS_ASSET_PATH", head->string() + ":" + assets.string());
+    const std::string scene = q(src / "scenes" / "head-cheeks.json");
+    for (const char* t : {"0", "1"}) {
+        const auto r = runDermis("render " + scene + " --time " + t + " --out " +
+                                 q(dir / (std::string("cheeks-") + t + ".png")) + small);
+        ASSERT_EQ(r.exitCode, 0) << t << trace(r);
+    }
+    EXPECT_NE(readAll(dir / "cheeks-0.png"), readAll(dir / "cheeks-1.png"))
+        << "the morph target must change the head";
+}
