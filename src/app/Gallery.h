@@ -106,7 +106,8 @@ Transmitted transmitted(const io::Image8& a, const io::Image8& b);
 // Percent of object pixels whose luma is lower in `a` than in `b` by more than 4 levels.
 double darkerPercent(const io::Image8& a, const io::Image8& b);
 
-// Box-filtered thumbnail no larger than maxSide on its longer side (RGB).
+// Box-filtered thumbnail no larger than maxSide on its longer side: any channel count in
+// (RGBA panels, RGB difference images), RGB out.
 io::Image8 thumbnail(const io::Image8& image, int maxSide);
 
 // ---- output --------------------------------------------------------------------------

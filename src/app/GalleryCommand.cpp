@@ -89,18 +89,6 @@ private:
     bool mQuiet, mTty;
 };
 
-io::Image8 rgbOf(const io::Image8& image) {
-    if (image.channels == 3) return image;
-    io::Image8 out{image.width, image.height, 3, {}};
-    const size_t n = size_t(image.width) * image.height;
-    out.pixels.resize(n * 3);
-    for (size_t i = 0; i < n; ++i)
-        for (int c = 0; c < 3; ++c)
-            out.pixels[i * 3 + size_t(c)] =
-                image.pixels[i * size_t(image.channels) + size_t(std::min(c, image.channels - 1))];
-    return out;
-}
-
 std::string profileText(const physics::FitResult& fit) {
     return profileJson(fit.gaussians).dump();
 }
@@ -233,7 +221,7 @@ int runGallery(const GalleryOptions& o, const std::string& invocation) {
     for (const auto& s : baseline) baselineText += "--set " + shellQuote(s) + "\n";
     for (const auto& s : o.overrides) userText += "--set " + shellQuote(s) + "\n";
 
-    auto context_ = platform::createHeadlessContext();
+    auto glContext = platform::createHeadlessContext();
     gl::ShaderLibrary library;
     std::unique_ptr<Renderer> renderer;
     Progress progress(panelCount, o.quiet);
@@ -241,7 +229,11 @@ int runGallery(const GalleryOptions& o, const std::string& invocation) {
     std::vector<RowResult> results;
     // Renders of each configuration (scene + assignments), to check that equal
     // configurations give equal bytes however the renderer got there.
-    std::map<std::string, std::vector<const io::Image8*>> byConfiguration;
+    struct RenderedPanel {
+        std::string configuration;  // scene + every assignment, one per line
+        size_t panel, row;          // into results
+    };
+    std::vector<RenderedPanel> configurations;
     std::string baselineKey;
     results.reserve(renderRows.size());
     for (const Row* row : renderRows) {
@@ -280,6 +272,7 @@ int runGallery(const GalleryOptions& o, const std::string& invocation) {
                 std::string key = sceneShown;
                 for (const auto& s : sets) key += "\n" + s;
                 if (p.knob.empty() && p.scene.empty()) baselineKey = key;
+                configurations.push_back({key, result.panels.size(), results.size()});
             }
             result.panels.push_back(std::move(panel));
             progress.step(fmt::format("row {} {}", row->number, p.letter));
@@ -361,17 +354,9 @@ int runGallery(const GalleryOptions& o, const std::string& invocation) {
 
     // Equal configurations rendered on different paths must agree (setScene from any
     // previous panel vs any other).
-    for (const RowResult& r : results)
-        for (size_t i = 0; i < r.panels.size(); ++i) {
-            const Panel& p = r.row->panels[i];
-            if (p.fitCount > 0) continue;
-            std::string key = p.scene.empty() ? sceneText : p.scene;
-            std::vector<std::string> sets = baseline;
-            sets.insert(sets.end(), o.overrides.begin(), o.overrides.end());
-            sets.insert(sets.end(), p.knob.begin(), p.knob.end());
-            for (const auto& s : sets) key += "\n" + s;
-            byConfiguration[key].push_back(&r.panels[i].image);
-        }
+    std::map<std::string, std::vector<const io::Image8*>> byConfiguration;
+    for (const RenderedPanel& c : configurations)
+        byConfiguration[c.configuration].push_back(&results[c.row].panels[c.panel].image);
     bool identical = true;
     for (const auto& [key, images] : byConfiguration)
         for (const io::Image8* img : images)
@@ -381,7 +366,7 @@ int runGallery(const GalleryOptions& o, const std::string& invocation) {
     PageInfo info;
     info.title = "dermis gallery";
     info.scene = sceneText;
-    info.renderer = context_->rendererName();
+    info.renderer = glContext->rendererName();
     info.baseline = baselineText;
     info.userSets = userText;
     info.sizePx = o.size;
@@ -429,11 +414,7 @@ int runGallery(const GalleryOptions& o, const std::string& invocation) {
     for (const Row* p : pending)
         record["pending"].push_back(
             {{"number", p->number}, {"title", p->title}, {"why", p->pending}});
-    // Rebuild the panels' RGB copies for the sheet (thumbnails take RGB).
-    std::vector<RowResult> sheetRows = results;
-    for (RowResult& r : sheetRows)
-        for (PanelResult& p : r.panels) p.image = rgbOf(p.image);
-    io::writePng(outDir / "sheet.png", contactSheet(sheetRows, pending, 128));
+    io::writePng(outDir / "sheet.png", contactSheet(results, pending, 128));
     writeText("gallery.json", record.dump(2) + "\n");
     writeText("index.html", indexHtml(info, results, pending));
 
@@ -474,13 +455,12 @@ void registerGalleryCommand(CLI::App& root, CommandAction& action) {
                     "for row 14)");
     addSetOption(cmd, opts->overrides);
     cmd->add_flag("--quiet,-q", opts->quiet, "No progress bar and no summary");
-    cmd->callback([&action, opts, cmd] {
+    cmd->callback([&action, opts] {
         std::string invocation = "dermis gallery --out " + shellQuote(opts->out) + " --size " +
                                  std::to_string(opts->size);
         if (!opts->only.empty()) invocation += " --only " + shellQuote(opts->only);
         if (!opts->scene.empty()) invocation += " --scene " + shellQuote(opts->scene);
         for (const auto& s : opts->overrides) invocation += " --set " + shellQuote(s);
-        (void)cmd;
         action = [opts, invocation] { return runGallery(*opts, invocation); };
     });
 }

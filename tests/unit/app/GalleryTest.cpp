@@ -62,6 +62,18 @@ TEST(GalleryRows, EveryRowOfSpecSection9InOrderWithItsPanels) {
     for (int n = 1; n <= 16; ++n) EXPECT_TRUE(all[size_t(n - 1)].pending.empty()) << n;
 }
 
+TEST(GalleryRows, RowSixteenZoomsOnlyAPerspectiveCamera) {
+    RowContext c = headContext();
+    auto zooms = [](const Row& row) {
+        for (const auto& s : row.panels[0].knob)
+            if (s.rfind("camera.fov_y_deg=", 0) == 0) return true;
+        return false;
+    };
+    EXPECT_TRUE(zooms(rows(c)[15]));
+    c.perspective = false;
+    EXPECT_FALSE(zooms(rows(c)[15])) << "an orthographic camera has no field of view to narrow";
+}
+
 TEST(GalleryRows, RowEightIsPendingWithoutPaintedSpecularMaps) {
     RowContext c = headContext();
     c.hasPaintedSpecular = false;
@@ -198,8 +210,9 @@ TEST(GalleryPage, ReferencesEveryImageAndListsPendingRows) {
     const std::vector<Row> all = rows(headContext());
     RowResult r;
     r.row = &all[0];
-    r.panels = {{"row01-a.png", "dermis render a", solid(4, 4, 1, 2, 3)},
-                {"row01-b.png", "dermis render b", solid(4, 4, 1, 2, 3)}};
+    // RGBA panels as the renderer reads them back, an RGB difference image.
+    r.panels = {{"row01-a.png", "dermis render a", solid(4, 4, 1, 2, 3, 4)},
+                {"row01-b.png", "dermis render b", solid(4, 4, 200, 100, 50, 4)}};
     r.differenceFile = "row01-diff.png";
     r.differenceImage = solid(4, 4, 0, 0, 0);
     r.differenceScale = 8;
@@ -214,6 +227,11 @@ TEST(GalleryPage, ReferencesEveryImageAndListsPendingRows) {
     const io::Image8 sheet = contactSheet({r}, {&all[16]}, 32);
     EXPECT_EQ(sheet.channels, 3);
     EXPECT_GT(sheet.width, 3 * 32);
+    // Panel B's colour reaches the sheet (its 4×4 thumbnail sits centred in its cell).
+    bool found = false;
+    for (size_t i = 0; i + 2 < sheet.pixels.size(); i += 3)
+        found |= sheet.pixels[i] == 200 && sheet.pixels[i + 1] == 100 && sheet.pixels[i + 2] == 50;
+    EXPECT_TRUE(found);
 }
 
 }  // namespace
