@@ -74,7 +74,7 @@ int runRender(const RenderOptions& o) {
         throw Error("{}: output must end in .png (sRGB) or .exr (linear radiance)", o.out);
     if (!std::isfinite(o.time)) throw Error("--time: expected a finite number of seconds");
     const bool sequence = o.frames > 1;
-    if (sequence) frameName(o.out, 0);  // checks the pattern before anything renders
+    // frameName checks the pattern before anything renders.
     checkOutputFolder(sequence ? std::filesystem::path(frameName(o.out, 0)) : out);
 
     std::vector<std::string> overrides = o.overrides;

@@ -295,6 +295,9 @@ void Viewer::loadSceneFile(const fs::path& file, const std::vector<std::string>&
         reportError(fmt::format("{} (the previous scene keeps rendering)", e.what()));
     } catch (const fs::filesystem_error& e) {
         reportError(fmt::format("{}: {}", file.string(), e.what()));
+    } catch (const std::exception& e) {
+        // Reached from GLFW's C drop callback: nothing may escape (a crash), as applyDoc.
+        reportError(fmt::format("{}: {}", file.string(), e.what()));
     }
 }
 
@@ -321,7 +324,6 @@ void Viewer::openFile(const std::string& path) {
         return;
     }
     if (ext == ".glb" || ext == ".gltf" || ext == ".obj") {
-        if (mDoc["objects"].empty()) mDoc["objects"].push_back(json::object());
         mDoc["objects"][0]["mesh"] = fs::absolute(path).string();
     } else if (ext == ".hdr") {
         mDoc["environment"] = fs::absolute(path).string();

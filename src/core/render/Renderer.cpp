@@ -198,7 +198,8 @@ bool Renderer::isViewOnlyChange(const Scene& a, const Scene& b) {
 void Renderer::apply(const Scene& old, bool first) {
     // Conservative: anything but a view-only change (or an error below, which restores the
     // previous scene with a full apply) re-runs the view-independent passes.
-    mUvDirty = mUvDirty || first || !isViewOnlyChange(old, mScene);
+    const bool viewOnly = !first && isViewOnlyChange(old, mScene);
+    mUvDirty = mUvDirty || !viewOnly;
     std::string why;
     const auto view = parseView(mScene.render.view, &why);
     if (!view) throw Error("render.view: {}", why);
@@ -243,9 +244,14 @@ void Renderer::apply(const Scene& old, bool first) {
         uploadScene();
         return;
     }
-    const std::vector<ObjectDeformation> oldDeform = mDeform;
-    resolveDeformations();
-    const bool deformChanged = oldDeform != mDeform;
+    // A view-only change leaves every object's animation, pose and morph weights as they
+    // were: no need to re-pose the rigs (16 CPU deformations each for the bounds) per orbit.
+    bool deformChanged = false;
+    if (!viewOnly) {
+        const std::vector<ObjectDeformation> oldDeform = mDeform;
+        resolveDeformations();
+        deformChanged = oldDeform != mDeform;
+    }
     if (old.environment != scene.environment ||
         old.environmentIntensity != scene.environmentIntensity ||
         old.environmentRotationDeg != scene.environmentRotationDeg)
