@@ -238,17 +238,21 @@ bool SceneEditor::drawValue(json& v, const SceneKeyDoc& key, const std::string& 
             changed = true;
         }
     } else if (v.is_number() && key.type == "integer") {
-        int x = v.get<int>();
+        const auto dragged = mDraggedInt.find(path);
+        int x = dragged != mDraggedInt.end() ? dragged->second : v.get<int>();
         const int lo = b.lo > -DBL_MAX ? int(b.lo) : INT32_MIN / 2;
         const int hi = b.hi < DBL_MAX ? int(b.hi) : INT32_MAX / 2;
         ImGui::DragInt(name.c_str(), &x, std::max(1.0f, float(hi - lo) / 2000.0f), lo, hi, "%d",
                        ImGuiSliderFlags_AlwaysClamp);
-        // Sizes reallocate targets: applied when the drag or the typing ends.
-        if (ImGui::IsItemDeactivatedAfterEdit() && x != v.get<int>()) {
-            v = x;
-            changed = true;
-        } else if (ImGui::IsItemActive() && x != v.get<int>()) {
-            v = x;  // shown while dragging, applied on release
+        // Sizes reallocate targets: shown while dragging, applied when the drag or the
+        // typing ends.
+        if (ImGui::IsItemActive()) mDraggedInt[path] = x;
+        if (ImGui::IsItemDeactivated()) {
+            mDraggedInt.erase(path);
+            if (x != v.get<int>()) {
+                v = x;
+                changed = true;
+            }
         }
     } else if (v.is_number()) {
         double x = v.get<double>();

@@ -38,6 +38,9 @@ private:
                    const std::string& path);
     std::map<std::string, const SceneKeyDoc*> mByPattern;
     std::map<std::string, std::vector<const SceneKeyDoc*>> mChildren;  // by parent pattern
+    // An integer being dragged, by path: the document is rebuilt every frame and the value
+    // is applied only on release, so the drag must carry its own value between frames.
+    std::map<std::string, int> mDraggedInt;
 };
 
 }  // namespace dermis::viewer
