@@ -125,6 +125,18 @@ int runBench(const BenchOptions& o) {
     const double peakMiB = double(usage.ru_maxrss) / 1024.0;
     const double uvMiB = double(renderer.uvTargetBytes()) / double(1 << 20);
     std::printf("peak host memory %.1f MiB; UV-space targets %.1f MiB\n", peakMiB, uvMiB);
+    // The first diffusing object's LOD and culling, as the last frame used them.
+    int lodSize = 0;
+    double shaded = 1.0;
+    for (size_t i = 0; i < loaded.scene.objects.size(); ++i) {
+        if (!renderer.uvTargets(i)) continue;
+        const Renderer::CullStats c = renderer.cullStats(i);
+        lodSize = c.lodSizeTexels;
+        shaded = c.shadedFraction;
+        std::printf("object %zu: irradiance LOD %d², %.1f%% of its covered texels shaded\n", i,
+                    c.lodSizeTexels, 100.0 * c.shadedFraction);
+        break;
+    }
     if (!o.json.empty()) {
         nlohmann::json doc = {{"renderer", context->rendererName()},
                               {"width", r.width},
@@ -136,7 +148,9 @@ int runBench(const BenchOptions& o) {
                               {"total_ms", totalMedian},
                               {"layout_ms", renderer.layoutMs()},
                               {"peak_rss_mib", peakMiB},
-                              {"uv_targets_mib", uvMiB}};
+                              {"uv_targets_mib", uvMiB},
+                              {"lod_size", lodSize},
+                              {"shaded_fraction", shaded}};
         const std::string text = doc.dump(2) + "\n";
         io::writeFileAtomic(
             o.json,

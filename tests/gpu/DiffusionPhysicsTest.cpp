@@ -56,6 +56,7 @@ std::vector<glm::vec3> combinedRow(const Renderer& r, const physics::GaussianSum
 struct EdgeCase {
     const char* name;
     physics::GaussianSum profile;
+    int lod = 0;  // render.lod on; the output size makes the renderer choose 512 >> lod texels
 };
 
 class EdgeResponse : public GpuTest, public ::testing::WithParamInterface<EdgeCase> {};
@@ -64,12 +65,17 @@ class EdgeResponse : public GpuTest, public ::testing::WithParamInterface<EdgeCa
 // into Σ_i w_i Φ(x/σ_i) per channel: the edge-spread function of the profile. The
 // plane is 100 mm wide over 512 texels (0.195 mm/texel), so the widest book term
 // (σ = 2.72 mm = 14 texels) fits ±4σ on each side of the centre edge.
+// At every LOD (render.lod, culling on): the plane spans the view, so an output of N pixels
+// asks for N texels across and the renderer picks the LOD of 512 >> lod texels, with its
+// own level plan.
 TEST_P(EdgeResponse, MatchesSumOfGaussians) {
     const EdgeCase& c = GetParam();
-    const int size = 512;
+    const int fullSize = 512;
     const auto dir = test::scratchDir(std::string("EdgeResponse_") + c.name);
-    auto doc = test::flatPlaneScene(16, size);
-    doc["materials"]["skin"]["albedo"] = writeEdgeAlbedo(dir, size).string();
+    auto doc = test::flatPlaneScene(fullSize >> c.lod, fullSize);
+    doc["render"]["lod"] = true;
+    doc["render"]["culling"] = true;
+    doc["materials"]["skin"]["albedo"] = writeEdgeAlbedo(dir, fullSize).string();
     doc["materials"]["skin"]["mix"] = 1.0;
     nlohmann::json gaussians = nlohmann::json::array();
     for (const auto& t : c.profile.terms)
@@ -78,6 +84,8 @@ TEST_P(EdgeResponse, MatchesSumOfGaussians) {
     doc["materials"]["skin"]["profile"] = {{"gaussians", gaussians}};
     Renderer r(parseScene(doc, {}), library());
     r.render();
+    const int size = r.uvTargets(0)->sizeTexels;
+    ASSERT_EQ(size, fullSize >> c.lod) << "the LOD the output size asks for";
     const auto row = combinedRow(r, c.profile, size / 2);
     const double mmPerTexel = 100.0 / size;
     const auto normalized = c.profile.normalizedToWhite();
@@ -109,5 +117,12 @@ TEST_P(EdgeResponse, MatchesSumOfGaussians) {
 INSTANTIATE_TEST_SUITE_P(
     Profiles, EdgeResponse,
     ::testing::Values(EdgeCase{"gpu_gems_3", physics::gpuGems3SkinProfile()},
-                      EdgeCase{"single_gaussian", physics::GaussianSum{{{1.0, {1.0, 1.0, 1.0}}}}}),
+                      EdgeCase{"single_gaussian", physics::GaussianSum{{{1.0, {1.0, 1.0, 1.0}}}}},
+                      EdgeCase{"gpu_gems_3_lod1", physics::gpuGems3SkinProfile(), 1},
+                      EdgeCase{"gpu_gems_3_lod2", physics::gpuGems3SkinProfile(), 2},
+                      // A single Gaussian as resolved at LOD 1 as σ = 1 mm is at LOD 0 (5
+                      // texels). σ = 1 mm itself is 2.6 texels at LOD 1, where the 7 taps miss
+                      // it by 2.4 % of the plateau, as any 256² target would.
+                      EdgeCase{"single_gaussian_lod1",
+                               physics::GaussianSum{{{4.0, {1.0, 1.0, 1.0}}}}, 1}),
     [](const auto& param) { return std::string(param.param.name); });

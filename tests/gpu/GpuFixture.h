@@ -35,6 +35,8 @@ protected:
 // head-on by an orthographic camera that frames it exactly, lit head-on by one
 // directional light, specular off, energy conservation off: the baseline the colour
 // and diffusion tests modify.
+// Culling and LOD are off: the tests read whole UV-space textures at irradianceSize (the
+// LOD tests turn them on).
 inline nlohmann::json flatPlaneScene(int sizePx, int irradianceSize) {
     nlohmann::json doc = nlohmann::json::parse(R"({
       "units_mm": 1.0,
@@ -43,7 +45,7 @@ inline nlohmann::json flatPlaneScene(int sizePx, int irradianceSize) {
       "objects": [{"mesh": "builtin:plane", "transform": {"scale": 100}, "material": "skin"}],
       "materials": {"skin": {"albedo": [0.5, 0.5, 0.5], "mix": 0.5, "profile": "none",
                               "specular": {"model": "none"}}},
-      "render": {"energy_conservation": false, "seams": "mask"}
+      "render": {"energy_conservation": false, "seams": "mask", "culling": false, "lod": false}
     })");
     doc["render"]["width"] = sizePx;
     doc["render"]["height"] = sizePx;

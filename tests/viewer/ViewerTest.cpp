@@ -132,8 +132,9 @@ TEST(Viewer, ScreenshotEqualsRenderOfSavedScene) {
     EXPECT_EQ(slurp(dir / "shot-uv.png"), slurp(dir / "render-uv.png")) << dir;
 }
 
-// Orbiting is a view-only change: those frames run composite and output only (the
-// timer's record), and on llvmpipe they take well under a third of a full frame here
+// Orbiting is a view-only change: those frames run the culling's visibility pass,
+// composite and output only (the timer's record: the levels already hold every tile the
+// view reads), and on llvmpipe they take well under a third of a full frame here
 // (UV-space targets 512², screen 64²; the bar is 3×).
 TEST(Viewer, CameraOnlyFramesSkipUvPassesAndAreFaster) {
     const fs::path dir = testDir();
@@ -153,7 +154,7 @@ TEST(Viewer, CameraOnlyFramesSkipUvPassesAndAreFaster) {
         const auto passes = f["passes"].get<std::vector<std::string>>();
         const std::string step = f["step"];
         if (step.find("(orbit)") != std::string::npos) {
-            EXPECT_EQ(passes, (std::vector<std::string>{"composite", "output"}))
+            EXPECT_EQ(passes, (std::vector<std::string>{"visibility", "composite", "output"}))
                 << "frame " << f["index"] << " of an orbit";
             cameraOnly.push_back(f["render_ms"]);
         } else if (step.find("(move_light)") != std::string::npos) {

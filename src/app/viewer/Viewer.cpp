@@ -699,7 +699,9 @@ void Viewer::panelViews() {
         button("thickness");
         ImGui::NewLine();
     }
-    if (const UvTargets* uv = mRenderer->uvTargets(0)) {
+    // UV-space views show the full-resolution targets (LOD 0), whatever LOD the view uses.
+    if (const auto lods = mRenderer->uvLods(0); !lods.empty()) {
+        const UvTargets* uv = lods[0];
         ImGui::TextUnformatted("UV space:");
         ImGui::SameLine();
         button("irradiance");
@@ -735,11 +737,18 @@ void Viewer::panelTimings() {
         ImGui::TableSetupColumn("ms");
         ImGui::TableSetupColumn("this frame");
         ImGui::TableHeadersRow();
-        for (const char* pass : {"shadow", "irradiance", "blur chain", "composite", "output"}) {
+        // The passes every full frame runs, and those only some frames need (animated
+        // meshes, culling) when they ran.
+        for (const char* pass : {"deform", "stretch", "shadow", "visibility", "irradiance",
+                                 "blur chain", "composite", "output"}) {
             const auto& frame = mTimer->frame();
             const auto it =
                 std::find_if(frame.begin(), frame.end(),
                              [&](const PassTimer::Sample& s) { return s.pass == pass; });
+            const std::string_view name = pass;
+            if ((name == "deform" || name == "stretch" || name == "visibility") &&
+                !mTimer->ran(pass))
+                continue;
             ImGui::TableNextRow();
             ImGui::TableNextColumn();
             ImGui::TextUnformatted(pass);
@@ -759,6 +768,12 @@ void Viewer::panelTimings() {
         ImGui::TableNextColumn();
         ImGui::Text("%.2f", total);
         ImGui::EndTable();
+    }
+    // Culling and LOD of the first object as the last frame used them (a small readback).
+    if (mRenderer->uvTargets(0)) {
+        const Renderer::CullStats c = mRenderer->cullStats(0);
+        ImGui::Text("object 0: irradiance %d², %.0f %% of its texels shaded", c.lodSizeTexels,
+                    100.0 * c.shadedFraction);
     }
     if (!mFrameMsHistory.empty()) {
         const float last = mFrameMsHistory.back();

@@ -28,7 +28,8 @@ Renderer::Renderer(const Scene& scene, SceneAssets assets, const gl::ShaderLibra
       mBlurChain(library),
       mCompositePass(library),
       mOutputPass(library),
-      mDeformPass(library) {
+      mDeformPass(library),
+      mVisibility(library) {
     apply(Scene{}, true);
 }
 
@@ -54,13 +55,13 @@ void Renderer::uploadScene() {
     allocateUvTargets();
 }
 
-UvPlan Renderer::planFor(const GpuObject& obj) const {
+UvPlan Renderer::planFor(const GpuObject& obj, int sizeTexels) const {
     const physics::GaussianSum profile = mScene.materials.at(obj.material).profile.gaussians();
     UvPlan p;
     if (profile.terms.empty()) return p;
     // Terms narrower than half a texel are below what the texture resolves: they read
     // the unblurred level 0 (the book's σ = 0.08 mm term at 1024², technique §2.8).
-    const double texelsPerMm = obj.uvTexelsPerUnit * mScene.render.irradianceSize / mScene.unitsMm;
+    const double texelsPerMm = obj.uvTexelsPerUnit * sizeTexels / mScene.unitsMm;
     const double halfTexelMm = 0.5 / std::max(texelsPerMm, 1e-9);
     p.plan = physics::planLevels(profile, halfTexelMm * halfTexelMm);
     p.passes = physics::scheduleBlurPasses(p.plan, texelsPerMm);
@@ -94,7 +95,8 @@ void Renderer::checkView() const {
         return;
     }
     if (!mView.isUvSpace()) return;
-    const UvTargets* uv = mUv.empty() ? nullptr : mUv[0].get();
+    // UV-space views show the full-resolution targets (render() uses LOD 0 for them).
+    const UvTargets* uv = mUv.empty() || mUv[0].lods.empty() ? nullptr : mUv[0].lods[0].get();
     if (!uv)
         throw Error(
             "render.view: '{}' shows a UV-space texture of the first object, whose profile is "
@@ -114,15 +116,23 @@ void Renderer::allocateUvTargets() {
     checkTextureSize(mScene.render.irradianceSize, "render.irradiance_size");
     // Plans first (CPU only), so the memory budget and the view are checked before any
     // allocation.
-    std::vector<UvPlan> plans;
+    // render.lod: the halvings of irradiance_size down to kMinLodTexels, each with its own
+    // plan (fewer levels where more terms fall below half a texel) and stretch chain.
+    std::vector<int> lodSizes{mScene.render.irradianceSize};
+    while (mScene.render.lod && int(lodSizes.size()) <= kMaxLodHalvings &&
+           lodSizes.back() / 2 >= kMinLodTexels)
+        lodSizes.push_back(lodSizes.back() / 2);
+    std::vector<std::vector<UvPlan>> plans;  // per object, per LOD; empty for profile "none"
     uint64_t bytes = 0;
     int diffusing = 0;
     for (const auto& obj : mGpu.objects) {
-        plans.push_back(planFor(obj));
-        if (plans.back().levelCount() == 0) continue;
+        plans.emplace_back();
+        if (planFor(obj, lodSizes[0]).levelCount() == 0) continue;
         ++diffusing;
-        bytes +=
-            UvTargets::bytesFor(mScene.render.irradianceSize, plans.back().levelCount(), dilate);
+        for (int size : lodSizes) {
+            plans.back().push_back(planFor(obj, size));
+            bytes += UvTargets::bytesFor(size, plans.back().back().levelCount(), dilate);
+        }
     }
     if (bytes > kMaxUvTargetBytes)
         throw Error(
@@ -134,13 +144,12 @@ void Renderer::allocateUvTargets() {
     mUv.clear();
     mUvTargetBytes = bytes;
     for (size_t i = 0; i < mGpu.objects.size(); ++i) {
-        if (plans[i].levelCount() == 0) {
-            mUv.push_back(nullptr);
-            continue;
+        ObjectUv& o = mUv.emplace_back();
+        for (size_t k = 0; k < plans[i].size(); ++k) {
+            auto t = std::make_unique<UvTargets>();
+            t->allocate(lodSizes[k], plans[i][k], dilate);
+            o.lods.push_back(std::move(t));
         }
-        auto t = std::make_unique<UvTargets>();
-        t->allocate(mScene.render.irradianceSize, plans[i], dilate);
-        mUv.push_back(std::move(t));
     }
     if (glGetError() == GL_OUT_OF_MEMORY)
         throw Error(
@@ -152,7 +161,8 @@ void Renderer::allocateUvTargets() {
     // Once per layout (deforming meshes posed first): coverage, stretch level 0 (dilated past
     // the borders with seams = "dilate") and the blurred stretch chain (technique §3.4).
     deformObjects(false);
-    for (size_t i = 0; i < mGpu.objects.size(); ++i) runStretchChain(i);
+    for (size_t i = 0; i < mGpu.objects.size(); ++i)
+        for (size_t k = 0; k < mUv[i].lods.size(); ++k) runStretchChain(i, int(k));
     glFinish();
     mLayoutMs =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -259,7 +269,8 @@ void Renderer::apply(const Scene& old, bool first) {
     if (old.render.width != scene.render.width || old.render.height != scene.render.height)
         mScreen.allocate(scene.render.width, scene.render.height, scene.render.gamma);
     bool uvChanged = old.render.irradianceSize != scene.render.irradianceSize ||
-                     old.render.seams != scene.render.seams || old.unitsMm != scene.unitsMm;
+                     old.render.seams != scene.render.seams || old.unitsMm != scene.unitsMm ||
+                     old.render.lod != scene.render.lod;
     for (const auto& obj : mGpu.objects) {
         if (uvChanged) break;
         const auto ga = old.materials.at(obj.material).profile.gaussians();
@@ -276,7 +287,8 @@ void Renderer::apply(const Scene& old, bool first) {
         if (deformChanged) {
             deformObjects(false);
             for (size_t i = 0; i < mGpu.objects.size(); ++i)
-                if (mDeform[i].rig && !mStretchFrozen) runStretchChain(i);
+                if (mDeform[i].rig && !mStretchFrozen)
+                    for (size_t k = 0; k < mUv[i].lods.size(); ++k) runStretchChain(i, int(k));
         }
     }
 }
@@ -321,9 +333,10 @@ void Renderer::deformObjects(bool animatedOnly) {
     mDeformedTime = mTime;
 }
 
-void Renderer::runStretchChain(size_t i, bool layout) {
-    UvTargets* uv = mUv[i].get();
-    if (!uv) return;
+void Renderer::runStretchChain(size_t i, int lod, bool layout) {
+    if (mUv[i].lods.empty()) return;
+    UvTargets* uv = mUv[i].lods.at(lod).get();
+    uv->stretchStale = false;
     const bool dilate = mScene.render.seams == SeamMode::Dilate;
     mStretchPass.run(mGpu.objects[i], mScene.unitsMm, dilate, *uv, layout);
     if (dilate) mSeamDilatePass.run(uv->stretchScratch, *uv, uv->stretchFb[0]);
@@ -331,14 +344,68 @@ void Renderer::runStretchChain(size_t i, bool layout) {
 }
 
 const UvTargets* Renderer::uvTargets(size_t object) const {
-    return object < mUv.size() ? mUv[object].get() : nullptr;
+    return object < mUv.size() ? mUv[object].current() : nullptr;
+}
+
+std::vector<const UvTargets*> Renderer::uvLods(size_t object) const {
+    std::vector<const UvTargets*> out;
+    if (object < mUv.size())
+        for (const auto& t : mUv[object].lods) out.push_back(t.get());
+    return out;
+}
+
+CameraMatrices Renderer::frameCamera() const {
+    const float aspect = float(mScene.render.width) / float(mScene.render.height);
+    return cameraMatrices(mScene.camera, aspect, mGpu.boundsMinWorld, mGpu.boundsMaxWorld);
+}
+
+int Renderer::chooseLod(size_t i, const CameraMatrices& camera) const {
+    const auto& lods = mUv.at(i).lods;
+    if (lods.size() <= 1) return 0;
+    // The pixel at the object's typical depth: the centre of its bounding sphere (inside
+    // the sphere, the full resolution).
+    const GpuObject& g = mGpu.objects[i];
+    const glm::vec3 centre = 0.5f * (g.boundsMinWorld + g.boundsMaxWorld);
+    const double radius = 0.5 * glm::length(g.boundsMaxWorld - g.boundsMinWorld);
+    const RenderDesc& r = mScene.render;
+    double worldPerPixel = 0.0;
+    if (camera.orthographic) {
+        worldPerPixel = double(mScene.camera.orthoHeight) / r.height;
+    } else {
+        const double distance = glm::length(camera.eyeWorld - centre);
+        if (!(distance > radius)) return 0;
+        worldPerPixel =
+            2.0 * distance * std::tan(0.5 * glm::radians(double(mScene.camera.fovYDeg))) / r.height;
+    }
+    // Texels per side that put lod_texels_per_pixel texels across one pixel, at the mean
+    // UV density (GpuObject::uvTexelsPerUnit: texels per scene unit of a 1-texel texture).
+    const double neededTexels = r.lodTexelsPerPixel / (worldPerPixel * g.uvTexelsPerUnit);
+    int best = 0;
+    for (size_t k = 1; k < lods.size(); ++k)
+        if (lods[k]->sizeTexels >= neededTexels * (1.0 - 1e-6)) best = int(k);
+    return best;
+}
+
+Renderer::CullStats Renderer::cullStats(size_t object) const {
+    CullStats s;
+    const ObjectUv& o = mUv.at(object);
+    const UvTargets* t = o.current();
+    if (!t) return s;
+    s.lodSizeTexels = t->sizeTexels;
+    s.ranUvPasses = o.ran;
+    s.shadedFraction = t->computedAll ? 1.0 : VisibilityPass::shadedFraction(*t);
+    return s;
 }
 
 void Renderer::render(PassTimer* timer) {
     if (timer) timer->newFrame();
     const RenderDesc& render = mScene.render;
+    const CameraMatrices camera = frameCamera();
+    // UV-space views show whole textures: every texel, at full resolution.
+    const bool uvView = mView.isUvSpace();
 
-    // 0 Deforming meshes at the scene time, and their stretch chains (SPEC §1.2).
+    // 0 Deforming meshes at the scene time, and their stretch chains (SPEC §1.2): the LOD in
+    // use now; the others are redone when a later frame picks them.
     if (mTime != mDeformedTime &&
         std::any_of(mDeform.begin(), mDeform.end(), [](const auto& d) { return d.animated(); })) {
         {
@@ -347,8 +414,12 @@ void Renderer::render(PassTimer* timer) {
         }
         if (!mStretchFrozen) {
             ScopedPassTime t(timer, "stretch");
-            for (size_t i = 0; i < mGpu.objects.size(); ++i)
-                if (mDeform[i].animated()) runStretchChain(i, false);
+            for (size_t i = 0; i < mGpu.objects.size(); ++i) {
+                if (!mDeform[i].animated() || mUv[i].lods.empty()) continue;
+                const int lod = uvView ? 0 : chooseLod(i, camera);
+                for (size_t k = 0; k < mUv[i].lods.size(); ++k) mUv[i].lods[k]->stretchStale = true;
+                runStretchChain(i, lod, false);
+            }
         }
         mUvDirty = true;  // the surface moved: shadows, irradiance and blurs are stale
     }
@@ -374,6 +445,53 @@ void Renderer::render(PassTimer* timer) {
         }
     }
 
+    // LOD: a new resolution for an object means its levels must be computed again there.
+    std::vector<char> runObject(mGpu.objects.size(), runUv ? 1 : 0);
+    for (size_t i = 0; i < mGpu.objects.size(); ++i) {
+        ObjectUv& o = mUv[i];
+        o.ran = false;
+        if (o.lods.empty()) continue;
+        const int lod = uvView ? 0 : chooseLod(i, camera);
+        if (lod != o.active) {
+            o.active = lod;
+            runObject[i] = 1;
+        }
+        if (o.lods[size_t(lod)]->stretchStale) {
+            ScopedPassTime t(timer, "stretch");
+            runStretchChain(i, lod, false);
+        }
+    }
+
+    // Texture-space culling: the tiles this view reads. After a view-only change an object
+    // whose levels already hold every needed tile runs nothing in UV space; one that lacks
+    // some computes the union, so an orbit converges to frames without UV work.
+    auto transmits = [&](size_t i) {
+        const MaterialDesc& m = mScene.materials.at(mGpu.objects[i].material);
+        return lighting.translucent && m.transmission > 0.0f &&
+               !mUv[i].current()->plan.transmitTerms.empty();
+    };
+    const bool cull = render.culling && !uvView;
+    bool anyDiffusing = false;
+    for (const auto& o : mUv) anyDiffusing = anyDiffusing || !o.lods.empty();
+    if (cull && anyDiffusing) {
+        ScopedPassTime t(timer, "visibility");
+        mVisibility.depthPrepass(mGpu, camera, mScreen);
+        for (size_t i = 0; i < mGpu.objects.size(); ++i) {
+            UvTargets* uv = mUv[i].current();
+            if (!uv) continue;
+            mVisibility.mark(mGpu.objects[i], int(i + 1), lighting, camera, transmits(i), *uv,
+                             mScreen);
+            mVisibility.dilate(*uv, false);
+        }
+        for (size_t i = 0; i < mGpu.objects.size(); ++i) {
+            UvTargets* uv = mUv[i].current();
+            if (!uv || runObject[i] || uv->computedAll) continue;
+            if (mVisibility.missingTiles(*uv) == 0) continue;
+            runObject[i] = 1;
+            mVisibility.dilate(*uv, true);
+        }
+    }
+
     // 2–3 Texture-space diffusion per object.
     std::vector<CompositePass::ObjectInputs> inputs;
     for (size_t i = 0; i < mGpu.objects.size(); ++i) {
@@ -381,10 +499,11 @@ void Renderer::render(PassTimer* timer) {
         const MaterialDesc& material = mScene.materials.at(obj.material);
         const GpuMaterial& gpuMaterial = mGpu.materials.at(obj.material);
         CompositePass::ObjectInputs in{&obj, &gpuMaterial, &material, nullptr};
-        if (UvTargets* uv = mUv[i].get()) {
+        if (UvTargets* uv = mUv[i].current()) {
             in.uv = uv;
             inputs.push_back(in);
-            if (!runUv) continue;  // levels 0..k of the last full frame still hold
+            if (!runObject[i]) continue;  // its levels of an earlier frame still hold
+            mUv[i].ran = true;
             // Clear colour for seams = "clear-color": a typical lit-skin value, the mean
             // albedo^mix under half the directional light plus the ambient (technique §3.5 option
             // 1).
@@ -393,6 +512,11 @@ void Renderer::render(PassTimer* timer) {
                 if (l.type == LightType::Directional) typical += 0.5f * l.color * l.intensity;
             const glm::vec3 clear =
                 typical * glm::pow(gpuMaterial.meanAlbedo, glm::vec3(material.mix));
+            if (cull)
+                mVisibility.writeStencil(*uv);
+            else
+                mVisibility.writeStencilAll(*uv);
+            const ScopedCullStencil stencil(cull);
             {
                 ScopedPassTime t(timer, "irradiance");
                 mIrradiancePass.run(obj, static_cast<int>(i + 1), gpuMaterial, material, lighting,
@@ -414,8 +538,8 @@ void Renderer::render(PassTimer* timer) {
     // it exists).
     {
         ScopedPassTime t(timer, "composite");
-        if (mView.isUvSpace()) {
-            const UvTargets& uv = *mUv[0];
+        if (uvView) {
+            const UvTargets& uv = *mUv[0].lods[0];
             if (mView.kind == View::Kind::Stretch) {
                 // Raw texels/mm in the EXR; scaled so the mean shows mid-grey in the PNG.
                 const float s =
@@ -428,9 +552,6 @@ void Renderer::render(PassTimer* timer) {
                                         mScreen);
             }
         } else {
-            const float aspect = float(render.width) / float(render.height);
-            const CameraMatrices camera =
-                cameraMatrices(mScene.camera, aspect, mGpu.boundsMinWorld, mGpu.boundsMaxWorld);
             static constexpr CompositeView kViews[] = {CompositeView::Final,
                                                        CompositeView::Diffuse,
                                                        CompositeView::Specular,

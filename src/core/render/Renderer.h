@@ -11,6 +11,9 @@
 //   1 ShadowPass        light-space depth per shadowed light; with transmission,
 //     TranslucencyPass  the translucent shadow map in the same draw (light-facing point's
 //                       distance, uv, normal) and the nearest exits
+//     LOD               per object the UV targets' resolution from its size on screen
+//     VisibilityPass    (render.culling) the UV tiles this view reads, dilated by the blur
+//                       chain's reach → a stencil the irradiance and blur draws test
 //   2 IrradiancePass    mesh rasterised at its UVs → irradiance level 0 (alpha: thickness)
 //     SeamDilatePass    (seams = "dilate") raw irradiance pushed past the chart borders
 //   3 BlurChainPass     levels 1..k, separable, stretch-corrected; the diffusion Σ w ⊙ level
@@ -40,6 +43,7 @@
 #include "core/render/passes/SeamDilatePass.h"
 #include "core/render/passes/ShadowPass.h"
 #include "core/render/passes/StretchPass.h"
+#include "core/render/passes/VisibilityPass.h"
 #include "core/scene/SceneAssets.h"
 #include "core/scene/SceneDesc.h"
 #include "core/scene/View.h"
@@ -52,6 +56,9 @@ inline constexpr uint64_t kMaxUvTargetBytes = uint64_t(4) << 30;
 // GPU memory the shadow maps may take (render.shadow_size² × the shadowed lights × 4 bytes,
 // + 16 bytes for the translucent shadow maps with render.transmission).
 inline constexpr uint64_t kMaxShadowTargetBytes = uint64_t(4) << 30;
+// render.lod: the coarsest irradiance LOD (texels per side) and how many halvings at most.
+inline constexpr int kMinLodTexels = 128;
+inline constexpr int kMaxLodHalvings = 3;
 
 class Renderer {
 public:
@@ -96,8 +103,22 @@ public:
     io::ImageF readRadiance() const;
     const gl::Texture& outputTexture() const { return mScreen.output; }
     const ScreenTargets& screen() const { return mScreen; }
-    // UV-space targets of object i (null when its profile is "none").
+    // UV-space targets of object i at the LOD of the last frame (null when its profile is
+    // "none").
     const UvTargets* uvTargets(size_t object) const;
+    // Object i's UV targets at every LOD: [0] at render.irradiance_size, then its halvings
+    // down to kMinLodTexels (only [0] with render.lod off); empty for profile "none".
+    std::vector<const UvTargets*> uvLods(size_t object) const;
+    // The LOD render() would choose for object i under `camera` (index into uvLods).
+    int chooseLod(size_t object, const CameraMatrices& camera) const;
+    // Statistics of the last frame for object i: the irradiance texels per side it used and
+    // the fraction of its covered texels that were shaded (1 without culling). Reads back.
+    struct CullStats {
+        int lodSizeTexels = 0;
+        double shadedFraction = 1.0;
+        bool ranUvPasses = false;  // the last frame shaded and blurred this object
+    };
+    CullStats cullStats(size_t object) const;
     // CPU milliseconds the last setScene spent on per-layout work (stretch chains).
     double layoutMs() const { return mLayoutMs; }
     // GPU bytes the UV-space targets of all objects take (counted against kMaxUvTargetBytes).
@@ -115,13 +136,14 @@ private:
     void allocateUvTargets();
     void checkView() const;
     void loadEnvironment();
-    UvPlan planFor(const GpuObject& object) const;
+    UvPlan planFor(const GpuObject& object, int sizeTexels) const;
     // Deformation (Deformation.h): resolve the scene's keys against the rigs, deform to
     // mTime (all rigged objects, or only the animated ones), recompute one stretch chain
     // (with `layout`, also its coverage, nearest-covered map and mean: StretchPass::run).
     void resolveDeformations();
     void deformObjects(bool animatedOnly);
-    void runStretchChain(size_t object, bool layout = true);
+    void runStretchChain(size_t object, int lod, bool layout = true);
+    CameraMatrices frameCamera() const;
 
     Scene mScene;
     SceneAssets mAssets;
@@ -136,12 +158,19 @@ private:
     CompositePass mCompositePass;
     OutputPass mOutputPass;
     DeformPass mDeformPass;
+    VisibilityPass mVisibility;
     GpuScene mGpu;
     ShadowTargets mShadows;
     std::vector<ShadowView> mShadowViews;       // the last shadow pass's views, reused while clean
     bool mUvDirty = true;                       // the view-independent passes must run next frame
     std::array<glm::vec3, 9> mEnvironmentSh{};  // × environment_intensity; zeros: none
-    std::vector<std::unique_ptr<UvTargets>> mUv;  // per object; null for profile "none"
+    struct ObjectUv {
+        std::vector<std::unique_ptr<UvTargets>> lods;  // empty for profile "none"
+        int active = 0;                                // the LOD of the last frame
+        bool ran = false;                              // the last frame ran its UV passes
+        UvTargets* current() const { return lods.empty() ? nullptr : lods[active].get(); }
+    };
+    std::vector<ObjectUv> mUv;  // per object
     ScreenTargets mScreen;
     double mLayoutMs = 0.0;
     uint64_t mUvTargetBytes = 0;

@@ -19,9 +19,14 @@ uint64_t UvTargets::bytesFor(int size, int levelCount, bool dilate) {
     // coverage R8, nearest RGBA16F, stretch RG16F × (levels + scratch), irradiance
     // RGBA16F × (levels + scratch + diffusion [+ raw]).
     const uint64_t texels = uint64_t(size) * uint64_t(size);
-    const uint64_t perTexel =
-        1 + 8 + 4 * (uint64_t(levelCount) + 1) + 8 * (uint64_t(levelCount) + 2 + (dilate ? 1 : 0));
+    // + the culling stencil (1 byte per texel; the tile masks are negligible).
+    const uint64_t perTexel = 1 + 8 + 4 * (uint64_t(levelCount) + 1) +
+                              8 * (uint64_t(levelCount) + 2 + (dilate ? 1 : 0)) + 1;
     return texels * perTexel;
+}
+
+int cullTilesPerSide(int sizeTexels) {
+    return std::max(1, std::min(128, sizeTexels / 4));
 }
 
 namespace {
@@ -57,6 +62,29 @@ void UvTargets::allocate(int size, const UvPlan& p, bool dilate) {
     scratch = texture(GL_RGBA16F, "blur scratch");
     diffusion = texture(GL_RGBA16F, "diffusion");
     irradianceRaw = dilate ? texture(GL_RGBA16F, "irradiance raw") : gl::Texture{};
+    stencil = texture(GL_STENCIL_INDEX8, "uv cull stencil");
+    tilesPerSide = cullTilesPerSide(size);
+    tileTexels = (size + tilesPerSide - 1) / tilesPerSide;
+    auto tiles = [this](const std::string& label) {
+        gl::Texture t({.internalFormat = GL_R8UI, .width = tilesPerSide, .height = tilesPerSide},
+                      label);
+        t.setFilter(GL_NEAREST, GL_NEAREST);  // integer: never filtered
+        const uint8_t zero = 0;
+        glClearTexImage(t.id(), 0, GL_RED_INTEGER, GL_UNSIGNED_BYTE, &zero);
+        return t;
+    };
+    tileMarked = tiles("uv tiles marked");
+    tileRowReach = tiles("uv tiles row reach");
+    tileNeeded = tiles("uv tiles needed");
+    tileComputed = tiles("uv tiles computed");
+    tileReach = tiles("uv tiles reach");
+    maxReachTiles = 0;
+    computedAll = false;
+    stretchStale = false;
+    stencilFb = gl::Framebuffer({{GL_STENCIL_ATTACHMENT, &stencil}}, "uv cull stencil");
+    const uint32_t zeroCount = 0;
+    cullCounter =
+        gl::Buffer(sizeof(uint32_t), &zeroCount, GL_DYNAMIC_STORAGE_BIT, "uv cull counter");
 
     stretchAndCoverageFb =
         gl::Framebuffer({{GL_COLOR_ATTACHMENT0, dilate ? &stretchScratch : &stretch[0]},
@@ -71,20 +99,27 @@ void UvTargets::allocate(int size, const UvPlan& p, bool dilate) {
             std::initializer_list<gl::Attachment>{{GL_COLOR_ATTACHMENT0, &stretch[i]}},
             "stretch " + n);
         irradianceFb.emplace_back(
-            std::initializer_list<gl::Attachment>{{GL_COLOR_ATTACHMENT0, &irradiance[i]}},
+            std::initializer_list<gl::Attachment>{{GL_COLOR_ATTACHMENT0, &irradiance[i]},
+                                                  {GL_STENCIL_ATTACHMENT, &stencil}},
             "irradiance " + n);
         irradianceAndDiffusionFb.emplace_back(
             std::initializer_list<gl::Attachment>{{GL_COLOR_ATTACHMENT0, &irradiance[i]},
-                                                  {GL_COLOR_ATTACHMENT1, &diffusion}},
+                                                  {GL_COLOR_ATTACHMENT1, &diffusion},
+                                                  {GL_STENCIL_ATTACHMENT, &stencil}},
             "irradiance " + n + " + diffusion");
     }
     stretchScratchFb =
         gl::Framebuffer({{GL_COLOR_ATTACHMENT0, &stretchScratch}}, "stretch scratch");
-    scratchFb = gl::Framebuffer({{GL_COLOR_ATTACHMENT0, &scratch}}, "blur scratch");
-    diffusionFb = gl::Framebuffer({{GL_COLOR_ATTACHMENT0, &diffusion}}, "diffusion");
-    irradianceRawFb =
-        dilate ? gl::Framebuffer({{GL_COLOR_ATTACHMENT0, &irradianceRaw}}, "irradiance raw")
-               : gl::Framebuffer{};
+    // The irradiance chain's framebuffers carry the culling stencil (its test is enabled
+    // only while that chain runs); the stretch chain's do not.
+    scratchFb = gl::Framebuffer(
+        {{GL_COLOR_ATTACHMENT0, &scratch}, {GL_STENCIL_ATTACHMENT, &stencil}}, "blur scratch");
+    diffusionFb = gl::Framebuffer(
+        {{GL_COLOR_ATTACHMENT0, &diffusion}, {GL_STENCIL_ATTACHMENT, &stencil}}, "diffusion");
+    irradianceRawFb = dilate ? gl::Framebuffer({{GL_COLOR_ATTACHMENT0, &irradianceRaw},
+                                                {GL_STENCIL_ATTACHMENT, &stencil}},
+                                               "irradiance raw")
+                             : gl::Framebuffer{};
 }
 
 uint64_t ShadowTargets::bytesFor(int size, int layers, bool withTranslucent) {
@@ -152,6 +187,7 @@ void ScreenTargets::allocate(int w, int h, bool gammaOn) {
     hdrFb = gl::Framebuffer({{GL_COLOR_ATTACHMENT0, &hdr}, {GL_DEPTH_ATTACHMENT, &depth}},
                             "scene hdr + depth");
     hdrColourFb = gl::Framebuffer({{GL_COLOR_ATTACHMENT0, &hdr}}, "scene hdr");
+    depthFb = gl::Framebuffer({{GL_DEPTH_ATTACHMENT, &depth}}, "scene depth");
     outputFb = gl::Framebuffer({{GL_COLOR_ATTACHMENT0, &output}}, "output");
 }
 

@@ -8,6 +8,7 @@
 #include <glm/vec3.hpp>
 #include <vector>
 
+#include "core/gl/Buffer.h"
 #include "core/gl/Framebuffer.h"
 #include "core/gl/Texture.h"
 #include "core/physics/BlurSchedule.h"
@@ -54,6 +55,25 @@ struct UvTargets {
     glm::vec2 meanStretchTexelsPerMm{0.0f};  // over covered texels (uniform-blur mode)
     uint64_t generation = 0;                 // distinct for every allocate() in the process
 
+    // Texture-space culling (VisibilityPass, docs/architecture.md "Culling and LOD"): the UV
+    // square in tilesPerSide² tiles of tileTexels² texels, R8UI one texel per tile.
+    int tilesPerSide = 0, tileTexels = 0;
+    gl::Texture tileMarked;  // 1: a visible pixel (or a light-facing point it transmits from) reads
+                             // this tile
+    gl::Texture tileRowReach;  // dilation, first pass: 1 + the reach of the row's nearest marks
+    gl::Texture
+        tileNeeded;  // 1: shaded and blurred this frame (the marks dilated by the chain's reach)
+    gl::Texture
+        tileComputed;       // 1: the levels hold this frame's light there (the last run's needed)
+    gl::Texture tileReach;  // static per layout: the chain's reach from the tile, in tiles
+    int maxReachTiles = 0;
+    std::vector<uint32_t> coveredTexelsPerTile;  // static per layout (shaded-fraction statistics)
+    gl::Texture stencil;  // STENCIL_INDEX8: 1 where tileNeeded; tests every UV-space draw
+    gl::Framebuffer stencilFb;
+    gl::Buffer cullCounter;     // one uint: needed tiles not yet computed (VisibilityPass::dilate)
+    bool computedAll = false;   // the last run shaded every texel (culling off): nothing to add
+    bool stretchStale = false;  // a deforming mesh moved since this target's stretch chain ran
+
     // One framebuffer per written texture. The stretch pass writes stretch (level 0, or the
     // scratch when it is dilated afterwards) and coverage together.
     gl::Framebuffer stretchAndCoverageFb;
@@ -71,6 +91,10 @@ struct UvTargets {
     static uint64_t bytesFor(int size, int levelCount, bool dilate);
     void allocate(int size, const UvPlan& plan, bool dilate);
 };
+
+// Tiles per side of the culling masks: a tile is ≥ 4 texels and there are at most 128 per
+// side (8 texels at 1024², 16 at 2048²).
+int cullTilesPerSide(int sizeTexels);
 
 // The shadow maps: one DEPTH32F layer per shadowed light, a framebuffer per layer. With
 // transmission, each layer's framebuffer also writes that light's modified translucent
@@ -100,6 +124,7 @@ struct ScreenTargets {
     gl::Texture output;           // SRGB8_ALPHA8 (RGBA8 with render.gamma off)
     gl::Framebuffer hdrFb;        // hdr + depth (composite)
     gl::Framebuffer hdrColourFb;  // hdr alone (UV-space texture views)
+    gl::Framebuffer depthFb;      // depth alone (the culling's visibility pre-pass)
     gl::Framebuffer outputFb;
     bool gamma = true;
     uint64_t generation = 0;  // distinct for every allocate() in the process

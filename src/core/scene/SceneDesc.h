@@ -175,7 +175,14 @@ struct RenderDesc {
     // shadowed light; false: no TSM is rendered and no thickness computed.
     bool transmission = true;
     SeamMode seams = SeamMode::Mask;  // technique §3.5
-    float exposure = 0.0f;            // EV stops applied before tone mapping (PNG only)
+    // Texture-space culling (docs/architecture.md "Culling and LOD"): shade and blur only the
+    // UV texels this view's pixels read, and those within the blur chain's reach of them.
+    bool culling = true;
+    // Irradiance LOD: the UV targets' resolution follows the object's size on screen (powers
+    // of two below irradiance_size, down to 128); false pins it at irradiance_size.
+    bool lod = true;
+    float lodTexelsPerPixel = 1.0f;  // the LOD keeps at least this many texels per pixel across
+    float exposure = 0.0f;           // EV stops applied before tone mapping (PNG only)
     Tonemap tonemap = Tonemap::None;
     std::string view = "final";  // one of viewGrammar() (core/scene/View.h)
     glm::vec3 background{0.0f};  // linear RGB behind the objects

@@ -1120,6 +1120,16 @@ const Schema<RenderDesc>& renderSchema() {
                         "shadow maps); false: no TSM pass and no thickness."),
                 enumeration("seams", &RenderDesc::seams, kSeamModes, "technique §3.5",
                             "How UV seams are kept out of the blurs."),
+                boolean("culling", &RenderDesc::culling, "Jimenez & Gutierrez 2008",
+                        "Shade and blur only the UV texels this view reads (and those within "
+                        "the blur chain's reach of them); false: every texel."),
+                boolean("lod", &RenderDesc::lod, "Jimenez & Gutierrez 2008",
+                        "Irradiance resolution follows the object's size on screen (halvings of "
+                        "irradiance_size down to 128); false: always irradiance_size."),
+                number("lod_texels_per_pixel", &RenderDesc::lodTexelsPerPixel, closed(0.25, 16.0),
+                       "texels per pixel", "dermis",
+                       "With lod: the least irradiance texels per output pixel across, at the mean "
+                       "UV density and the depth of the object's centre."),
                 number(
                     "exposure", &RenderDesc::exposure, anyValue(), "EV stops", "dermis",
                     "Scales radiance by 2^exposure before tone mapping (PNG only; EXR is linear)."),

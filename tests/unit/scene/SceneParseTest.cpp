@@ -64,7 +64,8 @@ const char* kEveryKey = R"({
   },
   "render": {"width": 640, "height": 480, "irradiance_size": 512, "shadow_size": 1024,
              "stretch_correction": false, "blurred_stretch": false, "energy_conservation": false, "gamma": false, "transmission": false,
-             "seams": "clear-color", "exposure": -1.5, "tonemap": "aces", "view": "blur:3",
+             "seams": "clear-color", "culling": false, "lod": false, "lod_texels_per_pixel": 2.0,
+             "exposure": -1.5, "tonemap": "aces", "view": "blur:3",
              "background": [0.1, 0.1, 0.2]}
 })";
 

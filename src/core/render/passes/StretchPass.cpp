@@ -5,6 +5,7 @@
 
 #include "core/gl/Debug.h"
 #include "core/physics/Error.h"
+#include "core/render/passes/VisibilityPass.h"
 
 namespace dermis {
 
@@ -120,6 +121,8 @@ void StretchPass::run(const GpuObject& object, double unitsMm, bool dilated, UvT
             "{}: the mesh covers no texel of its {}² UV space (UVs outside [0,1] or degenerate)",
             object.mesh.name, size);
     t.meanStretchTexelsPerMm = glm::vec2(sum / double(count));
+    // The culling's per-tile reach of the blur chain (VisibilityPass).
+    prepareCullTiles(t, coverage, s);
 
     // Nearest-covered map for the dilation, reach = the widest kernel in texels at the
     // 95th-percentile stretch (most of the texture is reached; outliers don't flood it).

@@ -1,0 +1,311 @@
+#include "core/render/passes/VisibilityPass.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/gl/Debug.h"
+#include "core/physics/BlurKernel.h"
+#include "core/physics/Error.h"
+
+namespace dermis {
+
+// ---- per layout (CPU) -----------------------------------------------------------
+
+double chainReachMm(const UvPlan& plan) {
+    // Each pass's outermost taps sit 3 spacings from the texel it writes, so a level's
+    // support is at most the sum of those over the passes that build it. Its weights are a
+    // Gaussian of the level's variance v_k, and the diffusion weighs level k by w_k: light
+    // from beyond a square of half-width R carries Σ_k w_k (1 − erf(R/√(2 v_k))²) of it. The
+    // reach is the R at which that is kCullTolerance (the texels beyond hold an earlier
+    // frame's light, or 0), or the support, whichever is smaller.
+    double supportMm = 0.0;
+    for (const auto& pass : plan.passes)
+        supportMm += 3.0 * pass.deltaSigmaMm * physics::kSpacingCompensation;
+    auto outside = [&](double r) {
+        double share = 0.0;
+        for (size_t k = 1; k < plan.plan.steps.size() && k < plan.levelWeights.size(); ++k) {
+            const glm::vec3 w = plan.levelWeights[k];
+            const double sigma = std::sqrt(plan.plan.steps[k].varianceMm2);
+            const double inside = std::erf(r / (std::sqrt(2.0) * std::max(sigma, 1e-9)));
+            share += double(std::max(w.r, std::max(w.g, w.b))) * (1.0 - inside * inside);
+        }
+        return share;
+    };
+    double lo = 0.0, hi = supportMm;
+    if (outside(hi) > kCullTolerance) return supportMm;
+    for (int i = 0; i < 60; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (outside(mid) > kCullTolerance ? lo : hi) = mid;
+    }
+    return hi;
+}
+
+double chainReachExtraTexels(const UvPlan& plan) {
+    // One texel per pass for the bilinear taps, and two for the composite's own fetch (its
+    // bilinear footprint, and the nearest covered texel it falls back on at chart borders).
+    return double(plan.passes.size()) + 2.0;
+}
+
+namespace {
+// Maxima over square windows of a tiles² grid in O(1) per query (a 2D sparse table:
+// level j holds the max over the 2^j × 2^j square at each corner).
+class WindowMax {
+public:
+    WindowMax(const std::vector<float>& grid, int tiles) : mTiles(tiles) {
+        mLevels.push_back(grid);
+        for (int side = 2; side <= tiles; side *= 2) {
+            const std::vector<float>& prev = mLevels.back();
+            const int h = side / 2;
+            std::vector<float> next(grid.size(), 0.0f);
+            for (int y = 0; y + side <= tiles; ++y)
+                for (int x = 0; x + side <= tiles; ++x)
+                    next[at(x, y)] = std::max(std::max(prev[at(x, y)], prev[at(x + h, y)]),
+                                              std::max(prev[at(x, y + h)], prev[at(x + h, y + h)]));
+            mLevels.push_back(std::move(next));
+        }
+    }
+    // Max over the tiles within Chebyshev distance r of (x, y), clipped to the grid.
+    float around(int x, int y, int r) const {
+        const int x0 = std::max(0, x - r), x1 = std::min(mTiles - 1, x + r);
+        const int y0 = std::max(0, y - r), y1 = std::min(mTiles - 1, y + r);
+        const int side = std::min(x1 - x0, y1 - y0) + 1;
+        int j = 0;
+        while ((2 << j) <= side) ++j;
+        const int s = 1 << j;
+        const std::vector<float>& l = mLevels[size_t(j)];
+        float m = 0.0f;
+        // Squares of side s tiling the (possibly non-square) window from its corners.
+        for (int y = y0;; y = std::min(y + s, y1 - s + 1)) {
+            for (int x = x0;; x = std::min(x + s, x1 - s + 1)) {
+                m = std::max(m, l[at(x, y)]);
+                if (x == x1 - s + 1) break;
+            }
+            if (y == y1 - s + 1) break;
+        }
+        return m;
+    }
+
+private:
+    size_t at(int x, int y) const { return size_t(y) * mTiles + x; }
+    int mTiles;
+    std::vector<std::vector<float>> mLevels;
+};
+}  // namespace
+
+CullTiles computeCullTiles(const std::vector<float>& coverage, const std::vector<float>& stretch,
+                           int size, int tiles, double reachMm, double extraTexels) {
+    DERMIS_ASSERT(size > 0 && tiles > 0 && coverage.size() == size_t(size) * size &&
+                  stretch.size() == 2 * coverage.size());
+    const int tileTexels = (size + tiles - 1) / tiles;
+    const size_t n = size_t(tiles) * tiles;
+    CullTiles out;
+    out.reachTiles.assign(n, 0);
+    out.coveredTexels.assign(n, 0);
+    // The mean stretch per tile (the larger of its U and V), over every texel that holds one
+    // (the blur also runs through dilated texels outside the charts with seams = "dilate"):
+    // the wide passes, which make most of the reach, are spaced by the blurred stretch
+    // levels, which are local means of it.
+    std::vector<float> tileStretch(n, 0.0f);
+    std::vector<uint32_t> withStretch(n, 0);
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+            const size_t i = size_t(y) * size + x;
+            const size_t t = size_t(y / tileTexels) * tiles + x / tileTexels;
+            const float s = std::max(stretch[2 * i], stretch[2 * i + 1]);
+            if (std::isfinite(s) && s > 0.0f) {
+                tileStretch[t] += s;
+                ++withStretch[t];
+            }
+            if (coverage[i] > 0.5f) ++out.coveredTexels[t];
+        }
+    for (size_t t = 0; t < n; ++t)
+        if (withStretch[t]) tileStretch[t] /= float(withStretch[t]);
+    constexpr int kMaxRadius = 254;  // R8UI holds 1 + r
+    auto radiusFor = [&](double texelsPerMm) {
+        const double texels = reachMm * texelsPerMm + extraTexels;
+        return int(std::min<double>(kMaxRadius, std::ceil(texels / tileTexels) + 1.0));
+    };
+    // A tile's radius: at the largest mean stretch of its 3 × 3 neighbourhood. Not the
+    // largest stretch its light can meet anywhere on the way: the iteration to that fixed
+    // point ends at the whole texture on real heads, whose few degenerate triangles stretch
+    // ~8× the median (docs/architecture.md "Culling and LOD" measures what this leaves out).
+    const WindowMax windowMax(tileStretch, tiles);
+    for (int y = 0; y < tiles; ++y)
+        for (int x = 0; x < tiles; ++x) {
+            const int r = radiusFor(windowMax.around(x, y, 1));
+            out.reachTiles[size_t(y) * tiles + x] = static_cast<uint8_t>(r);
+            out.maxReachTiles = std::max(out.maxReachTiles, r);
+        }
+    return out;
+}
+
+void prepareCullTiles(UvTargets& t, const std::vector<float>& coverage,
+                      const std::vector<float>& stretch) {
+    const CullTiles c = computeCullTiles(coverage, stretch, t.sizeTexels, t.tilesPerSide,
+                                         chainReachMm(t.plan), chainReachExtraTexels(t.plan));
+    t.tileReach.upload(GL_RED_INTEGER, GL_UNSIGNED_BYTE, c.reachTiles.data());
+    t.maxReachTiles = c.maxReachTiles;
+    t.coveredTexelsPerTile = c.coveredTexels;
+}
+
+// ---- per frame (GPU) ------------------------------------------------------------
+
+VisibilityPass::VisibilityPass(const gl::ShaderLibrary& library)
+    : mMark(library, {.label = "visibility marks",
+                      .vertex = "composite/composite.vert",
+                      .fragment = "visibility/mark.frag"}),
+      mDilate(library, {.label = "visibility dilation", .compute = "visibility/dilate.comp"}),
+      mStencil(library, {.label = "visibility stencil",
+                         .vertex = "common/fullscreen.vert",
+                         .fragment = "visibility/stencil.frag"}) {}
+
+void VisibilityPass::depthPrepass(const GpuScene& scene, const CameraMatrices& camera,
+                                  ScreenTargets& screen) {
+    gl::DebugGroup group("visibility depth");
+    screen.depthFb.bind();
+    const float one = 1.0f;
+    glClearNamedFramebufferfv(screen.depthFb.id(), GL_DEPTH, 0, &one);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_CULL_FACE);  // as the composite: open meshes show their inside
+    glDisable(GL_BLEND);
+    mMark.use();
+    mMark.set("uViewProj", camera.proj * camera.view);
+    mMark.set("uMark", 0);
+    for (const GpuObject& o : scene.objects) {
+        mMark.set("uModel", o.model);
+        mMark.set("uNormalMatrix", o.normalMatrix);
+        o.mesh.draw();
+    }
+}
+
+void VisibilityPass::mark(const GpuObject& object, int objectId, const FrameLighting& lighting,
+                          const CameraMatrices& camera, bool transmits, UvTargets& t,
+                          ScreenTargets& screen) {
+    gl::DebugGroup group("visibility marks");
+    const uint8_t zero = 0;
+    glClearTexImage(t.tileMarked.id(), 0, GL_RED_INTEGER, GL_UNSIGNED_BYTE, &zero);
+    screen.depthFb.bind();
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);  // the same program wrote the depth: the nearest surface passes
+    glDepthMask(GL_FALSE);
+    glDisable(GL_CULL_FACE);
+    mMark.use();
+    mMark.set("uViewProj", camera.proj * camera.view);
+    mMark.set("uMark", 1);
+    mMark.set("uTilesPerSide", t.tilesPerSide);
+    mMark.set("uModel", object.model);
+    mMark.set("uNormalMatrix", object.normalMatrix);
+    mMark.set("uMarkTransmission", transmits ? 1 : 0);
+    if (transmits) {
+        lighting.apply(mMark);
+        lighting.applyTransmission(mMark);
+        mMark.set("uTsmObjectId", objectId);
+        mMark.set("uUvSizeTexels", static_cast<float>(t.sizeTexels));
+        glBindTextureUnit(DERMIS_UNIT_TSM_STRETCH, t.stretch.back().id());
+    }
+    glBindImageTexture(0, t.tileMarked.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R8UI);
+    object.mesh.draw();
+    glBindImageTexture(0, 0, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R8UI);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_DEPTH_TEST);
+}
+
+void VisibilityPass::dilate(UvTargets& t, bool unionComputed) {
+    gl::DebugGroup group("visibility dilation");
+    glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+    const uint32_t zero = 0;
+    glClearNamedBufferData(t.cullCounter.id(), GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
+    mDilate.use();
+    mDilate.set("uTiles", t.tilesPerSide);
+    mDilate.set("uMaxReach", t.maxReachTiles);
+    mDilate.set("uUnion", unionComputed ? 1 : 0);
+    const GLuint groups = GLuint((t.tilesPerSide + 7) / 8);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, t.cullCounter.id());
+    glBindImageTexture(3, t.tileComputed.id(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_R8UI);
+    // Pass 0: along the rows.
+    mDilate.set("uPass", 0);
+    glBindImageTexture(0, t.tileMarked.id(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_R8UI);
+    glBindImageTexture(1, t.tileReach.id(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_R8UI);
+    glBindImageTexture(2, t.tileRowReach.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R8UI);
+    glDispatchCompute(groups, groups, 1);
+    glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+    // Pass 1: along the columns.
+    mDilate.set("uPass", 1);
+    glBindImageTexture(0, t.tileRowReach.id(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_R8UI);
+    glBindImageTexture(2, t.tileNeeded.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R8UI);
+    glDispatchCompute(groups, groups, 1);
+    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
+                    GL_BUFFER_UPDATE_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
+    for (GLuint unit = 0; unit < 4; ++unit)
+        glBindImageTexture(unit, 0, 0, GL_FALSE, 0, GL_READ_ONLY, GL_R8UI);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, 0);
+}
+
+uint32_t VisibilityPass::missingTiles(const UvTargets& t) const {
+    uint32_t count = 0;
+    glGetNamedBufferSubData(t.cullCounter.id(), 0, sizeof(count), &count);
+    return count;
+}
+
+void VisibilityPass::writeStencil(UvTargets& t) {
+    gl::DebugGroup group("visibility stencil");
+    t.stencilFb.bind();
+    const GLint zero = 0;
+    glStencilMask(0xFF);
+    glClearNamedFramebufferiv(t.stencilFb.id(), GL_STENCIL, 0, &zero);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_BLEND);
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_ALWAYS, 1, 0xFF);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+    mStencil.use();
+    mStencil.set("uTileTexels", t.tileTexels);
+    glBindTextureUnit(DERMIS_UNIT_SOURCE, t.tileNeeded.id());
+    mTriangle.draw();
+    glDisable(GL_STENCIL_TEST);
+    glCopyImageSubData(t.tileNeeded.id(), GL_TEXTURE_2D, 0, 0, 0, 0, t.tileComputed.id(),
+                       GL_TEXTURE_2D, 0, 0, 0, 0, t.tilesPerSide, t.tilesPerSide, 1);
+    t.computedAll = false;
+}
+
+void VisibilityPass::writeStencilAll(UvTargets& t) {
+    const GLint one = 1;
+    glStencilMask(0xFF);
+    glClearNamedFramebufferiv(t.stencilFb.id(), GL_STENCIL, 0, &one);
+    const uint8_t all = 1;
+    glClearTexImage(t.tileNeeded.id(), 0, GL_RED_INTEGER, GL_UNSIGNED_BYTE, &all);
+    glClearTexImage(t.tileComputed.id(), 0, GL_RED_INTEGER, GL_UNSIGNED_BYTE, &all);
+    t.computedAll = true;
+}
+
+double VisibilityPass::shadedFraction(const UvTargets& t) {
+    const size_t n = size_t(t.tilesPerSide) * t.tilesPerSide;
+    std::vector<uint8_t> needed(n, 0);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glGetTextureImage(t.tileNeeded.id(), 0, GL_RED_INTEGER, GL_UNSIGNED_BYTE, GLsizei(n),
+                      needed.data());
+    uint64_t covered = 0, shaded = 0;
+    for (size_t i = 0; i < n && i < t.coveredTexelsPerTile.size(); ++i) {
+        covered += t.coveredTexelsPerTile[i];
+        if (needed[i]) shaded += t.coveredTexelsPerTile[i];
+    }
+    return covered ? double(shaded) / double(covered) : 1.0;
+}
+
+ScopedCullStencil::ScopedCullStencil(bool on) : mOn(on) {
+    if (!mOn) return;
+    glEnable(GL_STENCIL_TEST);
+    glStencilFunc(GL_EQUAL, 1, 0xFF);
+    glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    glStencilMask(0x00);
+}
+
+ScopedCullStencil::~ScopedCullStencil() {
+    if (!mOn) return;
+    glDisable(GL_STENCIL_TEST);
+    glStencilMask(0xFF);
+}
+
+}  // namespace dermis

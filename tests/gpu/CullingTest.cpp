@@ -1,0 +1,202 @@
+// Texture-space culling and LOD (docs/architecture.md "Culling and LOD"):
+//  - the culling's reach: the share of the diffusion beyond it is the tolerance, the tile
+//    radii follow the stretch locally;
+//  - culled and LOD renders of the head stay within the golden tolerance of the full
+//    render, from the default view and from the side at a quarter of the screen height,
+//    while shading a fraction of the texels at a fraction of the resolution;
+//  - a camera-only frame runs no UV-space pass while the levels hold what it reads, and
+//    computes the union when it does not.
+// The diffusion physics at every LOD is DiffusionPhysicsTest's EdgeResponse.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/scene/SceneLoader.h"
+#include "gpu/GpuFixture.h"
+
+namespace dermis {
+namespace {
+
+using test::GpuTest;
+
+// ---- the reach (CPU) ----------------------------------------------------------------
+
+UvPlan planOf(const physics::GaussianSum& profile, double texelsPerMm) {
+    UvPlan p;
+    p.plan = physics::planLevels(profile, 0.0);
+    p.passes = physics::scheduleBlurPasses(p.plan, texelsPerMm);
+    const auto white = profile.normalizedToWhite();
+    p.levelWeights.assign(p.plan.steps.size(), glm::vec3(0.0f));
+    for (size_t i = 0; i < white.terms.size(); ++i)
+        p.levelWeights[p.plan.termLevel[i]] += glm::vec3(white.terms[i].weightsRgb);
+    return p;
+}
+
+TEST(CullReach, LeavesTheToleranceOfASingleGaussianOutside) {
+    // One Gaussian of σ = 2 mm: the square of half-width R holds erf(R/(σ√2))² of it.
+    const UvPlan p = planOf(physics::GaussianSum{{{4.0, {1.0, 1.0, 1.0}}}}, 4.0);
+    const double r = chainReachMm(p);
+    const double inside = std::erf(r / (2.0 * std::sqrt(2.0)));
+    EXPECT_NEAR(1.0 - inside * inside, kCullTolerance, 1e-6);
+    EXPECT_GT(r, 3.0 * 2.0);
+    EXPECT_LT(r, 4.0 * 2.0);
+}
+
+TEST(CullReach, BookProfileIsDominatedByItsWidestRedTerm) {
+    // GPU Gems 3's widest term (7.41 mm², red weight 0.078) sets the reach: between 2σ
+    // and 3σ of it, far short of the passes' support (every 3-spacing added up).
+    const UvPlan p = planOf(physics::gpuGems3SkinProfile(), 3.3);
+    const double sigma = std::sqrt(7.41);
+    const double r = chainReachMm(p);
+    EXPECT_GT(r, 2.0 * sigma);
+    EXPECT_LT(r, 3.0 * sigma);
+    double support = 0.0;
+    for (const auto& pass : p.passes)
+        support += 3.0 * pass.deltaSigmaMm * physics::kSpacingCompensation;
+    EXPECT_LT(r, 0.7 * support);
+}
+
+TEST(CullTiles, RadiusFollowsTheLocalStretch) {
+    // 64² texels in 16² tiles of 4; stretch 2 texels/mm everywhere but one 4 × 4 spot of
+    // 20 in the corner tile (0, 0). Reach 4 mm, no extra texels.
+    const int size = 64, tiles = 16;
+    std::vector<float> coverage(size_t(size) * size, 1.0f), stretch(2 * coverage.size(), 2.0f);
+    for (int y = 0; y < 4; ++y)
+        for (int x = 0; x < 4; ++x) stretch[2 * (size_t(y) * size + x)] = 20.0f;
+    const CullTiles c = computeCullTiles(coverage, stretch, size, tiles, 4.0, 0.0);
+    auto radius = [&](int x, int y) { return int(c.reachTiles[size_t(y) * tiles + x]); };
+    // 4 mm × 2 texels/mm = 8 texels = 2 tiles, + 1 for the texel's place in its tile.
+    EXPECT_EQ(radius(8, 8), 3);
+    EXPECT_EQ(radius(15, 15), 3);
+    // The stretched spot and its neighbours: 4 mm × 20 = 80 texels = 20 tiles, + 1.
+    EXPECT_EQ(radius(0, 0), 21);
+    EXPECT_EQ(radius(1, 1), 21);
+    EXPECT_EQ(radius(2, 2), 3) << "the spot widens only its 3 × 3 neighbourhood";
+    EXPECT_EQ(c.maxReachTiles, 21);
+    EXPECT_EQ(c.coveredTexels[0], 16u);
+}
+
+// ---- renders ----------------------------------------------------------------------
+
+struct Comparison {
+    int maxAbs = 0;
+    double beyond6 = 0.0;  // fraction of pixels with a channel more than 6 codes off
+};
+
+Comparison compare(const io::Image8& a, const io::Image8& b) {
+    Comparison c;
+    EXPECT_EQ(a.pixels.size(), b.pixels.size());
+    const size_t n = size_t(a.width) * a.height;
+    size_t beyond = 0;
+    for (size_t i = 0; i < n && i * a.channels < b.pixels.size(); ++i) {
+        int worst = 0;
+        for (int ch = 0; ch < 3; ++ch)
+            worst = std::max(worst, std::abs(int(a.pixels[i * a.channels + ch]) -
+                                             int(b.pixels[i * b.channels + ch])));
+        c.maxAbs = std::max(c.maxAbs, worst);
+        beyond += worst > 6;
+    }
+    c.beyond6 = double(beyond) / double(n);
+    return c;
+}
+
+class CullingHead : public GpuTest {
+protected:
+    void SetUp() override {
+        if (!test::findAssetDir("lee-perry-smith/LeePerrySmith.glb"))
+            GTEST_SKIP() << "demo assets not found on DERMIS_ASSET_PATH";
+    }
+    static Scene head(std::vector<std::string> overrides) {
+        // The golden test's sizes (tests/golden: head_default).
+        std::vector<std::string> all = {"render.width=256", "render.height=256",
+                                        "render.irradiance_size=512", "render.shadow_size=512"};
+        all.insert(all.end(), overrides.begin(), overrides.end());
+        return loadScene(std::filesystem::path(DERMIS_SOURCE_DIR) / "scenes/head.json", all);
+    }
+    struct Result {
+        io::Image8 image;
+        Renderer::CullStats stats;
+    };
+    Result render(const Scene& scene) {
+        Renderer r(scene, library());
+        r.render();
+        return {r.readOutput8(), r.cullStats(0)};
+    }
+};
+
+TEST_F(CullingHead, DefaultViewMatchesTheFullRender) {
+    const Result full = render(head({"render.culling=false", "render.lod=false"}));
+    const Result culled = render(head({}));
+    const Comparison c = compare(culled.image, full.image);
+    std::printf(
+        "[ measure  ] head default view: LOD %d², %.1f %% of the covered texels shaded; max |Δ| "
+        "%d codes, %.4f %% of pixels beyond 6\n",
+        culled.stats.lodSizeTexels, 100.0 * culled.stats.shadedFraction, c.maxAbs,
+        100.0 * c.beyond6);
+    EXPECT_EQ(full.stats.shadedFraction, 1.0);
+    EXPECT_LT(culled.stats.shadedFraction, 0.9) << "the back of the head is not shaded";
+    EXPECT_LE(c.beyond6, 0.002) << "the golden tolerance (tests/golden/tolerances.json)";
+}
+
+// The case: the head from the side at a quarter of the screen height.
+TEST_F(CullingHead, SmallSideViewMatchesTheFullRender) {
+    const std::vector<std::string> side = {"camera.eye=[78.0, -0.15, -0.37]"};
+    auto with = [&](std::vector<std::string> extra) {
+        extra.insert(extra.begin(), side.begin(), side.end());
+        return head(extra);
+    };
+    const Result full = render(with({"render.culling=false", "render.lod=false"}));
+    const Result culled = render(with({}));
+    const Comparison c = compare(culled.image, full.image);
+    std::printf(
+        "[ measure  ] head side view, quarter height: LOD %d², %.1f %% shaded; max |Δ| %d codes, "
+        "%.4f %% of pixels beyond 6\n",
+        culled.stats.lodSizeTexels, 100.0 * culled.stats.shadedFraction, c.maxAbs,
+        100.0 * c.beyond6);
+    EXPECT_LE(culled.stats.lodSizeTexels, 256) << "a quarter of the screen needs ≤ half the texels";
+    // The texels shaded and blurred, against the full render's 512².
+    const double work = culled.stats.shadedFraction * culled.stats.lodSizeTexels *
+                        culled.stats.lodSizeTexels / (512.0 * 512.0);
+    EXPECT_LT(work, 0.25);
+    EXPECT_LE(c.beyond6, 0.002) << "the golden tolerance (tests/golden/tolerances.json)";
+}
+
+TEST_F(GpuTest, CameraOnlyFramesRunUvPassesOnlyForTilesNotYetComputed) {
+    Scene scene = loadScene(
+        std::filesystem::path(DERMIS_SOURCE_DIR) / "scenes/procedural.json",
+        {"render.width=64", "render.height=64", "render.irradiance_size=128", "render.lod=false"});
+    Renderer r(scene, library());
+    PassTimer timer;
+    r.render(&timer);
+    EXPECT_TRUE(timer.ran("irradiance"));
+    const double first = r.cullStats(0).shadedFraction;
+    EXPECT_LT(first, 0.9) << "the far side of the sphere is culled";
+    auto orbit = [&](double degrees) {
+        Scene s = r.scene();
+        const double a = glm::radians(degrees);
+        const glm::vec3 e = s.camera.eye;
+        s.camera.eye = {float(e.x * std::cos(a) + e.z * std::sin(a)), e.y,
+                        float(-e.x * std::sin(a) + e.z * std::cos(a))};
+        r.setScene(s);
+        r.render(&timer);
+    };
+    orbit(1.0);  // within the margin: nothing new to compute
+    EXPECT_FALSE(timer.ran("irradiance"));
+    EXPECT_FALSE(timer.ran("blur chain"));
+    EXPECT_TRUE(timer.ran("visibility"));
+    EXPECT_TRUE(timer.ran("composite"));
+    orbit(150.0);  // the far side comes into view: the union is computed
+    EXPECT_TRUE(timer.ran("irradiance"));
+    EXPECT_GT(r.cullStats(0).shadedFraction, first);
+    orbit(-151.0);  // back where it started: every tile it reads is computed
+    EXPECT_FALSE(timer.ran("irradiance"));
+    // And the image is the fresh renderer's, within the golden tolerance.
+    Renderer fresh(r.scene(), library());
+    fresh.render();
+    const Comparison c = compare(r.readOutput8(), fresh.readOutput8());
+    EXPECT_LE(c.beyond6, 0.002);
+    EXPECT_LE(c.maxAbs, 6);
+}
+
+}  // namespace
+}  // namespace dermis
