@@ -8,8 +8,8 @@
 
 namespace dermis::gl {
 
-ShaderLibrary::ShaderLibrary(std::filesystem::path overrideDir)
-    : mOverrideDir(std::move(overrideDir)) {}
+ShaderLibrary::ShaderLibrary(std::filesystem::path overrideDir, std::vector<EmbeddedShader> extra)
+    : mOverrideDir(std::move(overrideDir)), mExtra(std::move(extra)) {}
 
 std::string ShaderLibrary::source(const std::string& path) const {
     if (!mOverrideDir.empty()) {
@@ -20,6 +20,8 @@ std::string ShaderLibrary::source(const std::string& path) const {
             return ss.str();
         }
     }
+    for (const auto& s : mExtra)
+        if (path == s.path) return s.source;
     for (const auto& s : embeddedShaders())
         if (path == s.path) return s.source;
     throw Error("shader '{}' not found among the embedded shaders", path);

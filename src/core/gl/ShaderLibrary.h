@@ -25,8 +25,11 @@ struct ExpandedSource {
 class ShaderLibrary {
 public:
     // Uses the embedded copies; `overrideDir` (if non-empty) is searched first, which
-    // is how the viewer reloads edited shaders without rebuilding.
-    explicit ShaderLibrary(std::filesystem::path overrideDir = {});
+    // is how the viewer reloads edited shaders without rebuilding. `extra`: a tool's own
+    // embedded shaders (dermis_embed_shaders(... FUNCTION name), e.g. bench/shaders),
+    // searched after `overrideDir` and before the library's; they may include the library's.
+    explicit ShaderLibrary(std::filesystem::path overrideDir = {},
+                           std::vector<EmbeddedShader> extra = {});
     // Expands includes and prepends `#version 450 core` plus `defines` (one per line,
     // "NAME VALUE"). Throws dermis::Error for a missing file or include cycle.
     ExpandedSource expand(const std::string& path,
@@ -37,6 +40,7 @@ public:
 
 private:
     std::filesystem::path mOverrideDir;
+    std::vector<EmbeddedShader> mExtra;
 };
 
 }  // namespace dermis::gl
