@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <glm/gtc/matrix_transform.hpp>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <set>
 
 #include "app/AppScene.h"
 #include "app/Commands.h"
@@ -26,7 +28,12 @@ struct BenchOptions {
     std::string json;
     std::vector<std::string> overrides;
     bool animation = false;
+    bool cameraOnly = false;
 };
+
+// --camera-only: the camera turned by this much about its up axis through the target each
+// measured frame, so every frame is a view-only change (Renderer::isViewOnlyChange).
+constexpr float kCameraOnlyStepDeg = 0.5f;
 
 double median(std::vector<double> v) {
     if (v.empty()) return 0.0;
@@ -36,6 +43,8 @@ double median(std::vector<double> v) {
 }
 
 int runBench(const BenchOptions& o) {
+    if (o.animation && o.cameraOnly)
+        throw Error("bench: --animation and --camera-only exclude each other");
     std::vector<std::string> overrides = o.overrides;
     if (o.width > 0) overrides.push_back("render.width=" + std::to_string(o.width));
     if (o.height > 0) overrides.push_back("render.height=" + std::to_string(o.height));
@@ -72,11 +81,22 @@ int runBench(const BenchOptions& o) {
     std::vector<std::string> order;
     std::map<std::string, std::vector<double>> samples, cpuSamples;
     std::vector<double> totals;
+    Scene moved = renderer.scene();
     for (int f = 0; f < o.frames; ++f) {
         if (o.animation) renderer.setTime(clipSeconds * (f + 0.5) / o.frames);
-        // Every frame a full frame: the renderer would otherwise reuse the view-independent
-        // passes of the last one (Renderer::render).
-        renderer.invalidate();
+        if (o.cameraOnly) {
+            // What the viewer's orbiting costs: the view-independent passes of the last
+            // frame are reused, only the composite and output run (Renderer::render).
+            CameraDesc& c = moved.camera;
+            const glm::mat4 turn =
+                glm::rotate(glm::mat4(1.0f), glm::radians(kCameraOnlyStepDeg), c.up);
+            c.eye = c.target + glm::vec3(turn * glm::vec4(c.eye - c.target, 0.0f));
+            renderer.setScene(moved);
+        } else {
+            // Every frame a full frame: the renderer would otherwise reuse the
+            // view-independent passes of the last one (Renderer::render).
+            renderer.invalidate();
+        }
         renderer.render(&timer);
         double total = 0.0;
         for (const auto& s : timer.frame()) {
@@ -125,6 +145,24 @@ int runBench(const BenchOptions& o) {
     const double peakMiB = double(usage.ru_maxrss) / 1024.0;
     const double uvMiB = double(renderer.uvTargetBytes()) / double(1 << 20);
     std::printf("peak host memory %.1f MiB; UV-space targets %.1f MiB\n", peakMiB, uvMiB);
+    // The first diffusing object's blur chain: how many levels it blurs (levels ≥ 1 that
+    // some pass writes) and in how many separable steps (a wide level may take several,
+    // physics/BlurSchedule.h), so a chain's time can be read per level.
+    int blurLevels = 0, blurSteps = 0;
+    for (size_t i = 0; i < loaded.scene.objects.size(); ++i) {
+        const UvTargets* uv = renderer.uvTargets(i);
+        if (!uv) continue;
+        std::set<int> levels;
+        for (const auto& pass : uv->plan.passes) levels.insert(pass.level);
+        blurLevels = int(levels.size());
+        blurSteps = int(uv->plan.passes.size());
+        break;
+    }
+    std::printf("blur chain: %d blurred level%s in %d separable step%s\n", blurLevels,
+                blurLevels == 1 ? "" : "s", blurSteps, blurSteps == 1 ? "" : "s");
+    if (o.cameraOnly)
+        std::printf("camera only: the camera turned %.1f° per frame, nothing invalidated\n",
+                    double(kCameraOnlyStepDeg));
     if (!o.json.empty()) {
         nlohmann::json doc = {{"renderer", context->rendererName()},
                               {"width", r.width},
@@ -136,7 +174,13 @@ int runBench(const BenchOptions& o) {
                               {"total_ms", totalMedian},
                               {"layout_ms", renderer.layoutMs()},
                               {"peak_rss_mib", peakMiB},
-                              {"uv_targets_mib", uvMiB}};
+                              {"uv_targets_mib", uvMiB},
+                              {"shadow_size", r.shadowSize},
+                              {"lights", loaded.scene.lights.size()},
+                              {"transmission", r.transmission},
+                              {"blur_levels", blurLevels},
+                              {"blur_steps", blurSteps},
+                              {"camera_only", o.cameraOnly}};
         const std::string text = doc.dump(2) + "\n";
         io::writeFileAtomic(
             o.json,
@@ -165,12 +209,18 @@ void registerBenchCommand(CLI::App& root, CommandAction& action) {
         ->check(CLI::Range(1, 16384));
     cmd->add_option(
         "--json", opts->json,
-        "Also write {renderer, width, height, frames, passes: [{name, ms, wall_ms}], total_ms, "
-        "layout_ms, peak_rss_mib, uv_targets_mib} to FILE");
+        "Also write {renderer, width, height, irradiance_size, frames, timer, passes: [{name, "
+        "ms, wall_ms}], total_ms, layout_ms, peak_rss_mib, uv_targets_mib, shadow_size, "
+        "lights, transmission, blur_levels, blur_steps, camera_only} to FILE");
     cmd->add_flag("--animation", opts->animation,
                   "Measure over the scene's animation: the N frames sample one play of its\n"
                   "longest clip, so each deforms the animated meshes (pass \"deform\") and\n"
                   "recomputes their stretch chains (pass \"stretch\")");
+    cmd->add_flag("--camera-only", opts->cameraOnly,
+                  "Measure camera-only frames, as when orbiting in the viewer: each measured\n"
+                  "frame turns the camera slightly (a view-only setScene, no invalidate), so\n"
+                  "the renderer reuses shadow, irradiance and blur chain and runs only\n"
+                  "composite and output");
     addSetOption(cmd, opts->overrides);
     cmd->callback([&action, opts] { action = [opts] { return runBench(*opts); }; });
 }

@@ -12,6 +12,7 @@ using CommandAction = std::function<int()>;
 
 void registerRenderCommand(CLI::App& root, CommandAction& action);
 void registerBenchCommand(CLI::App& root, CommandAction& action);
+void registerBenchPlotCommand(CLI::App& root, CommandAction& action);
 void registerFitCommand(CLI::App& root, CommandAction& action);
 void registerBakeCommand(CLI::App& root, CommandAction& action);
 void registerViewCommand(CLI::App& root, CommandAction& action);

@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
     app::CommandAction action;
     app::registerRenderCommand(root, action);
     app::registerBenchCommand(root, action);
+    app::registerBenchPlotCommand(root, action);
     app::registerFitCommand(root, action);
     app::registerBakeCommand(root, action);
     app::registerViewCommand(root, action);

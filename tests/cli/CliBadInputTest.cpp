@@ -349,6 +349,12 @@ TEST(CliBadMesh, ObjWithoutUvsOrNormals) {
                          "no-uvs.obj",
                          {"UV|vt|texcoord"},
                          out});
+    expectBadInput(dir, {"bench --animation with --camera-only",
+                         "bench " + q(scene) + " --frames 1 --animation --camera-only --json " +
+                             q(dir / "b.json"),
+                         "",
+                         {"--animation", "--camera-only"},
+                         dir / "b.json"});
     writeText(dir / "no-normals.obj", objText("v 0 0 0", true, false));
     expectBadInput(dir, {"OBJ without vn",
                          render(scene, out, "--set objects.0.mesh=no-normals.obj"),
@@ -561,6 +567,33 @@ TEST(CliUsage, BadOptionValues) {
 }
 
 // ---- bench --------------------------------------------------------------------------
+
+TEST(CliBadBench, BenchPlotBadInputsWriteNoImage) {
+    const fs::path dir = testDir();
+    writeText(dir / "notjson.json", "{\"panels\": [");
+    expectBadInput(dir, {"bench-plot: not JSON",
+                         "bench-plot " + q(dir / "notjson.json") + " --out " + q(dir / "p.png"),
+                         "notjson.json",
+                         {"JSON"},
+                         dir / "p.png"});
+    writeText(dir / "nopanels.json", R"({"title": "t"})");
+    expectBadInput(dir, {"bench-plot: no panels",
+                         "bench-plot " + q(dir / "nopanels.json") + " --out " + q(dir / "p.png"),
+                         "nopanels.json",
+                         {"panels"},
+                         dir / "p.png"});
+    writeText(dir / "badpoint.json", R"({"panels": [{"series": [{"points": [[1]]}]}]})");
+    expectBadInput(dir, {"bench-plot: a point without y",
+                         "bench-plot " + q(dir / "badpoint.json") + " --out " + q(dir / "p.png"),
+                         "badpoint.json",
+                         {"panels[0].series[0].points", "[x, y]"},
+                         dir / "p.png"});
+    expectBadInput(dir, {"bench-plot: unknown image type",
+                         "bench-plot " + q(dir / "badpoint.json") + " --out " + q(dir / "p.gif"),
+                         "p.gif",
+                         {".png or .svg"},
+                         dir / "p.gif"});
+}
 
 TEST(CliBadBench, BadInputsWriteNoJson) {
     const fs::path dir = testDir();

@@ -217,6 +217,42 @@ TEST(CliBench, JsonAndTable) {
         << "temporaries left behind";
 }
 
+// --camera-only: what the viewer's orbiting costs. The view-independent passes of the
+// warm-up are reused, so the measured frames run only the composite and the output.
+TEST(CliBench, CameraOnlyRunsOnlyCompositeAndOutput) {
+    const fs::path dir = testDir();
+    writeScene(dir / "plane.json", planeScene());
+    const fs::path json = dir / "bench.json";
+    const auto r = runDermis("bench " + q(dir / "plane.json") +
+                             " --frames 2 --warmup 1 --camera-only --json " + q(json));
+    ASSERT_EQ(r.exitCode, 0) << trace(r);
+    nlohmann::json doc;
+    ASSERT_NO_THROW(doc = nlohmann::json::parse(readAll(json))) << readAll(json);
+    std::set<std::string> passes;
+    for (const auto& p : doc["passes"]) passes.insert(p.value("name", ""));
+    EXPECT_EQ(passes, (std::set<std::string>{"composite", "output"})) << doc.dump();
+    EXPECT_EQ(doc.value("camera_only", false), true) << doc.dump();
+    // The plan's blur chain is reported even when no measured frame ran it.
+    EXPECT_GE(doc.value("blur_levels", 0), 1) << doc.dump();
+    EXPECT_GE(doc.value("blur_steps", 0), doc.value("blur_levels", 0)) << doc.dump();
+}
+
+// bench-plot: a line plot described in JSON (what bench/run writes) becomes a PNG.
+TEST(CliBenchPlot, WritesThePng) {
+    const fs::path dir = testDir();
+    writeText(dir / "plot.json", R"({"title": "t", "panels": [
+        {"title": "a", "x_label": "x", "y_label": "ms", "log_x": true, "log_y": true,
+         "x_ticks": [[262144, "512^2"], [1048576, "1024^2"]],
+         "series": [{"name": "blur chain", "points": [[262144, 89.2], [1048576, 431.2]]},
+                    {"name": "total", "points": [[262144, 330], [1048576, 864]], "dashed": true}]},
+        {"title": "b", "series": [{"name": "one point", "points": [[1, 2]]}]}]})");
+    const auto r = runDermis("bench-plot " + q(dir / "plot.json") + " --out " + q(dir / "p.png"));
+    ASSERT_EQ(r.exitCode, 0) << trace(r);
+    const dermis::io::Image8 img = dermis::io::loadImage8(dir / "p.png");
+    EXPECT_GT(img.width, 1000);
+    EXPECT_GT(img.height, 300);
+}
+
 // No SCENE: the built-in default. The asset path is pinned for each case so the expected
 // scene does not depend on the environment the suite runs in.
 TEST(CliDefaultScene, ProceduralWhenNoAssets) {
