@@ -144,24 +144,31 @@ private:
     FullscreenTriangle mTriangle;
 };
 
-// (b) The blur chain's kernel, through the pass's own entry point.
-class ChainBlur {
+// (b) The blur chain's kernel, through the pass's own entry point. The attribution
+// variants drop one cost at a time: the coverage mask (7 more taps), then the stretch map
+// (one fetch) and the diffusion's blended second buffer.
+enum class ChainCosts { All, NoMask, Bare };
+template <ChainCosts kCosts>
+class ChainBlurOf {
 public:
-    ChainBlur() : mPass(gGl->library) {}
+    ChainBlurOf() : mPass(gGl->library) {}
     void level(const Targets& t) {
         BlurChainPass::Step step;
         step.source = &t.source;
-        step.stretch = &t.stretch;
+        step.stretch = kCosts == ChainCosts::Bare ? nullptr : &t.stretch;
+        step.uniformStretchTexelsPerMm = glm::vec2(kStretchTexelsPerMm);
         step.coverage = &t.coverage;
-        step.useMask = true;
+        step.useMask = kCosts == ChainCosts::All;
         step.deltaSigmaMm = kSpacingTexels / (kStretchTexelsPerMm * physics::kSpacingCompensation);
         step.accumulateWeight = glm::vec3(0.25f);  // any non-zero weight: the blend runs anyway
-        mPass.blurStep(step, t.scratchFb, t.scratch, t.destinationAndDiffusionFb);
+        mPass.blurStep(step, t.scratchFb, t.scratch,
+                       kCosts == ChainCosts::Bare ? t.destinationFb : t.destinationAndDiffusionFb);
     }
 
 private:
     BlurChainPass mPass;
 };
+using ChainBlur = ChainBlurOf<ChainCosts::All>;
 
 // (c) The bare kernel in a compute shader with shared memory.
 class ComputeBlur {
@@ -322,6 +329,16 @@ int run(int argc, char** argv) {
                                          [size](benchmark::State& s) {
                                              runAgainstReference<ChainBlur>(s, size,
                                                                             kFloorBytesChain);
+                                         }),
+            benchmark::RegisterBenchmark(fmt::format("blur_level/chain_no_mask/{}", size).c_str(),
+                                         [size](benchmark::State& s) {
+                                             runAgainstReference<ChainBlurOf<ChainCosts::NoMask>>(
+                                                 s, size, kFloorBytesChain);
+                                         }),
+            benchmark::RegisterBenchmark(fmt::format("blur_level/chain_bare/{}", size).c_str(),
+                                         [size](benchmark::State& s) {
+                                             runAgainstReference<ChainBlurOf<ChainCosts::Bare>>(
+                                                 s, size, kFloorBytesBare);
                                          }),
             benchmark::RegisterBenchmark(
                 fmt::format("blur_level/compute/{}", size).c_str(), [size](benchmark::State& s) {

@@ -5,7 +5,8 @@
 // per-source radii: pass 0 keeps per tile 1 + the largest r of a mark in its row that reaches
 // it along the row; pass 1 marks a tile needed when a tile of its column carries a radius
 // that reaches it along the column. Pass 1 also counts the needed tiles the levels do not
-// hold yet (tileComputed), and with uUnion keeps the computed ones needed.
+// hold yet (tileComputed), and with uUnion keeps the computed ones needed. uExtra widens
+// every radius (the guard band of a camera move's recomputation).
 layout(local_size_x = 8, local_size_y = 8) in;
 layout(binding = 0, r8ui) uniform readonly uimage2D uIn;        // pass 0: marked; 1: row reach
 layout(binding = 1, r8ui) uniform readonly uimage2D uReach;     // pass 0: r per tile
@@ -16,6 +17,7 @@ uniform int uPass;
 uniform int uTiles;
 uniform int uMaxReach;
 uniform int uUnion;
+uniform int uExtra;
 
 void main() {
     ivec2 t = ivec2(gl_GlobalInvocationID.xy);
@@ -25,7 +27,7 @@ void main() {
         for (int d = -uMaxReach; d <= uMaxReach; ++d) {
             ivec2 s = ivec2(t.x + d, t.y);
             if (s.x < 0 || s.x >= uTiles || imageLoad(uIn, s).r == 0u) continue;
-            uint r = imageLoad(uReach, s).r;
+            uint r = imageLoad(uReach, s).r + uint(uExtra);
             if (uint(abs(d)) <= r) best = max(best, r + 1u);
         }
         imageStore(uOut, t, uvec4(best));

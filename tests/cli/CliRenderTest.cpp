@@ -217,9 +217,10 @@ TEST(CliBench, JsonAndTable) {
         << "temporaries left behind";
 }
 
-// --camera-only: what the viewer's orbiting costs. The view-independent passes of the
-// warm-up are reused, so the measured frames run only the composite and the output.
-TEST(CliBench, CameraOnlyRunsOnlyCompositeAndOutput) {
+// --camera-only: what the viewer's orbiting costs. The UV-space passes of the warm-up are
+// reused (the plane's levels hold every tile the turned view reads), so the measured frames
+// run only the culling's visibility pass, the composite and the output.
+TEST(CliBench, CameraOnlyRunsNoUvSpacePass) {
     const fs::path dir = testDir();
     writeScene(dir / "plane.json", planeScene());
     const fs::path json = dir / "bench.json";
@@ -230,7 +231,7 @@ TEST(CliBench, CameraOnlyRunsOnlyCompositeAndOutput) {
     ASSERT_NO_THROW(doc = nlohmann::json::parse(readAll(json))) << readAll(json);
     std::set<std::string> passes;
     for (const auto& p : doc["passes"]) passes.insert(p.value("name", ""));
-    EXPECT_EQ(passes, (std::set<std::string>{"composite", "output"})) << doc.dump();
+    EXPECT_EQ(passes, (std::set<std::string>{"visibility", "composite", "output"})) << doc.dump();
     EXPECT_EQ(doc.value("camera_only", false), true) << doc.dump();
     // The plan's blur chain is reported even when no measured frame ran it.
     EXPECT_GE(doc.value("blur_levels", 0), 1) << doc.dump();

@@ -28,6 +28,7 @@ Framebuffer::Framebuffer(std::initializer_list<Attachment> attachments, std::str
         mWidth = a.texture->width();
         mHeight = a.texture->height();
     }
+    mColorAttachments = static_cast<int>(drawBuffers.size());
     if (drawBuffers.empty())
         glNamedFramebufferDrawBuffer(id(), GL_NONE);
     else

@@ -30,12 +30,14 @@ public:
     int width() const { return mWidth; }
     int height() const { return mHeight; }
     const std::string& label() const { return mLabel; }
+    int colorAttachmentCount() const { return mColorAttachments; }
     // Throws dermis::Error if any of `inputs` (textures about to be sampled) is attached.
     void checkNotSampling(std::initializer_list<const Texture*> inputs) const;
 
 private:
     std::vector<GLuint> mAttached;
     int mWidth = 0, mHeight = 0;
+    int mColorAttachments = 0;
     std::string mLabel;
 };
 

@@ -341,6 +341,12 @@ void Renderer::runStretchChain(size_t i, int lod, bool layout) {
     mStretchPass.run(mGpu.objects[i], mScene.unitsMm, dilate, *uv, layout);
     if (dilate) mSeamDilatePass.run(uv->stretchScratch, *uv, uv->stretchFb[0]);
     mBlurChain.runStretchChain(*uv, !dilate);
+    // The interior split needs this stretch; a deforming mesh's per-frame chain takes the
+    // masked kernel everywhere instead of reading its stretch back every frame.
+    if (layout)
+        mBlurChain.prepareInterior(*uv);
+    else
+        uv->interiorPasses = 0;
 }
 
 const UvTargets* Renderer::uvTargets(size_t object) const {
@@ -464,7 +470,7 @@ void Renderer::render(PassTimer* timer) {
 
     // Texture-space culling: the tiles this view reads. After a view-only change an object
     // whose levels already hold every needed tile runs nothing in UV space; one that lacks
-    // some computes the union, so an orbit converges to frames without UV work.
+    // some computes the union, widened by a guard band, so an orbit soon runs without UV work.
     auto transmits = [&](size_t i) {
         const MaterialDesc& m = mScene.materials.at(mGpu.objects[i].material);
         return lighting.translucent && m.transmission > 0.0f &&
@@ -488,7 +494,9 @@ void Renderer::render(PassTimer* timer) {
             if (!uv || runObject[i] || uv->computedAll) continue;
             if (mVisibility.missingTiles(*uv) == 0) continue;
             runObject[i] = 1;
-            mVisibility.dilate(*uv, true);
+            // With a guard band of 1/16 of the texture, so the next few frames of a camera
+            // move find their tiles computed.
+            mVisibility.dilate(*uv, true, std::max(2, uv->tilesPerSide / 16));
         }
     }
 
@@ -516,7 +524,7 @@ void Renderer::render(PassTimer* timer) {
                 mVisibility.writeStencil(*uv);
             else
                 mVisibility.writeStencilAll(*uv);
-            const ScopedCullStencil stencil(cull);
+            const ScopedCullStencil stencil(true);
             {
                 ScopedPassTime t(timer, "irradiance");
                 mIrradiancePass.run(obj, static_cast<int>(i + 1), gpuMaterial, material, lighting,

@@ -79,6 +79,7 @@ void UvTargets::allocate(int size, const UvPlan& p, bool dilate) {
     tileComputed = tiles("uv tiles computed");
     tileReach = tiles("uv tiles reach");
     maxReachTiles = 0;
+    interiorPasses = 0;
     computedAll = false;
     stretchStale = false;
     stencilFb = gl::Framebuffer({{GL_STENCIL_ATTACHMENT, &stencil}}, "uv cull stencil");

@@ -68,7 +68,12 @@ struct UvTargets {
     gl::Texture tileReach;  // static per layout: the chain's reach from the tile, in tiles
     int maxReachTiles = 0;
     std::vector<uint32_t> coveredTexelsPerTile;  // static per layout (shaded-fraction statistics)
-    gl::Texture stencil;  // STENCIL_INDEX8: 1 where tileNeeded; tests every UV-space draw
+    // STENCIL_INDEX8. Bit 0: the culling (1 where tileNeeded), tested by every UV-space draw.
+    // Bit 1 + p (p < interiorPasses): every tap of irradiance-chain pass p lands inside the
+    // charts, so with seams = "mask" that texel takes the unmasked kernel (per layout,
+    // BlurChainPass::prepareInterior).
+    gl::Texture stencil;
+    int interiorPasses = 0;
     gl::Framebuffer stencilFb;
     gl::Buffer cullCounter;     // one uint: needed tiles not yet computed (VisibilityPass::dilate)
     bool computedAll = false;   // the last run shaded every texel (culling off): nothing to add

@@ -1,24 +1,49 @@
 #include "core/render/passes/BlurChainPass.h"
 
+#include <fmt/format.h>
+
+#include <algorithm>
+
 #include "core/gl/Debug.h"
 #include "core/physics/BlurKernel.h"
+#include "core/render/passes/StretchPass.h"
 #include "core/scene/Limits.h"
 
 namespace dermis {
 
+namespace {
+int variantIndex(bool mask, bool stretchMap, bool accumulate) {
+    return (mask ? 1 : 0) | (stretchMap ? 2 : 0) | (accumulate ? 4 : 0);
+}
+}  // namespace
+
 BlurChainPass::BlurChainPass(const gl::ShaderLibrary& library)
-    : mBlur(library, {.label = "separable blur",
-                      .vertex = "common/fullscreen.vert",
-                      .fragment = "blur/separable.frag"}),
-      mAccumulate(library, {.label = "diffusion seed",
+    : mAccumulate(library, {.label = "diffusion seed",
                             .vertex = "common/fullscreen.vert",
                             .fragment = "blur/accumulate.frag"}) {
     const auto weights = physics::sevenTapWeights();
     static_assert(DERMIS_BLUR_TAPS == 7);
     float w[DERMIS_BLUR_TAPS];
-    for (int i = 0; i < DERMIS_BLUR_TAPS; ++i) w[i] = static_cast<float>(weights[i]);
-    mBlur.setArray("uWeights", w, DERMIS_BLUR_TAPS);
-    mBlur.set("uSpacingScale", static_cast<float>(physics::kSpacingCompensation));
+    double sum = 0.0;
+    for (int i = 0; i < DERMIS_BLUR_TAPS; ++i) {
+        w[i] = static_cast<float>(weights[i]);
+        sum += w[i];
+    }
+    for (int v = 0; v < kVariants; ++v) {
+        const bool mask = v & 1, stretchMap = v & 2, accumulate = v & 4;
+        gl::Program& p = mBlur[size_t(v)];
+        p = gl::Program(library, {.label = fmt::format("separable blur{}{}{}", mask ? " mask" : "",
+                                                       stretchMap ? " stretch" : "",
+                                                       accumulate ? " accumulate" : ""),
+                                  .vertex = "common/fullscreen.vert",
+                                  .fragment = "blur/separable.frag",
+                                  .defines = {fmt::format("BLUR_MASK {}", int(mask)),
+                                              fmt::format("BLUR_STRETCH_MAP {}", int(stretchMap)),
+                                              fmt::format("BLUR_ACCUMULATE {}", int(accumulate))}});
+        p.setArray("uWeights", w, DERMIS_BLUR_TAPS);
+        p.set("uSpacingScale", static_cast<float>(physics::kSpacingCompensation));
+        if (!mask) p.set("uInverseWeightSum", static_cast<float>(1.0 / sum));
+    }
 }
 
 void BlurChainPass::blurStep(const Step& in, const gl::Framebuffer& scratch,
@@ -26,33 +51,47 @@ void BlurChainPass::blurStep(const Step& in, const gl::Framebuffer& scratch,
                              const gl::Framebuffer& destination) {
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_CULL_FACE);
-    mBlur.use();
-    mBlur.set("uDeltaSigmaMm", static_cast<float>(in.deltaSigmaMm));
-    mBlur.set("uUseStretchMap", in.stretch ? 1 : 0);
-    mBlur.set("uUniformStretch", in.uniformStretchTexelsPerMm);
-    mBlur.set("uUseMask", in.useMask ? 1 : 0);
-    // Without a stretch map the unit still needs a texture: the coverage, never written here.
-    const gl::Texture* stretch = in.stretch ? in.stretch : in.coverage;
-    glBindTextureUnit(DERMIS_UNIT_STRETCH, stretch->id());
-    glBindTextureUnit(DERMIS_UNIT_BLUR_COVERAGE, in.coverage->id());
+    const bool stretchMap = in.stretch != nullptr;
+    // The V pass adds to the diffusion exactly when the destination has it as a second
+    // buffer (a shader that left it unwritten would blend an undefined value into it).
+    const bool accumulate = destination.colorAttachmentCount() > 1;
+    auto setStep = [&](const gl::Program& p, const glm::vec2& direction) {
+        p.use();
+        p.set("uDeltaSigmaMm", static_cast<float>(in.deltaSigmaMm));
+        p.set("uDirection", direction);
+        if (!stretchMap) p.set("uUniformStretch", in.uniformStretchTexelsPerMm);
+    };
+    if (stretchMap) glBindTextureUnit(DERMIS_UNIT_STRETCH, in.stretch->id());
+    if (in.useMask) glBindTextureUnit(DERMIS_UNIT_BLUR_COVERAGE, in.coverage->id());
     // U pass: source → scratch (no accumulation); V pass: scratch → destination.
-    scratch.checkNotSampling({in.source, stretch, in.coverage});
+    scratch.checkNotSampling({in.source, in.stretch, in.useMask ? in.coverage : nullptr});
     glDisable(GL_BLEND);
+    // The interior split: the unmasked kernel where the stencil says every tap is inside.
+    const bool split = in.useMask && in.interiorPass >= 0;
+    const GLuint bit = split ? GLuint(2u << in.interiorPass) : 0u;
+    auto draw = [&](bool accumulate, const glm::vec2& direction) {
+        for (const bool inside : {true, false}) {
+            if (!split && inside) continue;
+            const bool mask = split ? !inside : in.useMask;
+            if (split) glStencilFunc(GL_EQUAL, int(0x01u | (inside ? bit : 0u)), 0x01u | bit);
+            const gl::Program& p = mBlur[size_t(variantIndex(mask, stretchMap, accumulate))];
+            setStep(p, direction);
+            if (accumulate) p.set("uAccumulateWeight", in.accumulateWeight);
+            mTriangle.draw();
+        }
+        if (split) glStencilFunc(GL_EQUAL, 1, 0x01);
+    };
     glBindTextureUnit(DERMIS_UNIT_SOURCE, in.source->id());
-    mBlur.set("uDirection", glm::vec2(1.0f, 0.0f));
-    mBlur.set("uAccumulateWeight", glm::vec3(0.0f));
     scratch.bind();
-    mTriangle.draw();
-    destination.checkNotSampling({&scratchTexture, stretch, in.coverage});
+    draw(false, glm::vec2(1.0f, 0.0f));
+    destination.checkNotSampling({&scratchTexture, in.stretch, in.useMask ? in.coverage : nullptr});
     glBindTextureUnit(DERMIS_UNIT_SOURCE, scratchTexture.id());
-    mBlur.set("uDirection", glm::vec2(0.0f, 1.0f));
-    mBlur.set("uAccumulateWeight", in.accumulateWeight);
     // Draw buffer 1 (the diffusion, when the destination has it) adds; buffer 0 replaces.
     glEnablei(GL_BLEND, 1);
     glBlendFunci(1, GL_ONE, GL_ONE);
     glBlendEquationi(1, GL_FUNC_ADD);
     destination.bind();
-    mTriangle.draw();
+    draw(accumulate, glm::vec2(0.0f, 1.0f));
     glDisablei(GL_BLEND, 1);
 }
 
@@ -84,11 +123,49 @@ void BlurChainPass::runIrradianceChain(UvTargets& t, const RenderDesc& render) {
         in.uniformStretchTexelsPerMm = t.meanStretchTexelsPerMm;
         in.coverage = &t.coverage;
         in.useMask = render.seams == SeamMode::Mask;
+        in.interiorPass = int(i) < t.interiorPasses ? int(i) : -1;
         in.deltaSigmaMm = pass.deltaSigmaMm;
         if (lastOfLevel) in.accumulateWeight = t.plan.levelWeights[pass.level];
         blurStep(in, t.scratchFb, t.scratch,
                  lastOfLevel ? t.irradianceAndDiffusionFb[pass.level] : t.irradianceFb[pass.level]);
     }
+}
+
+void BlurChainPass::prepareInterior(UvTargets& t) {
+    // Texels from each covered texel to the nearest uncovered one (0 outside), and per
+    // texel the largest stretch any setting can space a pass by: every level (blurred
+    // stretch, or S₀ with render.blurred_stretch off) and the mean (stretch correction off).
+    const int size = t.sizeTexels;
+    const std::vector<float> coverage = t.coverage.readFloat(1);
+    std::vector<float> uncovered(coverage.size());
+    for (size_t i = 0; i < coverage.size(); ++i) uncovered[i] = coverage[i] > 0.5f ? 0.0f : 1.0f;
+    const std::vector<float> toUncovered = computeNearestCovered(uncovered, size, 0.0);
+    const float mean = std::max(t.meanStretchTexelsPerMm.x, t.meanStretchTexelsPerMm.y);
+    std::vector<float> widest(coverage.size(), mean);
+    for (const auto& level : t.stretch) {
+        const std::vector<float> s = level.readFloat(2);
+        for (size_t i = 0; i < widest.size(); ++i)
+            widest[i] = std::max(widest[i], std::max(s[2 * i], s[2 * i + 1]));
+    }
+    const int passes = std::min(int(t.plan.passes.size()), 7);
+    std::vector<uint8_t> bits(coverage.size(), 0);
+    for (size_t i = 0; i < bits.size(); ++i) {
+        if (coverage[i] <= 0.5f) continue;
+        const bool none = toUncovered[i * 4 + 0] == 0.0f && toUncovered[i * 4 + 1] == 0.0f;
+        const double interior = none ? 1e30 : double(toUncovered[i * 4 + 3]);
+        for (int p = 0; p < passes; ++p) {
+            // The outermost taps sit 3 spacings away; their bilinear footprints reach one
+            // texel further along each axis (√2 across the diagonal).
+            const double extent = 3.0 * t.plan.passes[size_t(p)].deltaSigmaMm *
+                                      physics::kSpacingCompensation * widest[i] +
+                                  1.5;
+            if (interior > extent) bits[i] |= uint8_t(2u << p);
+        }
+    }
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTextureSubImage2D(t.stencil.id(), 0, 0, 0, size, size, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE,
+                        bits.data());
+    t.interiorPasses = passes;
 }
 
 void BlurChainPass::runStretchChain(UvTargets& t, bool masked) {

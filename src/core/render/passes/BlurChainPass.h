@@ -4,6 +4,7 @@
 //   out: irradiance levels 1..k, and the diffusion Σ_levels weight ⊙ level that the
 //        composite reads (level 0's share seeded first, each level's added by its last pass)
 // The same kernel builds the stretch chain S_k = blur(S_(k−1)) once per layout.
+#include <array>
 #include <glm/vec2.hpp>
 
 #include "core/gl/Program.h"
@@ -21,6 +22,9 @@ public:
     // stretch level i (or the mean stretch when stretch correction is off). With
     // seams = "mask" taps outside the charts are rejected and the weights renormalised.
     void runIrradianceChain(UvTargets& targets, const RenderDesc& render);
+    // Per layout, after runStretchChain: the stencil bits of the interior split (Targets.h),
+    // from the coverage and every stretch level (read back).
+    void prepareInterior(UvTargets& targets);
     // Stretch levels 1..k from stretch level 0; level k is spaced by S_(k−1). `masked`:
     // texels outside the charts hold no stretch (no dilation) and are rejected.
     void runStretchChain(UvTargets& targets, bool masked);
@@ -30,9 +34,14 @@ public:
         const gl::Texture* stretch;  // spacing source; null → uniformStretch
         glm::vec2 uniformStretchTexelsPerMm{0.0f};
         const gl::Texture* coverage;  // with useMask: taps outside the charts rejected
+        // With useMask, ≥ 0: stencil bit 1 + interiorPass marks the texels whose taps all
+        // land inside the charts; they take the unmasked kernel, the others the masked one
+        // (two draws, split by the stencil test; the culling's bit 0 is tested as well).
+        int interiorPass = -1;
         bool useMask = false;
         double deltaSigmaMm = 0.0;
-        glm::vec3 accumulateWeight{0.0f};  // added to the diffusion by the V pass (second buffer)
+        // Added to the diffusion by the V pass when the destination has it as a second buffer.
+        glm::vec3 accumulateWeight{0.0f};
     };
     // destination = V(U(source)) through the scratch framebuffer. Throws dermis::Error
     // if a draw would sample a texture its framebuffer writes.
@@ -40,7 +49,11 @@ public:
                   const gl::Texture& scratchTexture, const gl::Framebuffer& destination);
 
 private:
-    gl::Program mBlur, mAccumulate;
+    // blur/separable.frag for every combination of mask (bit 0), stretch map (bit 1) and
+    // accumulation (bit 2).
+    static constexpr int kVariants = 8;
+    std::array<gl::Program, kVariants> mBlur;
+    gl::Program mAccumulate;
     FullscreenTriangle mTriangle;
 };
 

@@ -212,15 +212,18 @@ void VisibilityPass::mark(const GpuObject& object, int objectId, const FrameLigh
     glDisable(GL_DEPTH_TEST);
 }
 
-void VisibilityPass::dilate(UvTargets& t, bool unionComputed) {
+void VisibilityPass::dilate(UvTargets& t, bool unionComputed, int extraTiles) {
     gl::DebugGroup group("visibility dilation");
     glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
     const uint32_t zero = 0;
     glClearNamedBufferData(t.cullCounter.id(), GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
     mDilate.use();
     mDilate.set("uTiles", t.tilesPerSide);
-    mDilate.set("uMaxReach", t.maxReachTiles);
+    // The radii are stored as 1 + r in R8UI: 254 at most.
+    extraTiles = std::clamp(extraTiles, 0, 254 - t.maxReachTiles);
+    mDilate.set("uMaxReach", t.maxReachTiles + extraTiles);
     mDilate.set("uUnion", unionComputed ? 1 : 0);
+    mDilate.set("uExtra", extraTiles);
     const GLuint groups = GLuint((t.tilesPerSide + 7) / 8);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, t.cullCounter.id());
     glBindImageTexture(3, t.tileComputed.id(), 0, GL_FALSE, 0, GL_READ_ONLY, GL_R8UI);
@@ -253,7 +256,7 @@ void VisibilityPass::writeStencil(UvTargets& t) {
     gl::DebugGroup group("visibility stencil");
     t.stencilFb.bind();
     const GLint zero = 0;
-    glStencilMask(0xFF);
+    glStencilMask(0x01);  // bit 0 only: the others are the blur chain's (Targets.h)
     glClearNamedFramebufferiv(t.stencilFb.id(), GL_STENCIL, 0, &zero);
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_BLEND);
@@ -265,6 +268,7 @@ void VisibilityPass::writeStencil(UvTargets& t) {
     glBindTextureUnit(DERMIS_UNIT_SOURCE, t.tileNeeded.id());
     mTriangle.draw();
     glDisable(GL_STENCIL_TEST);
+    glStencilMask(0xFF);
     glCopyImageSubData(t.tileNeeded.id(), GL_TEXTURE_2D, 0, 0, 0, 0, t.tileComputed.id(),
                        GL_TEXTURE_2D, 0, 0, 0, 0, t.tilesPerSide, t.tilesPerSide, 1);
     t.computedAll = false;
@@ -272,8 +276,9 @@ void VisibilityPass::writeStencil(UvTargets& t) {
 
 void VisibilityPass::writeStencilAll(UvTargets& t) {
     const GLint one = 1;
-    glStencilMask(0xFF);
+    glStencilMask(0x01);
     glClearNamedFramebufferiv(t.stencilFb.id(), GL_STENCIL, 0, &one);
+    glStencilMask(0xFF);
     const uint8_t all = 1;
     glClearTexImage(t.tileNeeded.id(), 0, GL_RED_INTEGER, GL_UNSIGNED_BYTE, &all);
     glClearTexImage(t.tileComputed.id(), 0, GL_RED_INTEGER, GL_UNSIGNED_BYTE, &all);
@@ -297,7 +302,7 @@ double VisibilityPass::shadedFraction(const UvTargets& t) {
 ScopedCullStencil::ScopedCullStencil(bool on) : mOn(on) {
     if (!mOn) return;
     glEnable(GL_STENCIL_TEST);
-    glStencilFunc(GL_EQUAL, 1, 0xFF);
+    glStencilFunc(GL_EQUAL, 1, 0x01);
     glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
     glStencilMask(0x00);
 }

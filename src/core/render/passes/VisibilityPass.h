@@ -56,9 +56,9 @@ public:
     // first). `transmits`: the composite fetches transmitted light at uv_A for this object.
     void mark(const GpuObject& object, int objectId, const FrameLighting& lighting,
               const CameraMatrices& camera, bool transmits, UvTargets& t, ScreenTargets& screen);
-    // t.tileNeeded = the marks dilated by the reach (∪ t.tileComputed with `unionComputed`);
-    // counts the needed tiles t.tileComputed lacks into t's counter.
-    void dilate(UvTargets& t, bool unionComputed);
+    // t.tileNeeded = the marks dilated by the reach (+ extraTiles), ∪ t.tileComputed with
+    // `unionComputed`; counts the needed tiles t.tileComputed lacks into t's counter.
+    void dilate(UvTargets& t, bool unionComputed, int extraTiles = 0);
     // The count of the last dilate (reads back: waits for the GPU).
     uint32_t missingTiles(const UvTargets& t) const;
     // Stencil = 1 on t.tileNeeded, and t.tileComputed = t.tileNeeded (the levels about to be
@@ -74,8 +74,10 @@ private:
     FullscreenTriangle mTriangle;
 };
 
-// Enables the stencil test against a UV target's culling stencil for its lifetime (the
-// irradiance chain's framebuffers carry the stencil; Targets.h).
+// Enables the stencil test against a UV target's culling stencil (bit 0) for its lifetime
+// (the irradiance chain's framebuffers carry the stencil; Targets.h). With culling off the
+// bit is 1 everywhere (writeStencilAll), so the test still runs: the blur chain's interior
+// split (BlurChainPass) needs it.
 class ScopedCullStencil {
 public:
     explicit ScopedCullStencil(bool on);
