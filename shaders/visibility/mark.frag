@@ -15,13 +15,17 @@ layout(binding = 0, r8ui) uniform writeonly uimage2D uMarked;
 uniform int uMark;              // 0: the depth pre-pass (no marks)
 uniform int uMarkTransmission;  // 1: also mark uv_A (the composite's transmitted light)
 uniform int uTilesPerSide;
+uniform int uSizeTexels;  // the UV targets' side
+uniform int uTileTexels;  // a tile's side in texels (the last tiles may hang over the edge)
 in vec3 vPosWorld;
 in vec3 vNormalWorld;
 in vec4 vTangentWorld;
 in vec2 vUv;
 
 void markTile(vec2 uv) {
-    ivec2 tile = clamp(ivec2(floor(uv * float(uTilesPerSide))), ivec2(0), ivec2(uTilesPerSide - 1));
+    // The texel's tile, as the stencil pass and computeCullTiles number them.
+    ivec2 texel = clamp(ivec2(floor(uv * float(uSizeTexels))), ivec2(0), ivec2(uSizeTexels - 1));
+    ivec2 tile = min(texel / uTileTexels, ivec2(uTilesPerSide - 1));
     imageStore(uMarked, tile, uvec4(1u));
 }
 

@@ -138,9 +138,10 @@ TEST_F(CullingHead, DefaultViewMatchesTheFullRender) {
     EXPECT_LE(c.beyond6, 0.002) << "the golden tolerance (tests/golden/tolerances.json)";
 }
 
-// The case: the head from the side at a quarter of the screen height.
+// The case: the head from the side at a quarter of the screen height (bench/run's
+// side-far view).
 TEST_F(CullingHead, SmallSideViewMatchesTheFullRender) {
-    const std::vector<std::string> side = {"camera.eye=[78.0, -0.15, -0.37]"};
+    const std::vector<std::string> side = {"camera.eye=[60.58, -0.15, -0.37]"};
     auto with = [&](std::vector<std::string> extra) {
         extra.insert(extra.begin(), side.begin(), side.end());
         return head(extra);
@@ -159,6 +160,28 @@ TEST_F(CullingHead, SmallSideViewMatchesTheFullRender) {
                         culled.stats.lodSizeTexels / (512.0 * 512.0);
     EXPECT_LT(work, 0.25);
     EXPECT_LE(c.beyond6, 0.002) << "the golden tolerance (tests/golden/tolerances.json)";
+}
+
+// 600 texels in 128 tiles of 5 (the last 8 tiles lie past the edge): the marks, the
+// dilation and the stencil must number the tiles alike, or visible texels go unshaded.
+TEST_F(GpuTest, CulledSphereMatchesTheFullRenderAtAnUnevenTileSize) {
+    auto sphere = [&](bool cull) {
+        Scene scene =
+            loadScene(std::filesystem::path(DERMIS_SOURCE_DIR) / "scenes/procedural.json",
+                      {"render.width=96", "render.height=96", "render.irradiance_size=600",
+                       "render.lod=false", cull ? "render.culling=true" : "render.culling=false"});
+        Renderer r(scene, library());
+        r.render();
+        EXPECT_EQ(r.uvTargets(0)->tilesPerSide, 128);
+        EXPECT_EQ(r.uvTargets(0)->tileTexels, 5);
+        return std::make_pair(r.readOutput8(), r.cullStats(0).shadedFraction);
+    };
+    const auto [culled, shaded] = sphere(true);
+    const auto [full, all] = sphere(false);
+    const Comparison c = compare(culled, full);
+    EXPECT_LT(shaded, 0.9);
+    EXPECT_EQ(all, 1.0);
+    EXPECT_LE(c.maxAbs, 2) << "culling leaves every texel the view reads as it was";
 }
 
 TEST_F(GpuTest, CameraOnlyFramesRunUvPassesOnlyForTilesNotYetComputed) {

@@ -46,52 +46,6 @@ double chainReachExtraTexels(const UvPlan& plan) {
     return double(plan.passes.size()) + 2.0;
 }
 
-namespace {
-// Maxima over square windows of a tiles² grid in O(1) per query (a 2D sparse table:
-// level j holds the max over the 2^j × 2^j square at each corner).
-class WindowMax {
-public:
-    WindowMax(const std::vector<float>& grid, int tiles) : mTiles(tiles) {
-        mLevels.push_back(grid);
-        for (int side = 2; side <= tiles; side *= 2) {
-            const std::vector<float>& prev = mLevels.back();
-            const int h = side / 2;
-            std::vector<float> next(grid.size(), 0.0f);
-            for (int y = 0; y + side <= tiles; ++y)
-                for (int x = 0; x + side <= tiles; ++x)
-                    next[at(x, y)] = std::max(std::max(prev[at(x, y)], prev[at(x + h, y)]),
-                                              std::max(prev[at(x, y + h)], prev[at(x + h, y + h)]));
-            mLevels.push_back(std::move(next));
-        }
-    }
-    // Max over the tiles within Chebyshev distance r of (x, y), clipped to the grid.
-    float around(int x, int y, int r) const {
-        const int x0 = std::max(0, x - r), x1 = std::min(mTiles - 1, x + r);
-        const int y0 = std::max(0, y - r), y1 = std::min(mTiles - 1, y + r);
-        const int side = std::min(x1 - x0, y1 - y0) + 1;
-        int j = 0;
-        while ((2 << j) <= side) ++j;
-        const int s = 1 << j;
-        const std::vector<float>& l = mLevels[size_t(j)];
-        float m = 0.0f;
-        // Squares of side s tiling the (possibly non-square) window from its corners.
-        for (int y = y0;; y = std::min(y + s, y1 - s + 1)) {
-            for (int x = x0;; x = std::min(x + s, x1 - s + 1)) {
-                m = std::max(m, l[at(x, y)]);
-                if (x == x1 - s + 1) break;
-            }
-            if (y == y1 - s + 1) break;
-        }
-        return m;
-    }
-
-private:
-    size_t at(int x, int y) const { return size_t(y) * mTiles + x; }
-    int mTiles;
-    std::vector<std::vector<float>> mLevels;
-};
-}  // namespace
-
 CullTiles computeCullTiles(const std::vector<float>& coverage, const std::vector<float>& stretch,
                            int size, int tiles, double reachMm, double extraTexels) {
     DERMIS_ASSERT(size > 0 && tiles > 0 && coverage.size() == size_t(size) * size &&
@@ -129,10 +83,13 @@ CullTiles computeCullTiles(const std::vector<float>& coverage, const std::vector
     // largest stretch its light can meet anywhere on the way: the iteration to that fixed
     // point ends at the whole texture on real heads, whose few degenerate triangles stretch
     // ~8× the median (docs/architecture.md "Culling and LOD" measures what this leaves out).
-    const WindowMax windowMax(tileStretch, tiles);
     for (int y = 0; y < tiles; ++y)
         for (int x = 0; x < tiles; ++x) {
-            const int r = radiusFor(windowMax.around(x, y, 1));
+            float neighbourhood = 0.0f;
+            for (int dy = std::max(0, y - 1); dy <= std::min(tiles - 1, y + 1); ++dy)
+                for (int dx = std::max(0, x - 1); dx <= std::min(tiles - 1, x + 1); ++dx)
+                    neighbourhood = std::max(neighbourhood, tileStretch[size_t(dy) * tiles + dx]);
+            const int r = radiusFor(neighbourhood);
             out.reachTiles[size_t(y) * tiles + x] = static_cast<uint8_t>(r);
             out.maxReachTiles = std::max(out.maxReachTiles, r);
         }
@@ -195,6 +152,8 @@ void VisibilityPass::mark(const GpuObject& object, int objectId, const FrameLigh
     mMark.set("uViewProj", camera.proj * camera.view);
     mMark.set("uMark", 1);
     mMark.set("uTilesPerSide", t.tilesPerSide);
+    mMark.set("uSizeTexels", t.sizeTexels);
+    mMark.set("uTileTexels", t.tileTexels);
     mMark.set("uModel", object.model);
     mMark.set("uNormalMatrix", object.normalMatrix);
     mMark.set("uMarkTransmission", transmits ? 1 : 0);
