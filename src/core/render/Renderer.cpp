@@ -399,7 +399,9 @@ Renderer::CullStats Renderer::cullStats(size_t object) const {
     if (!t) return s;
     s.lodSizeTexels = t->sizeTexels;
     s.ranUvPasses = o.ran;
-    s.shadedFraction = t->computedAll ? 1.0 : VisibilityPass::shadedFraction(*t);
+    if (o.shadedFraction < 0.0)
+        o.shadedFraction = t->computedAll ? 1.0 : VisibilityPass::shadedFraction(*t);
+    s.shadedFraction = o.shadedFraction;
     return s;
 }
 
@@ -512,6 +514,7 @@ void Renderer::render(PassTimer* timer) {
             inputs.push_back(in);
             if (!runObject[i]) continue;  // its levels of an earlier frame still hold
             mUv[i].ran = true;
+            mUv[i].shadedFraction = -1.0;
             // Clear colour for seams = "clear-color": a typical lit-skin value, the mean
             // albedo^mix under half the directional light plus the ambient (technique §3.5 option
             // 1).

@@ -112,7 +112,8 @@ public:
     // The LOD render() would choose for object i under `camera` (index into uvLods).
     int chooseLod(size_t object, const CameraMatrices& camera) const;
     // Statistics of the last frame for object i: the irradiance texels per side it used and
-    // the fraction of its covered texels that were shaded (1 without culling). Reads back.
+    // the fraction of its covered texels its levels hold (shaded by the last frame that ran
+    // its UV passes; 1 without culling). Reads back once per such frame.
     struct CullStats {
         int lodSizeTexels = 0;
         double shadedFraction = 1.0;
@@ -168,6 +169,8 @@ private:
         std::vector<std::unique_ptr<UvTargets>> lods;  // empty for profile "none"
         int active = 0;                                // the LOD of the last frame
         bool ran = false;                              // the last frame ran its UV passes
+        // cullStats' shaded fraction of the current LOD's levels; < 0: to be read back.
+        mutable double shadedFraction = -1.0;
         UvTargets* current() const { return lods.empty() ? nullptr : lods[active].get(); }
     };
     std::vector<ObjectUv> mUv;  // per object

@@ -246,14 +246,14 @@ void VisibilityPass::writeStencilAll(UvTargets& t) {
 
 double VisibilityPass::shadedFraction(const UvTargets& t) {
     const size_t n = size_t(t.tilesPerSide) * t.tilesPerSide;
-    std::vector<uint8_t> needed(n, 0);
+    std::vector<uint8_t> computed(n, 0);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glGetTextureImage(t.tileNeeded.id(), 0, GL_RED_INTEGER, GL_UNSIGNED_BYTE, GLsizei(n),
-                      needed.data());
+    glGetTextureImage(t.tileComputed.id(), 0, GL_RED_INTEGER, GL_UNSIGNED_BYTE, GLsizei(n),
+                      computed.data());
     uint64_t covered = 0, shaded = 0;
     for (size_t i = 0; i < n && i < t.coveredTexelsPerTile.size(); ++i) {
         covered += t.coveredTexelsPerTile[i];
-        if (needed[i]) shaded += t.coveredTexelsPerTile[i];
+        if (computed[i]) shaded += t.coveredTexelsPerTile[i];
     }
     return covered ? double(shaded) / double(covered) : 1.0;
 }

@@ -66,7 +66,8 @@ public:
     void writeStencil(UvTargets& t);
     // Culling off this frame: the stencil covers every texel and every tile is computed.
     void writeStencilAll(UvTargets& t);
-    // Fraction of the covered texels on needed tiles (reads back; statistics only).
+    // Fraction of the covered texels on computed tiles: what the levels hold (reads back;
+    // statistics only).
     static double shadedFraction(const UvTargets& t);
 
 private:
