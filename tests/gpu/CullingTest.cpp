@@ -122,54 +122,61 @@ protected:
         r.render();
         return {r.readOutput8(), r.cullStats(0)};
     }
+    // The head with culling and LOD on against the same view with both off, measured with
+    // the golden metric and printed under `what`.
+    struct Against {
+        Comparison diff;
+        Renderer::CullStats culled, full;
+    };
+    Against againstFullRender(const std::vector<std::string>& view, const char* what) {
+        std::vector<std::string> off = view;
+        off.insert(off.end(), {"render.culling=false", "render.lod=false"});
+        const Result full = render(head(off));
+        const Result culled = render(head(view));
+        const Against a{compare(culled.image, full.image), culled.stats, full.stats};
+        std::printf(
+            "[ measure  ] head %s: LOD %d², %.1f %% of the covered texels shaded; max |Δ| %d "
+            "codes, %.4f %% of pixels beyond 6\n",
+            what, a.culled.lodSizeTexels, 100.0 * a.culled.shadedFraction, a.diff.maxAbs,
+            100.0 * a.diff.beyond6);
+        return a;
+    }
 };
 
 TEST_F(CullingHead, DefaultViewMatchesTheFullRender) {
-    const Result full = render(head({"render.culling=false", "render.lod=false"}));
-    const Result culled = render(head({}));
-    const Comparison c = compare(culled.image, full.image);
-    std::printf(
-        "[ measure  ] head default view: LOD %d², %.1f %% of the covered texels shaded; max |Δ| "
-        "%d codes, %.4f %% of pixels beyond 6\n",
-        culled.stats.lodSizeTexels, 100.0 * culled.stats.shadedFraction, c.maxAbs,
-        100.0 * c.beyond6);
-    EXPECT_EQ(full.stats.shadedFraction, 1.0);
-    EXPECT_LT(culled.stats.shadedFraction, 0.9) << "the back of the head is not shaded";
-    EXPECT_LE(c.beyond6, 0.002) << "the golden tolerance (tests/golden/tolerances.json)";
+    const Against a = againstFullRender({}, "default view");
+    EXPECT_EQ(a.full.shadedFraction, 1.0);
+    EXPECT_LT(a.culled.shadedFraction, 0.9) << "the back of the head is not shaded";
+    EXPECT_LE(a.diff.beyond6, 0.002) << "the golden tolerance (tests/golden/tolerances.json)";
 }
 
 // The case: the head from the side at a quarter of the screen height (bench/run's
 // side-far view).
 TEST_F(CullingHead, SmallSideViewMatchesTheFullRender) {
-    const std::vector<std::string> side = {"camera.eye=[60.58, -0.15, -0.37]"};
-    auto with = [&](std::vector<std::string> extra) {
-        extra.insert(extra.begin(), side.begin(), side.end());
-        return head(extra);
-    };
-    const Result full = render(with({"render.culling=false", "render.lod=false"}));
-    const Result culled = render(with({}));
-    const Comparison c = compare(culled.image, full.image);
-    std::printf(
-        "[ measure  ] head side view, quarter height: LOD %d², %.1f %% shaded; max |Δ| %d codes, "
-        "%.4f %% of pixels beyond 6\n",
-        culled.stats.lodSizeTexels, 100.0 * culled.stats.shadedFraction, c.maxAbs,
-        100.0 * c.beyond6);
-    EXPECT_LE(culled.stats.lodSizeTexels, 256) << "a quarter of the screen needs ≤ half the texels";
+    const Against a =
+        againstFullRender({"camera.eye=[60.58, -0.15, -0.37]"}, "side view, quarter height");
+    EXPECT_LE(a.culled.lodSizeTexels, 256) << "a quarter of the screen needs ≤ half the texels";
     // The texels shaded and blurred, against the full render's 512².
-    const double work = culled.stats.shadedFraction * culled.stats.lodSizeTexels *
-                        culled.stats.lodSizeTexels / (512.0 * 512.0);
+    const double work =
+        a.culled.shadedFraction * a.culled.lodSizeTexels * a.culled.lodSizeTexels / (512.0 * 512.0);
     EXPECT_LT(work, 0.25);
-    EXPECT_LE(c.beyond6, 0.002) << "the golden tolerance (tests/golden/tolerances.json)";
+    EXPECT_LE(a.diff.beyond6, 0.002) << "the golden tolerance (tests/golden/tolerances.json)";
 }
 
-// 600 texels in 128 tiles of 5 (the last 8 tiles lie past the edge): the marks, the
-// dilation and the stencil must number the tiles alike, or visible texels go unshaded.
-TEST_F(GpuTest, CulledSphereMatchesTheFullRenderAtAnUnevenTileSize) {
+// The sphere (its UV seam runs along a meridian and its poles pinch the charts) culled
+// against unculled, in every seam mode: "mask" takes the blur chain's interior split, the
+// others the unmasked kernel, "dilate" also pushes the irradiance past the charts. At 600
+// texels in 128 tiles of 5 (the last 8 tiles lie past the edge) the marks, the dilation and
+// the stencil must number the tiles alike, or visible texels go unshaded.
+class CulledSphere : public GpuTest, public ::testing::WithParamInterface<const char*> {};
+
+TEST_P(CulledSphere, MatchesTheFullRenderAtAnUnevenTileSize) {
     auto sphere = [&](bool cull) {
         Scene scene =
             loadScene(std::filesystem::path(DERMIS_SOURCE_DIR) / "scenes/procedural.json",
                       {"render.width=96", "render.height=96", "render.irradiance_size=600",
-                       "render.lod=false", cull ? "render.culling=true" : "render.culling=false"});
+                       "render.lod=false", std::string("render.seams=\"") + GetParam() + "\"",
+                       cull ? "render.culling=true" : "render.culling=false"});
         Renderer r(scene, library());
         r.render();
         EXPECT_EQ(r.uvTargets(0)->tilesPerSide, 128);
@@ -179,9 +186,50 @@ TEST_F(GpuTest, CulledSphereMatchesTheFullRenderAtAnUnevenTileSize) {
     const auto [culled, shaded] = sphere(true);
     const auto [full, all] = sphere(false);
     const Comparison c = compare(culled, full);
+    std::printf("[ measure  ] sphere, seams %s: %.1f %% shaded, max |Δ| %d codes\n", GetParam(),
+                100.0 * shaded, c.maxAbs);
     EXPECT_LT(shaded, 0.9);
     EXPECT_EQ(all, 1.0);
     EXPECT_LE(c.maxAbs, 2) << "culling leaves every texel the view reads as it was";
+}
+
+INSTANTIATE_TEST_SUITE_P(Seams, CulledSphere,
+                         ::testing::Values("mask", "dilate", "clear-color", "none"),
+                         [](const auto& p) {
+                             std::string n = p.param;
+                             for (char& ch : n)
+                                 if (ch == '-') ch = '_';
+                             return n;
+                         });
+
+// The LOD's edges: a camera inside the bounds and an orthographic camera far out; an
+// irradiance size whose halving falls below 128 has one level only.
+TEST_F(GpuTest, LodChoiceAtItsEdges) {
+    const auto scenes = std::filesystem::path(DERMIS_SOURCE_DIR) / "scenes/procedural.json";
+    Scene scene = loadScene(scenes, {"render.width=64", "render.height=64",
+                                     "render.irradiance_size=1024", "render.culling=false"});
+    Renderer r(scene, library());
+    ASSERT_EQ(r.uvLods(0).size(), 4u) << "1024², 512², 256², 128²";
+    auto lodFor = [&](const CameraDesc& cam) { return r.chooseLod(0, cam); };
+    CameraDesc inside = scene.camera;
+    inside.eye = {0.0f, 0.0f, 10.0f};  // within the sphere's 50-unit radius
+    EXPECT_EQ(lodFor(inside), 0);
+    CameraDesc far = scene.camera;
+    far.eye = {0.0f, 0.0f, 50000.0f};
+    EXPECT_EQ(lodFor(far), 3) << "a speck on screen takes the coarsest level";
+    CameraDesc ortho = scene.camera;
+    ortho.projection = Projection::Orthographic;
+    ortho.orthoHeight = 1e-3f;  // a few texels of the sphere fill the view
+    EXPECT_EQ(lodFor(ortho), 0);
+    ortho.orthoHeight = 1e6f;
+    EXPECT_EQ(lodFor(ortho), 3);
+
+    Scene small =
+        loadScene(scenes, {"render.width=64", "render.height=64", "render.irradiance_size=255"});
+    Renderer one(small, library());
+    EXPECT_EQ(one.uvLods(0).size(), 1u) << "255 / 2 < 128: no halving";
+    one.render();
+    EXPECT_EQ(one.cullStats(0).lodSizeTexels, 255);
 }
 
 TEST_F(GpuTest, CameraOnlyFramesRunUvPassesOnlyForTilesNotYetComputed) {

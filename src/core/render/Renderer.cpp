@@ -338,15 +338,20 @@ void Renderer::runStretchChain(size_t i, int lod, bool layout) {
     UvTargets* uv = mUv[i].lods.at(lod).get();
     uv->stretchStale = false;
     const bool dilate = mScene.render.seams == SeamMode::Dilate;
-    mStretchPass.run(mGpu.objects[i], mScene.unitsMm, dilate, *uv, layout);
+    const StretchPass::LayoutReadback readback =
+        mStretchPass.run(mGpu.objects[i], mScene.unitsMm, dilate, *uv, layout);
     if (dilate) mSeamDilatePass.run(uv->stretchScratch, *uv, uv->stretchFb[0]);
     mBlurChain.runStretchChain(*uv, !dilate);
-    // The interior split needs this stretch; a deforming mesh's per-frame chain takes the
-    // masked kernel everywhere instead of reading its stretch back every frame.
-    if (layout)
-        mBlurChain.prepareInterior(*uv);
-    else
+    if (!layout) {
+        // A deforming mesh's per-frame chain takes the masked kernel everywhere rather than
+        // read its stretch back every frame; its culling reach stays the layout's.
         uv->interiorPasses = 0;
+        return;
+    }
+    // Per layout, from the stretch pass's readback: the culling's per-tile reach of the blur
+    // chain and the chain's interior split (which also needs the blurred stretch levels).
+    prepareCullTiles(*uv, readback.coverage, readback.stretch);
+    mBlurChain.prepareInterior(*uv, readback.coverage);
 }
 
 const UvTargets* Renderer::uvTargets(size_t object) const {
@@ -365,7 +370,7 @@ CameraMatrices Renderer::frameCamera() const {
     return cameraMatrices(mScene.camera, aspect, mGpu.boundsMinWorld, mGpu.boundsMaxWorld);
 }
 
-int Renderer::chooseLod(size_t i, const CameraMatrices& camera) const {
+int Renderer::chooseLod(size_t i, const CameraDesc& camera) const {
     const auto& lods = mUv.at(i).lods;
     if (lods.size() <= 1) return 0;
     // The pixel at the object's typical depth: the centre of its bounding sphere (inside
@@ -375,13 +380,13 @@ int Renderer::chooseLod(size_t i, const CameraMatrices& camera) const {
     const double radius = 0.5 * glm::length(g.boundsMaxWorld - g.boundsMinWorld);
     const RenderDesc& r = mScene.render;
     double worldPerPixel = 0.0;
-    if (camera.orthographic) {
-        worldPerPixel = double(mScene.camera.orthoHeight) / r.height;
+    if (camera.projection == Projection::Orthographic) {
+        worldPerPixel = double(camera.orthoHeight) / r.height;
     } else {
-        const double distance = glm::length(camera.eyeWorld - centre);
+        const double distance = glm::length(camera.eye - centre);
         if (!(distance > radius)) return 0;
         worldPerPixel =
-            2.0 * distance * std::tan(0.5 * glm::radians(double(mScene.camera.fovYDeg))) / r.height;
+            2.0 * distance * std::tan(0.5 * glm::radians(double(camera.fovYDeg))) / r.height;
     }
     // Texels per side that put lod_texels_per_pixel texels across one pixel, at the mean
     // UV density (GpuObject::uvTexelsPerUnit: texels per scene unit of a 1-texel texture).
@@ -398,7 +403,6 @@ Renderer::CullStats Renderer::cullStats(size_t object) const {
     const UvTargets* t = o.current();
     if (!t) return s;
     s.lodSizeTexels = t->sizeTexels;
-    s.ranUvPasses = o.ran;
     if (o.shadedFraction < 0.0)
         o.shadedFraction = t->computedAll ? 1.0 : VisibilityPass::shadedFraction(*t);
     s.shadedFraction = o.shadedFraction;
@@ -411,6 +415,10 @@ void Renderer::render(PassTimer* timer) {
     const CameraMatrices camera = frameCamera();
     // UV-space views show whole textures: every texel, at full resolution.
     const bool uvView = mView.isUvSpace();
+    // Each diffusing object's LOD this frame (UV-space views: the full resolution).
+    std::vector<int> lods(mGpu.objects.size(), 0);
+    for (size_t i = 0; i < mGpu.objects.size(); ++i)
+        if (!uvView && !mUv[i].lods.empty()) lods[i] = chooseLod(i, mScene.camera);
 
     // 0 Deforming meshes at the scene time, and their stretch chains (SPEC §1.2): the LOD in
     // use now; the others are redone when a later frame picks them.
@@ -424,9 +432,8 @@ void Renderer::render(PassTimer* timer) {
             ScopedPassTime t(timer, "stretch");
             for (size_t i = 0; i < mGpu.objects.size(); ++i) {
                 if (!mDeform[i].animated() || mUv[i].lods.empty()) continue;
-                const int lod = uvView ? 0 : chooseLod(i, camera);
-                for (size_t k = 0; k < mUv[i].lods.size(); ++k) mUv[i].lods[k]->stretchStale = true;
-                runStretchChain(i, lod, false);
+                for (auto& t : mUv[i].lods) t->stretchStale = true;
+                runStretchChain(i, lods[i], false);
             }
         }
         mUvDirty = true;  // the surface moved: shadows, irradiance and blurs are stale
@@ -457,9 +464,8 @@ void Renderer::render(PassTimer* timer) {
     std::vector<char> runObject(mGpu.objects.size(), runUv ? 1 : 0);
     for (size_t i = 0; i < mGpu.objects.size(); ++i) {
         ObjectUv& o = mUv[i];
-        o.ran = false;
         if (o.lods.empty()) continue;
-        const int lod = uvView ? 0 : chooseLod(i, camera);
+        const int lod = lods[i];
         if (lod != o.active) {
             o.active = lod;
             runObject[i] = 1;
@@ -513,7 +519,6 @@ void Renderer::render(PassTimer* timer) {
             in.uv = uv;
             inputs.push_back(in);
             if (!runObject[i]) continue;  // its levels of an earlier frame still hold
-            mUv[i].ran = true;
             mUv[i].shadedFraction = -1.0;
             // Clear colour for seams = "clear-color": a typical lit-skin value, the mean
             // albedo^mix under half the directional light plus the ambient (technique §3.5 option
@@ -527,7 +532,7 @@ void Renderer::render(PassTimer* timer) {
                 mVisibility.writeStencil(*uv);
             else
                 mVisibility.writeStencilAll(*uv);
-            const ScopedCullStencil stencil(true);
+            const ScopedCullStencil stencil;
             {
                 ScopedPassTime t(timer, "irradiance");
                 mIrradiancePass.run(obj, static_cast<int>(i + 1), gpuMaterial, material, lighting,

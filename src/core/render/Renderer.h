@@ -110,14 +110,13 @@ public:
     // down to kMinLodTexels (only [0] with render.lod off); empty for profile "none".
     std::vector<const UvTargets*> uvLods(size_t object) const;
     // The LOD render() would choose for object i under `camera` (index into uvLods).
-    int chooseLod(size_t object, const CameraMatrices& camera) const;
+    int chooseLod(size_t object, const CameraDesc& camera) const;
     // Statistics of the last frame for object i: the irradiance texels per side it used and
     // the fraction of its covered texels its levels hold (shaded by the last frame that ran
     // its UV passes; 1 without culling). Reads back once per such frame.
     struct CullStats {
         int lodSizeTexels = 0;
         double shadedFraction = 1.0;
-        bool ranUvPasses = false;  // the last frame shaded and blurred this object
     };
     CullStats cullStats(size_t object) const;
     // CPU milliseconds the last setScene spent on per-layout work (stretch chains).
@@ -140,7 +139,8 @@ private:
     UvPlan planFor(const GpuObject& object, int sizeTexels) const;
     // Deformation (Deformation.h): resolve the scene's keys against the rigs, deform to
     // mTime (all rigged objects, or only the animated ones), recompute one stretch chain
-    // (with `layout`, also its coverage, nearest-covered map and mean: StretchPass::run).
+    // (with `layout`, also its coverage, nearest-covered map and mean: StretchPass::run,
+    // then the culling's tile reach and the blur chain's interior split).
     void resolveDeformations();
     void deformObjects(bool animatedOnly);
     void runStretchChain(size_t object, int lod, bool layout = true);
@@ -168,7 +168,6 @@ private:
     struct ObjectUv {
         std::vector<std::unique_ptr<UvTargets>> lods;  // empty for profile "none"
         int active = 0;                                // the LOD of the last frame
-        bool ran = false;                              // the last frame ran its UV passes
         // cullStats' shaded fraction of the current LOD's levels; < 0: to be read back.
         mutable double shadedFraction = -1.0;
         UvTargets* current() const { return lods.empty() ? nullptr : lods[active].get(); }

@@ -178,8 +178,9 @@ struct RenderDesc {
     // Texture-space culling (docs/architecture.md "Culling and LOD"): shade and blur only the
     // UV texels this view's pixels read, and those within the blur chain's reach of them.
     bool culling = true;
-    // Irradiance LOD: the UV targets' resolution follows the object's size on screen (powers
-    // of two below irradiance_size, down to 128); false pins it at irradiance_size.
+    // Irradiance LOD: the UV targets' resolution follows the object's size on screen
+    // (halvings of irradiance_size: at most kMaxLodHalvings, none below kMinLodTexels,
+    // core/render/Renderer.h); false pins it at irradiance_size.
     bool lod = true;
     float lodTexelsPerPixel = 1.0f;  // the LOD keeps at least this many texels per pixel across
     float exposure = 0.0f;           // EV stops applied before tone mapping (PNG only)

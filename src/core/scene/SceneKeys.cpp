@@ -1124,8 +1124,9 @@ const Schema<RenderDesc>& renderSchema() {
                         "Shade and blur only the UV texels this view reads (and those within "
                         "the blur chain's reach of them); false: every texel."),
                 boolean("lod", &RenderDesc::lod, "Jimenez & Gutierrez 2008",
-                        "Irradiance resolution follows the object's size on screen (halvings of "
-                        "irradiance_size down to 128); false: always irradiance_size."),
+                        "Irradiance resolution follows the object's size on screen (up to three "
+                        "halvings of irradiance_size, none below 128); false: always "
+                        "irradiance_size."),
                 number("lod_texels_per_pixel", &RenderDesc::lodTexelsPerPixel, closed(0.25, 16.0),
                        "texels per pixel", "dermis",
                        "With lod: the least irradiance texels per output pixel across, at the mean "

@@ -131,12 +131,11 @@ void BlurChainPass::runIrradianceChain(UvTargets& t, const RenderDesc& render) {
     }
 }
 
-void BlurChainPass::prepareInterior(UvTargets& t) {
+void BlurChainPass::prepareInterior(UvTargets& t, const std::vector<float>& coverage) {
     // Texels from each covered texel to the nearest uncovered one (0 outside), and per
     // texel the largest stretch any setting can space a pass by: every level (blurred
     // stretch, or S₀ with render.blurred_stretch off) and the mean (stretch correction off).
     const int size = t.sizeTexels;
-    const std::vector<float> coverage = t.coverage.readFloat(1);
     std::vector<float> uncovered(coverage.size());
     for (size_t i = 0; i < coverage.size(); ++i) uncovered[i] = coverage[i] > 0.5f ? 0.0f : 1.0f;
     const std::vector<float> toUncovered = computeNearestCovered(uncovered, size, 0.0);

@@ -23,8 +23,8 @@ public:
     // seams = "mask" taps outside the charts are rejected and the weights renormalised.
     void runIrradianceChain(UvTargets& targets, const RenderDesc& render);
     // Per layout, after runStretchChain: the stencil bits of the interior split (Targets.h),
-    // from the coverage and every stretch level (read back).
-    void prepareInterior(UvTargets& targets);
+    // from the coverage (StretchPass::LayoutReadback) and every stretch level (read back).
+    void prepareInterior(UvTargets& targets, const std::vector<float>& coverage);
     // Stretch levels 1..k from stretch level 0; level k is spaced by S_(k−1). `masked`:
     // texels outside the charts hold no stretch (no dilation) and are rejected.
     void runStretchChain(UvTargets& targets, bool masked);

@@ -5,7 +5,6 @@
 
 #include "core/gl/Debug.h"
 #include "core/physics/Error.h"
-#include "core/render/passes/VisibilityPass.h"
 
 namespace dermis {
 
@@ -84,8 +83,8 @@ StretchPass::StretchPass(const gl::ShaderLibrary& library)
                          .vertex = "irradiance/uv_space.vert",
                          .fragment = "stretch/stretch.frag"}) {}
 
-void StretchPass::run(const GpuObject& object, double unitsMm, bool dilated, UvTargets& t,
-                      bool layout) {
+StretchPass::LayoutReadback StretchPass::run(const GpuObject& object, double unitsMm, bool dilated,
+                                             UvTargets& t, bool layout) {
     gl::DebugGroup group("stretch");
     const int size = t.sizeTexels;
     const gl::Texture& stretch0 = dilated ? t.stretchScratch : t.stretch[0];
@@ -101,11 +100,11 @@ void StretchPass::run(const GpuObject& object, double unitsMm, bool dilated, UvT
     mStretch.set("uNormalMatrix", object.normalMatrix);
     mStretch.set("uUnitsMm", static_cast<float>(unitsMm));
     object.mesh.draw();
-    if (!layout) return;
+    if (!layout) return {};
 
     // Mean stretch over the charts: the single scale of the uniform (uncorrected) blur.
-    const std::vector<float> coverage = t.coverage.readFloat(1);
-    const std::vector<float> s = stretch0.readFloat(2);
+    std::vector<float> coverage = t.coverage.readFloat(1);
+    std::vector<float> s = stretch0.readFloat(2);
     glm::dvec2 sum(0.0);
     size_t count = 0;
     std::vector<float> covered;
@@ -121,8 +120,6 @@ void StretchPass::run(const GpuObject& object, double unitsMm, bool dilated, UvT
             "{}: the mesh covers no texel of its {}² UV space (UVs outside [0,1] or degenerate)",
             object.mesh.name, size);
     t.meanStretchTexelsPerMm = glm::vec2(sum / double(count));
-    // The culling's per-tile reach of the blur chain (VisibilityPass).
-    prepareCullTiles(t, coverage, s);
 
     // Nearest-covered map for the dilation, reach = the widest kernel in texels at the
     // 95th-percentile stretch (most of the texture is reached; outliers don't flood it).
@@ -130,6 +127,7 @@ void StretchPass::run(const GpuObject& object, double unitsMm, bool dilated, UvT
     const double reachTexels = t.plan.dilationReachMm * covered[covered.size() * 95 / 100] + 2.0;
     const std::vector<float> nearest = computeNearestCovered(coverage, size, reachTexels);
     t.nearestCovered.upload(GL_RGBA, GL_FLOAT, nearest.data());
+    return {std::move(coverage), std::move(s)};
 }
 
 }  // namespace dermis

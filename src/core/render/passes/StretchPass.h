@@ -17,11 +17,19 @@ namespace dermis {
 class StretchPass {
 public:
     explicit StretchPass(const gl::ShaderLibrary& library);
+    // What a layout run read back (size² texels, row 0 = GL's bottom row): the coverage
+    // (R) and the undilated stretch level 0 (RG, texels per mm), for the renderer's other
+    // per-layout work (the culling's tile reach, the blur chain's interior split).
+    struct LayoutReadback {
+        std::vector<float> coverage;
+        std::vector<float> stretch;
+    };
     // `layout` false (a deforming mesh's per-frame rerun): only stretch level 0 is redrawn;
     // coverage, the nearest-covered map and the mean stretch stay those of the layout (the
-    // UVs do not move), which also keeps render() free of this pass's readbacks and errors.
-    void run(const GpuObject& object, double unitsMm, bool dilated, UvTargets& targets,
-             bool layout = true);
+    // UVs do not move), which also keeps render() free of this pass's readbacks and errors;
+    // the readback returned is then empty.
+    LayoutReadback run(const GpuObject& object, double unitsMm, bool dilated, UvTargets& targets,
+                       bool layout = true);
 
 private:
     gl::Program mStretch;

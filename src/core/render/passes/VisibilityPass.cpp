@@ -258,8 +258,7 @@ double VisibilityPass::shadedFraction(const UvTargets& t) {
     return covered ? double(shaded) / double(covered) : 1.0;
 }
 
-ScopedCullStencil::ScopedCullStencil(bool on) : mOn(on) {
-    if (!mOn) return;
+ScopedCullStencil::ScopedCullStencil() {
     glEnable(GL_STENCIL_TEST);
     glStencilFunc(GL_EQUAL, 1, 0x01);
     glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
@@ -267,7 +266,6 @@ ScopedCullStencil::ScopedCullStencil(bool on) : mOn(on) {
 }
 
 ScopedCullStencil::~ScopedCullStencil() {
-    if (!mOn) return;
     glDisable(GL_STENCIL_TEST);
     glStencilMask(0xFF);
 }

@@ -38,7 +38,8 @@ struct CullTiles {
 CullTiles computeCullTiles(const std::vector<float>& coverage, const std::vector<float>& stretch,
                            int sizeTexels, int tilesPerSide, double chainReachMm,
                            double extraTexels);
-// computeCullTiles for `t`'s plan, uploaded into t.tileReach (StretchPass, per layout).
+// computeCullTiles for `t`'s plan, uploaded into t.tileReach (per layout, from the stretch
+// pass's readback: StretchPass::LayoutReadback).
 void prepareCullTiles(UvTargets& t, const std::vector<float>& coverage,
                       const std::vector<float>& stretch);
 // The plan's chain reach in mm: the radius outside which kCullTolerance of the diffusion
@@ -81,13 +82,10 @@ private:
 // split (BlurChainPass) needs it.
 class ScopedCullStencil {
 public:
-    explicit ScopedCullStencil(bool on);
+    ScopedCullStencil();
     ~ScopedCullStencil();
     ScopedCullStencil(const ScopedCullStencil&) = delete;
     ScopedCullStencil& operator=(const ScopedCullStencil&) = delete;
-
-private:
-    bool mOn;
 };
 
 }  // namespace dermis
