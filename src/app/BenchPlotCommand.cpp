@@ -9,16 +9,15 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "app/Commands.h"
 #include "app/OutputFile.h"
 #include "app/PlotFigure.h"
+#include "core/io/Image.h"
 #include "core/physics/Error.h"
 
 namespace dermis::app {
@@ -237,13 +236,11 @@ int runBenchPlot(const BenchPlotOptions& o) {
     const std::string ext = lowerExtension(o.out);
     if (ext != ".png" && ext != ".svg") throw Error("{}: --out must end in .png or .svg", o.out);
     checkOutputFolder(o.out, "--out ");
-    std::ifstream in(o.spec, std::ios::binary);
-    if (!in) throw Error("{}: cannot read the plot description", o.spec);
-    std::stringstream text;
-    text << in.rdbuf();
+    // A regular file of document size: a FIFO or /dev/zero is refused, not read forever.
+    const std::vector<uint8_t> text = io::readFileBytes(o.spec, io::kMaxDocumentFileBytes);
     nlohmann::json doc;
     try {
-        doc = nlohmann::json::parse(text.str());
+        doc = nlohmann::json::parse(text.begin(), text.end());
     } catch (const nlohmann::json::parse_error& e) {
         throw Error("{}: not valid JSON ({})", o.spec, e.what());
     }

@@ -576,6 +576,17 @@ TEST(CliBadBench, BenchPlotBadInputsWriteNoImage) {
                          "notjson.json",
                          {"JSON"},
                          dir / "p.png"});
+    fs::create_directories(dir / "folder.json");
+    expectBadInput(dir, {"bench-plot: a folder as the description",
+                         "bench-plot " + q(dir / "folder.json") + " --out " + q(dir / "p.png"),
+                         "folder.json",
+                         {"folder"},
+                         dir / "p.png"});
+    expectBadInput(dir, {"bench-plot: a missing description",
+                         "bench-plot " + q(dir / "missing.json") + " --out " + q(dir / "p.png"),
+                         "missing.json",
+                         {"not found"},
+                         dir / "p.png"});
     writeText(dir / "nopanels.json", R"({"title": "t"})");
     expectBadInput(dir, {"bench-plot: no panels",
                          "bench-plot " + q(dir / "nopanels.json") + " --out " + q(dir / "p.png"),
