@@ -12,7 +12,7 @@
 #include "app/AppScene.h"
 #include "app/Commands.h"
 #include "app/OutputFile.h"
-#include "core/io/Image.h"
+#include "core/io/FileIo.h"
 #include "core/physics/Error.h"
 #include "core/render/Renderer.h"
 #include "platform/GlContext.h"

@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <nlohmann/json.hpp>
 
-#include "core/io/Image.h"
+#include "core/io/FileIo.h"
 #include "core/io/JsonDepth.h"
 #include "core/io/MessageText.h"
 #include "core/physics/Error.h"

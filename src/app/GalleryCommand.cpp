@@ -20,6 +20,7 @@
 #include "app/Gallery.h"
 #include "app/OutputFile.h"
 #include "app/ProfileJson.h"
+#include "core/io/FileIo.h"
 #include "core/io/Image.h"
 #include "core/physics/Error.h"
 #include "core/physics/Fit.h"

@@ -2,6 +2,7 @@
 // (README §Commands). Every render is 16×16 with a 32² irradiance and 64² shadow targets.
 #include "CliTestUtil.h"
 #include "core/io/Image.h"
+#include "core/io/Srgb.h"
 
 using namespace dermis::clitest;
 using dermis::test::runDermis;

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "GpuFixture.h"
+#include "core/io/Srgb.h"
 
 using namespace dermis;
 using dermis::test::GpuTest;

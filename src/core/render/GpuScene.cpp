@@ -9,6 +9,7 @@
 
 #include "core/gl/Debug.h"
 #include "core/io/Image.h"
+#include "core/io/Srgb.h"
 #include "core/physics/DetailBumps.h"
 #include "core/physics/Error.h"
 

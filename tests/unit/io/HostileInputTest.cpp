@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "core/io/FileIo.h"
 #include "core/io/Image.h"
 #include "core/io/MeshLoader.h"
 #include "core/physics/Error.h"

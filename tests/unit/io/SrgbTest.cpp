@@ -3,7 +3,8 @@
 #include <cmath>
 #include <limits>
 
-#include "core/io/Image.h"
+#include "core/io/ImageData.h"
+#include "core/io/Srgb.h"
 
 using namespace dermis::io;
 

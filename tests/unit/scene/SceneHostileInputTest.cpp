@@ -8,7 +8,7 @@
 #include <string>
 
 #include "SceneTestSupport.h"
-#include "core/io/Image.h"
+#include "core/io/FileIo.h"
 #include "support/TestSupport.h"
 
 using namespace dermis;
