@@ -23,7 +23,7 @@
 //      unprojected), w = +1.
 //
 // UVs are fed as (u, 1 − v): MikkTSpace as Blender runs it, on v-up UVs, which is the
-// convention of MeshLoader.h (tangent along +u; cross(normal, tangent) * w toward v = 0).
+// convention of Tangents.h (tangent along +u; cross(normal, tangent) * w toward v = 0).
 #include <cstdint>
 #include <vector>
 

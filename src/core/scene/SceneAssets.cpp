@@ -1,6 +1,7 @@
 #include "core/scene/SceneAssets.h"
 
 #include "core/io/MeshLoader.h"
+#include "core/io/ProceduralMesh.h"
 #include "core/physics/Error.h"
 
 namespace dermis {

@@ -9,6 +9,7 @@
 
 #include "core/bake/AoBaker.h"
 #include "core/io/MeshLoader.h"
+#include "core/io/ProceduralMesh.h"
 #include "core/physics/Error.h"
 #include "support/TestSupport.h"
 

@@ -169,7 +169,7 @@ TEST(FuzzRegression, HdrClaimingMoreRowsThanTheFileHoldsIsRefused) {
 
 // The image8 findings: headers that claim more pixels than the file can hold, which stb
 // allocated for (and decoded zeros into) before the data ran out. Each is now refused
-// before stb sees the pixels (src/core/io/Image.cpp, checkClaimAgainstFile).
+// before stb sees the pixels (src/core/io/StbImage.cpp, checkClaimAgainstFile).
 std::string image8Error(const std::string& name) {
     const fs::path input = kFuzzDir / "regressions" / "image8" / name;
     try {

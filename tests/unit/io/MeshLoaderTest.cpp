@@ -12,6 +12,8 @@
 #include <vector>
 
 #include "core/io/MeshLoader.h"
+#include "core/io/ProceduralMesh.h"
+#include "core/io/Tangents.h"
 #include "core/physics/Error.h"
 #include "support/TestSupport.h"
 

@@ -13,6 +13,7 @@
 
 #include "core/io/MeshLoader.h"
 #include "core/io/MikkTSpace.h"
+#include "core/io/ProceduralMesh.h"
 #include "support/TestSupport.h"
 
 using namespace dermis;
