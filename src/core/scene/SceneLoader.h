@@ -8,7 +8,7 @@
 // paths. Every failure is a dermis::Error whose message is one line naming the file and
 // the key path, e.g. "head.json: materials.skin.mix: must be in [0, 1], got 1.5".
 //
-// One table of keys (SceneKeys.cpp) drives parsing, validation, the "did you mean"
+// One table of keys (core/scene/keys/) drives parsing, validation, the "did you mean"
 // suggestions, sceneToJson(), describeSceneKeys() and the key table in
 // docs/scene-format.md (a unit test compares the two), so the words never drift.
 #include <filesystem>
