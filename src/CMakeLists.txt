@@ -84,7 +84,7 @@ file(COPY_FILE "${CMAKE_CURRENT_BINARY_DIR}/generated/DefaultScenes.h.tmp"
      "${CMAKE_CURRENT_BINARY_DIR}/generated/DefaultScenes.h" ONLY_IF_DIFFERENT)
 if(DERMIS_BUILD_VIEWER)
     # The viewer's UI (src/app/viewer/): ImGui panels over the renderer, only with GLFW.
-    file(GLOB viewer_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/app/viewer/*.cpp")
+    file(GLOB_RECURSE viewer_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/app/viewer/*.cpp")
     list(APPEND app_sources ${viewer_sources})
 endif()
 add_executable(dermis ${app_sources})

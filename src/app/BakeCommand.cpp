@@ -14,6 +14,7 @@
 #include "app/Commands.h"
 #include "app/OutputFile.h"
 #include "core/bake/AoBaker.h"
+#include "core/io/FileIo.h"
 #include "core/io/Image.h"
 #include "core/io/MeshLoader.h"
 #include "core/io/MessageText.h"
@@ -92,7 +93,7 @@ uint64_t parseSeed(const std::string& text) {
 int runBakeAo(const BakeAoOptions& o) {
     const uint64_t seed = parseSeed(o.seed);
     const std::filesystem::path out = o.out;
-    if (lowerExtension(out) != ".png")
+    if (io::lowerExtension(out) != ".png")
         throw Error("{}: output must end in .png (8-bit linear grey)", o.out);
     checkOutputFolder(out);
 

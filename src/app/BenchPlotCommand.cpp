@@ -17,6 +17,7 @@
 #include "app/Commands.h"
 #include "app/OutputFile.h"
 #include "app/PlotFigure.h"
+#include "core/io/FileIo.h"
 #include "core/io/Image.h"
 #include "core/physics/Error.h"
 
@@ -233,7 +234,7 @@ struct BenchPlotOptions {
 };
 
 int runBenchPlot(const BenchPlotOptions& o) {
-    const std::string ext = lowerExtension(o.out);
+    const std::string ext = io::lowerExtension(o.out);
     if (ext != ".png" && ext != ".svg") throw Error("{}: --out must end in .png or .svg", o.out);
     checkOutputFolder(o.out, "--out ");
     // A regular file of document size: a FIFO or /dev/zero is refused, not read forever.

@@ -22,7 +22,7 @@
 #include "app/FitPlot.h"
 #include "app/OutputFile.h"
 #include "app/ProfileJson.h"
-#include "core/io/Image.h"
+#include "core/io/FileIo.h"
 #include "core/io/JsonDepth.h"
 #include "core/io/MessageText.h"
 #include "core/physics/Error.h"
@@ -357,7 +357,7 @@ int runFit(const FitCliOptions& o) {
     // Check the outputs before the work, so a bad path fails fast and writes nothing.
     if (!o.jsonOut.empty()) checkOutputPath(o.jsonOut, "--json");
     if (!o.plotOut.empty()) {
-        const std::string ext = lowerExtension(o.plotOut);
+        const std::string ext = io::lowerExtension(o.plotOut);
         if (ext != ".png" && ext != ".svg")
             throw Error("{}: --plot must end in .png or .svg", o.plotOut);
         checkOutputPath(o.plotOut, "--plot");

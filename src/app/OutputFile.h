@@ -6,9 +6,6 @@
 
 namespace dermis::app {
 
-// ".PNG" → ".png"; "" when the path has no extension.
-std::string lowerExtension(const std::filesystem::path& path);
-
 // Throws dermis::Error "<path>: <label>folder '<dir>' does not exist" when the folder the
 // file would go into is missing (`label` names the option, e.g. "--json ", or is empty).
 void checkOutputFolder(const std::filesystem::path& path, const std::string& label = {});

@@ -10,6 +10,7 @@
 #include "app/OutputFile.h"
 #include "app/PixelFont.h"
 #include "app/XmlEscape.h"
+#include "core/io/FileIo.h"
 #include "core/physics/Error.h"
 
 namespace dermis::app::plot {
@@ -189,7 +190,7 @@ io::Image8 figureImage(const Figure& f) {
 }
 
 void writeFigure(const std::filesystem::path& path, const Figure& f, const std::string& option) {
-    const std::string ext = lowerExtension(path);
+    const std::string ext = io::lowerExtension(path);
     if (ext == ".svg") {
         const std::string svg = figureSvg(f);
         io::writeFileAtomic(path,

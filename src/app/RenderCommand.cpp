@@ -12,6 +12,7 @@
 #include "app/AppScene.h"
 #include "app/Commands.h"
 #include "app/OutputFile.h"
+#include "core/io/FileIo.h"
 #include "core/io/Image.h"
 #include "core/physics/Error.h"
 #include "core/render/Renderer.h"
@@ -69,7 +70,7 @@ std::string frameName(const std::string& pattern, int index) {
 
 int runRender(const RenderOptions& o) {
     const std::filesystem::path out = o.out;
-    const std::string ext = lowerExtension(out);
+    const std::string ext = io::lowerExtension(out);
     if (ext != ".png" && ext != ".exr")
         throw Error("{}: output must end in .png (sRGB) or .exr (linear radiance)", o.out);
     if (!std::isfinite(o.time)) throw Error("--time: expected a finite number of seconds");

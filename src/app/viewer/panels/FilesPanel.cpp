@@ -1,0 +1,40 @@
+// The "Files" panel: the scene file and its reload-on-change, open a file, save the scene,
+// take a screenshot.
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include "app/viewer/Screenshot.h"
+#include "app/viewer/ViewerActions.h"
+#include "app/viewer/ViewerState.h"
+#include "app/viewer/panels/Panels.h"
+
+namespace dermis::viewer::detail {
+
+void drawFilesPanel(ViewerState& state) {
+    ImGuiIO& io = ImGui::GetIO();
+    ImGui::SetNextWindowPos(ImVec2(8, io.DisplaySize.y - 178), ImGuiCond_FirstUseEver);
+    ImGui::SetNextWindowSize(ImVec2(380, 170), ImGuiCond_FirstUseEver);
+    if (!ImGui::Begin("Files")) {
+        ImGui::End();
+        return;
+    }
+    ImGui::TextWrapped("scene: %s",
+                       state.sceneFile.empty() ? "built-in" : state.sceneFile.string().c_str());
+    ImGui::Checkbox("reload when the file changes", &state.watch);
+    ImGui::InputText("##open", &state.openPath);
+    ImGui::SameLine();
+    if (ImGui::Button("open") && !state.openPath.empty()) openFile(state, state.openPath);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip(
+            "a scene or fit profile (.json), mesh (.glb .gltf .obj) or HDR\n"
+            "(.hdr); or drop the file on the window");
+    ImGui::InputText("##save", &state.savePath);
+    ImGui::SameLine();
+    if (ImGui::Button("save scene")) saveScene(state, state.savePath);
+    ImGui::InputText("##shot", &state.shotPath);
+    ImGui::SameLine();
+    if (ImGui::Button("screenshot")) screenshot(state, state.shotPath);
+    ImGui::End();
+}
+
+}  // namespace dermis::viewer::detail
