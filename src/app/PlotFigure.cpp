@@ -7,7 +7,6 @@
 #include <glm/geometric.hpp>
 #include <span>
 
-#include "app/OutputFile.h"
 #include "app/PixelFont.h"
 #include "app/XmlEscape.h"
 #include "core/io/FileIo.h"
