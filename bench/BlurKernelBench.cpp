@@ -30,17 +30,17 @@
 #include <string>
 #include <vector>
 
-#include "core/gl/Framebuffer.h"
-#include "core/gl/Program.h"
-#include "core/gl/ShaderLibrary.h"
-#include "core/gl/Texture.h"
-#include "core/physics/BlurKernel.h"
-#include "core/physics/Error.h"
-#include "core/render/Fullscreen.h"
-#include "core/render/PassTimer.h"
-#include "core/render/passes/BlurChainPass.h"
-#include "core/scene/Limits.h"
-#include "platform/GlContext.h"
+#include "dermis/base/Error.h"
+#include "dermis/gl/Framebuffer.h"
+#include "dermis/gl/Program.h"
+#include "dermis/gl/ShaderLibrary.h"
+#include "dermis/gl/Texture.h"
+#include "dermis/physics/BlurKernel.h"
+#include "dermis/platform/GlContext.h"
+#include "dermis/render/PassTimer.h"
+#include "dermis/render/passes/BlurChainPass.h"
+#include "dermis/render/resources/Fullscreen.h"
+#include "dermis/scene/Limits.h"
 
 namespace dermis::gl {
 // bench/shaders, embedded by bench/CMakeLists.txt (dermis_embed_shaders ... FUNCTION).

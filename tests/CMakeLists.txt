@@ -36,25 +36,18 @@ function(dermis_test_suite name label)
         DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# unit/<layer> mirrors src/core/<layer> (and src/tools): each suite links its library alone.
 dermis_test_suite(unit/physics unit dermis_physics)
-dermis_test_suite(unit/io unit dermis_io)
-# FuzzRegression.FitParamsInputsParseOrThrowError runs the `fit --params` parser, which
-# lives with the executable's sources (as the fuzz target builds it, tests/fuzz).
-target_sources(dermis_unit_io_tests PRIVATE "${PROJECT_SOURCE_DIR}/src/app/FitParams.cpp")
-target_include_directories(dermis_unit_io_tests PRIVATE "${PROJECT_SOURCE_DIR}/src")
+# MikkTSpace and the rig are checked on meshes the glTF reader loads (dermis_io).
+dermis_test_suite(unit/asset unit dermis_asset dermis_io)
+# FuzzRegression.FitParamsInputsParseOrThrowError runs the `fit --params` parser (tools) on
+# the fitparams fuzz target's inputs, beside the other readers' fuzz regressions.
+dermis_test_suite(unit/io unit dermis_io dermis_tools)
 dermis_test_suite(unit/scene unit dermis_scene)
-dermis_test_suite(unit/bake unit dermis_bake)
-# The viewer's window-free parts (camera moves, script parsing) live with the executable.
-dermis_test_suite(unit/viewer unit dermis_scene)
-target_sources(dermis_unit_viewer_tests PRIVATE "${PROJECT_SOURCE_DIR}/src/app/viewer/OrbitCamera.cpp"
-               "${PROJECT_SOURCE_DIR}/src/app/viewer/ViewerScript.cpp")
-target_include_directories(dermis_unit_viewer_tests PRIVATE "${PROJECT_SOURCE_DIR}/src")
-# The gallery's rows, measures and page (app/Gallery.h) are pure C++ in the executable's
-# sources; they need the scene library to check that every panel's --set parses.
-dermis_test_suite(unit/app unit dermis_scene dermis_io)
-target_sources(dermis_unit_app_tests PRIVATE "${PROJECT_SOURCE_DIR}/src/app/Gallery.cpp"
-                                             "${PROJECT_SOURCE_DIR}/src/app/PixelFont.cpp")
-target_include_directories(dermis_unit_app_tests PRIVATE "${PROJECT_SOURCE_DIR}/src")
+dermis_test_suite(unit/bake unit dermis_bake dermis_io)
+# The subcommands' CPU side: the gallery's rows, measures and page, the viewer's camera
+# moves and script parsing.
+dermis_test_suite(unit/tools unit dermis_tools)
 dermis_test_suite(gpu gpu)
 dermis_test_suite(golden golden)
 dermis_test_suite(cli cli)
@@ -78,6 +71,11 @@ if(DERMIS_BUILD_VIEWER)
         PROPERTIES LABELS viewer TIMEOUT 600 RESOURCE_LOCK xvfb
         DISCOVERY_TIMEOUT 60)
 endif()
+
+# Every public header compiles on its own (src/CMakeLists.txt, dermis_header_check).
+add_test(NAME PublicHeadersCompileOnTheirOwn
+         COMMAND "${CMAKE_COMMAND}" --build "${PROJECT_BINARY_DIR}" --target dermis_header_check)
+set_tests_properties(PublicHeadersCompileOnTheirOwn PROPERTIES LABELS unit TIMEOUT 900)
 
 # The installed package: cmake --install, then examples/embed built against it with
 # find_package(dermis) and run (label "embed").

@@ -11,10 +11,10 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "core/gl/ShaderLibrary.h"
-#include "core/io/Image.h"
-#include "core/render/Renderer.h"
-#include "core/scene/SceneAssets.h"
+#include "dermis/gl/ShaderLibrary.h"
+#include "dermis/io/image/ImageFile.h"
+#include "dermis/render/Renderer.h"
+#include "dermis/scene/SceneAssets.h"
 
 namespace {
 

@@ -1,4 +1,4 @@
-#include "app/AppScene.h"
+#include "AppScene.h"
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -7,8 +7,8 @@
 #include <nlohmann/json.hpp>
 
 #include "DefaultScenes.h"  // generated: kHeadSceneJson (scenes/head.json)
-#include "core/physics/Error.h"
-#include "core/scene/SceneLoader.h"
+#include "dermis/base/Error.h"
+#include "dermis/scene/SceneLoader.h"
 
 namespace dermis::app {
 

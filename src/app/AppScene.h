@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "core/physics/Error.h"
-#include "core/scene/SceneDesc.h"
+#include "dermis/base/Error.h"
+#include "dermis/scene/SceneDesc.h"
 
 namespace dermis::app {
 

@@ -1,6 +1,6 @@
-#include "app/OutputFile.h"
+#include "OutputFile.h"
 
-#include "core/physics/Error.h"
+#include "dermis/base/Error.h"
 
 namespace dermis::app {
 

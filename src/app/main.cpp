@@ -2,9 +2,9 @@
 #include <cstdio>
 #include <exception>
 
-#include "app/Commands.h"
-#include "core/io/MessageText.h"
-#include "core/physics/Error.h"
+#include "Commands.h"
+#include "dermis/base/Error.h"
+#include "dermis/base/MessageText.h"
 
 namespace dermis::app {
 const char* const kAssetCredits =

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "core/physics/Error.h"
-#include "platform/GlContext.h"
+#include "dermis/base/Error.h"
+#include "dermis/platform/GlContext.h"
 
 namespace dermis::platform {
 

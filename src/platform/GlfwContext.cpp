@@ -3,8 +3,8 @@
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
 
-#include "core/physics/Error.h"
-#include "platform/GlfwWindow.h"
+#include "dermis/base/Error.h"
+#include "dermis/platform/GlfwWindow.h"
 
 namespace dermis::platform {
 

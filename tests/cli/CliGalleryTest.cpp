@@ -11,7 +11,7 @@
 #include <regex>
 
 #include "cli/CliTestUtil.h"
-#include "core/io/Image.h"
+#include "dermis/io/image/ImageFile.h"
 
 namespace dermis::clitest {
 namespace {

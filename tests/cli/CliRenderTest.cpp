@@ -1,8 +1,8 @@
 // `dermis render` / `dermis bench` / help: the happy paths of the command-line contract
 // (README §Commands). Every render is 16×16 with a 32² irradiance and 64² shadow targets.
 #include "CliTestUtil.h"
-#include "core/io/Image.h"
-#include "core/io/Srgb.h"
+#include "dermis/io/image/ImageFile.h"
+#include "dermis/physics/Srgb.h"
 
 using namespace dermis::clitest;
 using dermis::test::runDermis;

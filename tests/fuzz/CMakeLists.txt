@@ -16,16 +16,15 @@ endif()
 
 # Coverage instrumentation for the libraries the targets exercise (the targets themselves
 # get -fsanitize=fuzzer, which also links libFuzzer's main).
-foreach(lib dermis_physics dermis_io dermis_scene)
+foreach(lib dermis_base dermis_physics dermis_asset dermis_io dermis_scene dermis_tools)
     target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
 endforeach()
 
 set(dermis_fuzz_targets)
 function(dermis_fuzz_target name source)
     add_executable(fuzz_${name} ${source} ${ARGN})
-    target_include_directories(fuzz_${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}"
-                               "${PROJECT_SOURCE_DIR}/src")
-    target_link_libraries(fuzz_${name} PRIVATE dermis_scene dermis_io dermis_physics
+    target_include_directories(fuzz_${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+    target_link_libraries(fuzz_${name} PRIVATE dermis_tools dermis_scene dermis_io dermis_physics
                           nlohmann_json::nlohmann_json dermis_sanitizers)
     target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined
                            -fno-omit-frame-pointer)
@@ -41,7 +40,7 @@ dermis_fuzz_target(glb FuzzGlb.cpp)
 dermis_fuzz_target(obj FuzzObj.cpp)
 dermis_fuzz_target(image8 FuzzImage8.cpp)
 dermis_fuzz_target(imagef FuzzImageF.cpp)
-dermis_fuzz_target(fitparams FuzzFitParams.cpp "${PROJECT_SOURCE_DIR}/src/app/FitParams.cpp")
+dermis_fuzz_target(fitparams FuzzFitParams.cpp)
 
 # `cmake --build build-fuzz --target dermis_fuzz` builds the targets and nothing else.
 add_custom_target(dermis_fuzz DEPENDS ${dermis_fuzz_targets})

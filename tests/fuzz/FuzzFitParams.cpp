@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <string>
 
-#include "app/FitParams.h"
-#include "core/physics/Error.h"
+#include "dermis/base/Error.h"
+#include "dermis/tools/FitParams.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     try {

@@ -4,8 +4,8 @@
 #include <cstdint>
 
 #include "FuzzSupport.h"
-#include "core/io/MeshLoader.h"
-#include "core/physics/Error.h"
+#include "dermis/base/Error.h"
+#include "dermis/io/mesh/MeshLoader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const auto path = dermis::fuzz::writeInput("input.glb", data, size);

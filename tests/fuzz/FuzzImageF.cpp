@@ -4,8 +4,8 @@
 #include <cstdint>
 
 #include "FuzzSupport.h"
-#include "core/io/Image.h"
-#include "core/physics/Error.h"
+#include "dermis/base/Error.h"
+#include "dermis/io/image/ImageFile.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const auto path = dermis::fuzz::writeInput("input.img", data, size);

@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "FuzzSupport.h"
-#include "core/physics/Error.h"
-#include "core/scene/SceneLoader.h"
+#include "dermis/base/Error.h"
+#include "dermis/scene/SceneLoader.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const std::string text(reinterpret_cast<const char*>(data), size);

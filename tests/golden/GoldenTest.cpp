@@ -8,10 +8,10 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "core/io/Image.h"
-#include "core/render/Renderer.h"
-#include "core/scene/SceneLoader.h"
-#include "platform/GlContext.h"
+#include "dermis/io/image/ImageFile.h"
+#include "dermis/platform/GlContext.h"
+#include "dermis/render/Renderer.h"
+#include "dermis/scene/SceneLoader.h"
 #include "support/TestSupport.h"
 
 using namespace dermis;

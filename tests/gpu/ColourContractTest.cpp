@@ -5,7 +5,7 @@
 #include <algorithm>
 
 #include "GpuFixture.h"
-#include "core/io/Srgb.h"
+#include "dermis/physics/Srgb.h"
 
 using namespace dermis;
 using dermis::test::GpuTest;

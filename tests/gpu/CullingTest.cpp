@@ -11,7 +11,7 @@
 
 #include <cmath>
 
-#include "core/scene/SceneLoader.h"
+#include "dermis/scene/SceneLoader.h"
 #include "gpu/GpuFixture.h"
 
 namespace dermis {

@@ -5,7 +5,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "GpuFixture.h"
-#include "core/render/PassTimer.h"
+#include "dermis/render/PassTimer.h"
 #include "support/RigFixtures.h"
 
 using namespace dermis;

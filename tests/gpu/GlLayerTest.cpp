@@ -3,11 +3,11 @@
 #include <type_traits>
 
 #include "GpuFixture.h"
-#include "core/gl/Buffer.h"
-#include "core/gl/Framebuffer.h"
-#include "core/gl/Program.h"
-#include "core/gl/Texture.h"
-#include "core/physics/Error.h"
+#include "dermis/base/Error.h"
+#include "dermis/gl/Buffer.h"
+#include "dermis/gl/Framebuffer.h"
+#include "dermis/gl/Program.h"
+#include "dermis/gl/Texture.h"
 
 using namespace dermis;
 using dermis::test::GpuTest;

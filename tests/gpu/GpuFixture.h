@@ -7,12 +7,12 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "core/gl/Program.h"
-#include "core/gl/ShaderLibrary.h"
-#include "core/io/Image.h"
-#include "core/render/Renderer.h"
-#include "core/scene/SceneLoader.h"
-#include "platform/GlContext.h"
+#include "dermis/gl/Program.h"
+#include "dermis/gl/ShaderLibrary.h"
+#include "dermis/io/image/ImageFile.h"
+#include "dermis/platform/GlContext.h"
+#include "dermis/render/Renderer.h"
+#include "dermis/scene/SceneLoader.h"
 #include "support/TestSupport.h"
 
 namespace dermis::test {

@@ -9,8 +9,8 @@
 #include <set>
 
 #include "GpuFixture.h"
-#include "core/gl/Object.h"
-#include "core/physics/Error.h"
+#include "dermis/base/Error.h"
+#include "dermis/gl/Object.h"
 
 using namespace dermis;
 using dermis::test::GpuTest;

@@ -9,8 +9,8 @@
 #include <numbers>
 
 #include "GpuFixture.h"
-#include "core/physics/Error.h"
-#include "shaders/common/limits.h"
+#include "dermis/base/Error.h"
+#include "dermis/shaders/limits.h"
 
 using namespace dermis;
 using dermis::test::GpuTest;

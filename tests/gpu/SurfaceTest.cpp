@@ -5,9 +5,9 @@
 #include <numbers>
 
 #include "GpuFixture.h"
-#include "core/physics/Brdf.h"
-#include "core/physics/Luts.h"
-#include "core/physics/SphericalHarmonics.h"
+#include "dermis/physics/Brdf.h"
+#include "dermis/physics/Luts.h"
+#include "dermis/physics/SphericalHarmonics.h"
 
 using namespace dermis;
 using dermis::test::GpuTest;

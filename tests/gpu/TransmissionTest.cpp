@@ -8,8 +8,8 @@
 #include <cmath>
 
 #include "GpuFixture.h"
-#include "core/physics/Transmission.h"
-#include "core/scene/Limits.h"
+#include "dermis/physics/Transmission.h"
+#include "dermis/scene/Limits.h"
 
 using namespace dermis;
 using dermis::test::GpuTest;

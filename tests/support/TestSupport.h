@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "core/physics/Error.h"
+#include "dermis/base/Error.h"
 
 namespace dermis::test {
 

@@ -8,7 +8,7 @@
 // The parts: the state they share (ViewerState.h), the edits (ViewerActions.cpp), the mouse
 // and keys (ViewerInput.cpp), the script (ScriptRunner.cpp), the stats and GL errors
 // (Diagnostics.cpp), the screenshots (Screenshot.cpp) and the panels (panels/).
-#include "app/viewer/Viewer.h"
+#include "viewer/Viewer.h"
 
 #include <epoxy/gl.h>
 #define GLFW_INCLUDE_NONE
@@ -23,18 +23,18 @@
 #include <memory>
 #include <string>
 
-#include "app/AppScene.h"
-#include "app/viewer/Diagnostics.h"
-#include "app/viewer/ScriptRunner.h"
-#include "app/viewer/ViewerActions.h"
-#include "app/viewer/ViewerInput.h"
-#include "app/viewer/ViewerScript.h"
-#include "app/viewer/ViewerState.h"
-#include "app/viewer/panels/Panels.h"
-#include "core/physics/Error.h"
-#include "core/render/Renderer.h"
-#include "core/scene/SceneLoader.h"
-#include "platform/GlfwWindow.h"
+#include "AppScene.h"
+#include "dermis/base/Error.h"
+#include "dermis/platform/GlfwWindow.h"
+#include "dermis/render/Renderer.h"
+#include "dermis/scene/SceneLoader.h"
+#include "dermis/tools/viewer/ViewerScript.h"
+#include "viewer/panels/Panels.h"
+#include "viewer/session/Diagnostics.h"
+#include "viewer/session/ScriptRunner.h"
+#include "viewer/session/ViewerActions.h"
+#include "viewer/session/ViewerInput.h"
+#include "viewer/session/ViewerState.h"
 
 namespace dermis::viewer {
 

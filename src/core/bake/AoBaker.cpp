@@ -1,4 +1,4 @@
-#include "core/bake/AoBaker.h"
+#include "dermis/bake/AoBaker.h"
 
 #include <embree3/rtcore.h>
 
@@ -18,7 +18,7 @@
 #include <thread>
 #include <vector>
 
-#include "core/physics/Error.h"
+#include "dermis/base/Error.h"
 
 namespace dermis::bake {
 

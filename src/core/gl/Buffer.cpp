@@ -1,6 +1,6 @@
-#include "core/gl/Buffer.h"
+#include "dermis/gl/Buffer.h"
 
-#include "core/physics/Error.h"
+#include "dermis/base/Error.h"
 
 namespace dermis::gl {
 

@@ -1,6 +1,6 @@
-#include "core/gl/Framebuffer.h"
+#include "dermis/gl/Framebuffer.h"
 
-#include "core/physics/Error.h"
+#include "dermis/base/Error.h"
 
 namespace dermis::gl {
 

@@ -1,9 +1,9 @@
 // The small wrappers (vertex array, sampler, query) and the label helper.
-#include "core/gl/Debug.h"
-#include "core/gl/Query.h"
-#include "core/gl/Sampler.h"
-#include "core/gl/VertexArray.h"
-#include "core/physics/Error.h"
+#include "dermis/base/Error.h"
+#include "dermis/gl/Debug.h"
+#include "dermis/gl/Query.h"
+#include "dermis/gl/Sampler.h"
+#include "dermis/gl/VertexArray.h"
 
 namespace dermis::gl {
 

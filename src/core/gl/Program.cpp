@@ -1,9 +1,9 @@
-#include "core/gl/Program.h"
+#include "dermis/gl/Program.h"
 
 #include <glm/gtc/type_ptr.hpp>
 #include <regex>
 
-#include "core/physics/Error.h"
+#include "dermis/base/Error.h"
 
 namespace dermis::gl {
 

@@ -1,10 +1,10 @@
-#include "core/gl/ShaderLibrary.h"
+#include "dermis/gl/ShaderLibrary.h"
 
 #include <fstream>
 #include <regex>
 #include <sstream>
 
-#include "core/physics/Error.h"
+#include "dermis/base/Error.h"
 
 namespace dermis::gl {
 

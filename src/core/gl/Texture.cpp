@@ -1,6 +1,6 @@
-#include "core/gl/Texture.h"
+#include "dermis/gl/Texture.h"
 
-#include "core/physics/Error.h"
+#include "dermis/base/Error.h"
 
 namespace dermis::gl {
 

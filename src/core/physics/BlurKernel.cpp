@@ -1,11 +1,11 @@
-#include "core/physics/BlurKernel.h"
+#include "dermis/physics/BlurKernel.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <type_traits>
 
-#include "core/physics/Error.h"
+#include "dermis/base/Error.h"
 
 namespace dermis::physics {
 

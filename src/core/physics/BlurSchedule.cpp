@@ -1,9 +1,9 @@
-#include "core/physics/BlurSchedule.h"
+#include "dermis/physics/BlurSchedule.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "core/physics/Error.h"
+#include "dermis/base/Error.h"
 
 namespace dermis::physics {
 

@@ -1,10 +1,10 @@
-#include "core/physics/Brdf.h"
+#include "dermis/physics/Brdf.h"
 
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
 
-#include "core/physics/Error.h"
+#include "dermis/base/Error.h"
 
 namespace dermis::physics {
 

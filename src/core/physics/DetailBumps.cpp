@@ -1,10 +1,10 @@
-#include "core/physics/DetailBumps.h"
+#include "dermis/physics/DetailBumps.h"
 
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
 
-#include "core/physics/Error.h"
+#include "dermis/base/Error.h"
 
 namespace dermis::physics {
 

@@ -1,9 +1,9 @@
-#include "core/physics/Dipole.h"
+#include "dermis/physics/Dipole.h"
 
 #include <cmath>
 #include <numbers>
 
-#include "core/physics/ParamChecks.h"
+#include "ParamChecks.h"
 
 namespace dermis::physics {
 

@@ -1,4 +1,4 @@
-#include "core/physics/Fit.h"
+#include "dermis/physics/Fit.h"
 
 #include <algorithm>
 #include <chrono>
@@ -6,7 +6,7 @@
 #include <limits>
 #include <numbers>
 
-#include "core/physics/ParamChecks.h"
+#include "ParamChecks.h"
 
 namespace dermis::physics {
 

@@ -1,10 +1,10 @@
-#include "core/physics/GaussianSum.h"
+#include "dermis/physics/GaussianSum.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
-#include "core/physics/Error.h"
+#include "dermis/base/Error.h"
 
 namespace dermis::physics {
 

@@ -1,10 +1,10 @@
-#include "core/physics/Layered.h"
+#include "dermis/physics/Layered.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
-#include "core/physics/ParamChecks.h"
+#include "ParamChecks.h"
 
 namespace dermis::physics {
 

@@ -1,11 +1,11 @@
-#include "core/physics/Luts.h"
+#include "dermis/physics/Luts.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
-#include "core/physics/Brdf.h"
-#include "core/physics/Error.h"
+#include "dermis/base/Error.h"
+#include "dermis/physics/Brdf.h"
 
 namespace dermis::physics {
 

@@ -1,10 +1,10 @@
-#include "core/physics/MaterialPresets.h"
+#include "dermis/physics/MaterialPresets.h"
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 
-#include "core/physics/Error.h"
+#include "dermis/base/Error.h"
 
 namespace dermis::physics {
 

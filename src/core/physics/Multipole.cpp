@@ -1,9 +1,9 @@
-#include "core/physics/Multipole.h"
+#include "dermis/physics/Multipole.h"
 
 #include <cmath>
 #include <numbers>
 
-#include "core/physics/ParamChecks.h"
+#include "ParamChecks.h"
 
 namespace dermis::physics {
 

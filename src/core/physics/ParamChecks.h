@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "core/physics/Error.h"
+#include "dermis/base/Error.h"
 
 namespace dermis::physics::detail {
 

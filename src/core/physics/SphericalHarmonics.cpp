@@ -1,4 +1,4 @@
-#include "core/physics/SphericalHarmonics.h"
+#include "dermis/physics/SphericalHarmonics.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,8 +6,8 @@
 #include <numbers>
 #include <vector>
 
-#include "core/physics/Error.h"
-#include "core/physics/ParamChecks.h"
+#include "ParamChecks.h"
+#include "dermis/base/Error.h"
 
 namespace dermis::physics {
 

@@ -1,4 +1,4 @@
-#include "core/physics/Transmission.h"
+#include "dermis/physics/Transmission.h"
 
 #include <cmath>
 

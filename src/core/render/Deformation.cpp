@@ -1,11 +1,11 @@
-#include "core/render/Deformation.h"
+#include "dermis/render/Deformation.h"
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "core/physics/Error.h"
+#include "dermis/base/Error.h"
 
 namespace dermis {
 

@@ -1,4 +1,4 @@
-#include "core/render/PassTimer.h"
+#include "dermis/render/PassTimer.h"
 
 #include <algorithm>
 

@@ -1,15 +1,15 @@
-#include "core/render/Renderer.h"
+#include "dermis/render/Renderer.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 
-#include "core/gl/Debug.h"
-#include "core/physics/Error.h"
-#include "core/physics/SphericalHarmonics.h"
-#include "core/physics/Transmission.h"
-#include "core/render/Camera.h"
-#include "core/scene/SceneLoader.h"
+#include "dermis/base/Error.h"
+#include "dermis/gl/Debug.h"
+#include "dermis/physics/SphericalHarmonics.h"
+#include "dermis/physics/Transmission.h"
+#include "dermis/render/resources/Camera.h"
+#include "dermis/scene/SceneLoader.h"
 
 namespace dermis {
 

@@ -1,4 +1,4 @@
-#include "core/scene/SceneDesc.h"
+#include "dermis/scene/SceneDesc.h"
 
 namespace dermis {
 

@@ -1,4 +1,4 @@
-#include "core/scene/Suggest.h"
+#include "dermis/scene/Suggest.h"
 
 #include <algorithm>
 #include <cctype>

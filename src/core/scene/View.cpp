@@ -1,12 +1,12 @@
-#include "core/scene/View.h"
+#include "dermis/scene/View.h"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <vector>
 
-#include "core/scene/Limits.h"
-#include "core/scene/Suggest.h"
+#include "dermis/scene/Limits.h"
+#include "dermis/scene/Suggest.h"
 
 namespace dermis {
 

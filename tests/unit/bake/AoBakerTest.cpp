@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "core/bake/AoBaker.h"
-#include "core/io/MeshLoader.h"
-#include "core/io/ProceduralMesh.h"
-#include "core/physics/Error.h"
+#include "dermis/asset/ProceduralMesh.h"
+#include "dermis/bake/AoBaker.h"
+#include "dermis/base/Error.h"
+#include "dermis/io/mesh/MeshLoader.h"
 #include "support/TestSupport.h"
 
 using namespace dermis;

@@ -14,10 +14,10 @@
 #include <type_traits>
 #include <vector>
 
-#include "app/FitParams.h"
-#include "core/io/Image.h"
-#include "core/io/MeshLoader.h"
-#include "core/physics/Error.h"
+#include "dermis/base/Error.h"
+#include "dermis/io/image/ImageFile.h"
+#include "dermis/io/mesh/MeshLoader.h"
+#include "dermis/tools/FitParams.h"
 #include "fuzz/FuzzSupport.h"
 #include "support/TestSupport.h"
 

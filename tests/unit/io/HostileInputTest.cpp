@@ -13,10 +13,10 @@
 #include <string>
 #include <vector>
 
-#include "core/io/FileIo.h"
-#include "core/io/Image.h"
-#include "core/io/MeshLoader.h"
-#include "core/physics/Error.h"
+#include "dermis/base/Error.h"
+#include "dermis/base/FileIo.h"
+#include "dermis/io/image/ImageFile.h"
+#include "dermis/io/mesh/MeshLoader.h"
 #include "support/TestSupport.h"
 
 using namespace dermis;

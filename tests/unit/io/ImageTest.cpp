@@ -13,8 +13,8 @@
 #include <random>
 #include <string>
 
-#include "core/io/Image.h"
-#include "core/physics/Error.h"
+#include "dermis/base/Error.h"
+#include "dermis/io/image/ImageFile.h"
 #include "support/TestSupport.h"
 
 using namespace dermis::io;

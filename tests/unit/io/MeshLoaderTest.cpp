@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "core/io/MeshLoader.h"
-#include "core/io/ProceduralMesh.h"
-#include "core/io/Tangents.h"
-#include "core/physics/Error.h"
+#include "dermis/asset/ProceduralMesh.h"
+#include "dermis/asset/Tangents.h"
+#include "dermis/base/Error.h"
+#include "dermis/io/mesh/MeshLoader.h"
 #include "support/TestSupport.h"
 
 using namespace dermis;

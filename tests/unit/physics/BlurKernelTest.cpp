@@ -4,8 +4,8 @@
 #include <numeric>
 #include <vector>
 
-#include "core/physics/BlurKernel.h"
-#include "core/physics/Error.h"
+#include "dermis/base/Error.h"
+#include "dermis/physics/BlurKernel.h"
 
 using namespace dermis::physics;
 

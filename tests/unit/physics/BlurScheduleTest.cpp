@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "core/physics/BlurSchedule.h"
-#include "core/physics/Error.h"
+#include "dermis/base/Error.h"
+#include "dermis/physics/BlurSchedule.h"
 
 using namespace dermis::physics;
 

@@ -4,8 +4,8 @@
 #include <glm/geometric.hpp>
 #include <numbers>
 
-#include "core/physics/Brdf.h"
-#include "core/physics/Luts.h"
+#include "dermis/physics/Brdf.h"
+#include "dermis/physics/Luts.h"
 
 using namespace dermis::physics;
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 
-#include "core/physics/DetailBumps.h"
+#include "dermis/physics/DetailBumps.h"
 
 using namespace dermis::physics;
 

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/physics/Dipole.h"
-#include "core/physics/Error.h"
+#include "dermis/base/Error.h"
+#include "dermis/physics/Dipole.h"
 
 using namespace dermis::physics;
 

@@ -4,9 +4,9 @@
 #include <memory>
 #include <numbers>
 
-#include "core/physics/Error.h"
-#include "core/physics/Fit.h"
-#include "core/physics/MaterialPresets.h"
+#include "dermis/base/Error.h"
+#include "dermis/physics/Fit.h"
+#include "dermis/physics/MaterialPresets.h"
 
 using namespace dermis::physics;
 

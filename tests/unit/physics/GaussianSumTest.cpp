@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/physics/GaussianSum.h"
+#include "dermis/physics/GaussianSum.h"
 
 using namespace dermis::physics;
 

@@ -4,10 +4,10 @@
 #include <memory>
 #include <numbers>
 
-#include "core/physics/Dipole.h"
-#include "core/physics/Error.h"
-#include "core/physics/Layered.h"
-#include "core/physics/MaterialPresets.h"
+#include "dermis/base/Error.h"
+#include "dermis/physics/Dipole.h"
+#include "dermis/physics/Layered.h"
+#include "dermis/physics/MaterialPresets.h"
 
 using namespace dermis::physics;
 

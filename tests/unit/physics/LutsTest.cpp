@@ -5,8 +5,8 @@
 #include <iostream>
 #include <numbers>
 
-#include "core/physics/Brdf.h"
-#include "core/physics/Luts.h"
+#include "dermis/physics/Brdf.h"
+#include "dermis/physics/Luts.h"
 
 using namespace dermis::physics;
 

@@ -3,9 +3,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "core/physics/Dipole.h"
-#include "core/physics/Error.h"
-#include "core/physics/Multipole.h"
+#include "dermis/base/Error.h"
+#include "dermis/physics/Dipole.h"
+#include "dermis/physics/Multipole.h"
 
 using namespace dermis::physics;
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "core/physics/Error.h"
-#include "core/physics/SphericalHarmonics.h"
+#include "dermis/base/Error.h"
+#include "dermis/physics/SphericalHarmonics.h"
 
 using namespace dermis::physics;
 

@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "core/physics/GaussianSum.h"
-#include "core/physics/Transmission.h"
+#include "dermis/physics/GaussianSum.h"
+#include "dermis/physics/Transmission.h"
 
 using namespace dermis::physics;
 

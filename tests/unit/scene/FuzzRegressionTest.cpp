@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "core/physics/Error.h"
-#include "core/scene/SceneLoader.h"
+#include "dermis/base/Error.h"
+#include "dermis/scene/SceneLoader.h"
 
 using namespace dermis;
 namespace fs = std::filesystem;

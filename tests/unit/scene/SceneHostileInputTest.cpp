@@ -8,7 +8,7 @@
 #include <string>
 
 #include "SceneTestSupport.h"
-#include "core/io/FileIo.h"
+#include "dermis/base/FileIo.h"
 #include "support/TestSupport.h"
 
 using namespace dermis;

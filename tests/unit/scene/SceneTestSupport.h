@@ -6,8 +6,8 @@
 #include <optional>
 #include <string>
 
-#include "core/physics/Error.h"
-#include "core/scene/SceneLoader.h"
+#include "dermis/base/Error.h"
+#include "dermis/scene/SceneLoader.h"
 
 namespace dermis::test {
 

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
 
-#include "core/scene/Suggest.h"
+#include "dermis/scene/Suggest.h"
 
 using dermis::closestMatch;
 using dermis::editDistance;

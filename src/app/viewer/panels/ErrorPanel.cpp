@@ -3,7 +3,7 @@
 
 #include <algorithm>
 
-#include "app/viewer/panels/Panels.h"
+#include "viewer/panels/Panels.h"
 
 namespace dermis::viewer::detail {
 

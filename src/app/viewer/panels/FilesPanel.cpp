@@ -3,10 +3,10 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
-#include "app/viewer/Screenshot.h"
-#include "app/viewer/ViewerActions.h"
-#include "app/viewer/ViewerState.h"
-#include "app/viewer/panels/Panels.h"
+#include "viewer/panels/Panels.h"
+#include "viewer/session/Screenshot.h"
+#include "viewer/session/ViewerActions.h"
+#include "viewer/session/ViewerState.h"
 
 namespace dermis::viewer::detail {
 

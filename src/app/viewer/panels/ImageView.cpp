@@ -6,11 +6,11 @@
 #include <algorithm>
 #include <cstdint>
 
-#include "app/viewer/ViewerState.h"
-#include "app/viewer/panels/Panels.h"
-#include "core/gl/Texture.h"
-#include "core/render/Renderer.h"
-#include "core/scene/View.h"
+#include "dermis/gl/Texture.h"
+#include "dermis/render/Renderer.h"
+#include "dermis/scene/View.h"
+#include "viewer/panels/Panels.h"
+#include "viewer/session/ViewerState.h"
 
 namespace dermis::viewer::detail {
 

@@ -9,13 +9,13 @@
 #include <glm/vec3.hpp>
 #include <nlohmann/json.hpp>
 
-#include "app/viewer/SceneEditor.h"
-#include "app/viewer/ViewerActions.h"
-#include "app/viewer/ViewerState.h"
-#include "app/viewer/panels/Panels.h"
-#include "core/physics/Error.h"
-#include "core/physics/GaussianSum.h"
-#include "core/render/Renderer.h"
+#include "dermis/base/Error.h"
+#include "dermis/physics/GaussianSum.h"
+#include "dermis/render/Renderer.h"
+#include "viewer/panels/Panels.h"
+#include "viewer/session/SceneEditor.h"
+#include "viewer/session/ViewerActions.h"
+#include "viewer/session/ViewerState.h"
 
 namespace dermis::viewer::detail {
 

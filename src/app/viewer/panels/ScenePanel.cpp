@@ -10,11 +10,11 @@
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
-#include "app/viewer/ViewerActions.h"
-#include "app/viewer/ViewerState.h"
-#include "app/viewer/panels/Panels.h"
-#include "core/render/Renderer.h"
-#include "core/scene/SceneLoader.h"
+#include "dermis/render/Renderer.h"
+#include "dermis/scene/SceneLoader.h"
+#include "viewer/panels/Panels.h"
+#include "viewer/session/ViewerActions.h"
+#include "viewer/session/ViewerState.h"
 
 namespace dermis::viewer::detail {
 

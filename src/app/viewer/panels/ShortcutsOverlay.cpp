@@ -1,7 +1,7 @@
 // The "Shortcuts" overlay (F1 / H): the mouse and key shortcuts ViewerInput.cpp handles.
 #include <imgui.h>
 
-#include "app/viewer/panels/Panels.h"
+#include "viewer/panels/Panels.h"
 
 namespace dermis::viewer::detail {
 

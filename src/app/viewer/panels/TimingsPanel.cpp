@@ -7,11 +7,11 @@
 #include <string_view>
 #include <vector>
 
-#include "app/viewer/Diagnostics.h"
-#include "app/viewer/panels/Panels.h"
-#include "core/gl/Object.h"
-#include "core/render/PassTimer.h"
-#include "core/render/Renderer.h"
+#include "dermis/gl/Object.h"
+#include "dermis/render/PassTimer.h"
+#include "dermis/render/Renderer.h"
+#include "viewer/panels/Panels.h"
+#include "viewer/session/Diagnostics.h"
 
 namespace dermis::viewer::detail {
 

@@ -6,10 +6,10 @@
 #include <algorithm>
 #include <string>
 
-#include "app/viewer/ViewerActions.h"
-#include "app/viewer/ViewerState.h"
-#include "app/viewer/panels/Panels.h"
-#include "core/render/Renderer.h"
+#include "dermis/render/Renderer.h"
+#include "viewer/panels/Panels.h"
+#include "viewer/session/ViewerActions.h"
+#include "viewer/session/ViewerState.h"
 
 namespace dermis::viewer::detail {
 

@@ -1,13 +1,13 @@
-#include "core/render/passes/BlurChainPass.h"
+#include "dermis/render/passes/BlurChainPass.h"
 
 #include <fmt/format.h>
 
 #include <algorithm>
 
-#include "core/gl/Debug.h"
-#include "core/physics/BlurKernel.h"
-#include "core/render/passes/StretchPass.h"
-#include "core/scene/Limits.h"
+#include "dermis/gl/Debug.h"
+#include "dermis/physics/BlurKernel.h"
+#include "dermis/render/passes/StretchPass.h"
+#include "dermis/scene/Limits.h"
 
 namespace dermis {
 

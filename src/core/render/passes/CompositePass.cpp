@@ -1,8 +1,8 @@
-#include "core/render/passes/CompositePass.h"
+#include "dermis/render/passes/CompositePass.h"
 
-#include "core/gl/Debug.h"
-#include "core/physics/Error.h"
-#include "core/scene/Limits.h"
+#include "dermis/base/Error.h"
+#include "dermis/gl/Debug.h"
+#include "dermis/scene/Limits.h"
 
 namespace dermis {
 

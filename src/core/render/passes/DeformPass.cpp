@@ -1,7 +1,7 @@
-#include "core/render/passes/DeformPass.h"
+#include "dermis/render/passes/DeformPass.h"
 
-#include "core/gl/Debug.h"
-#include "core/physics/Error.h"
+#include "dermis/base/Error.h"
+#include "dermis/gl/Debug.h"
 
 namespace dermis {
 

@@ -1,6 +1,6 @@
-#include "core/render/passes/IrradiancePass.h"
+#include "dermis/render/passes/IrradiancePass.h"
 
-#include "core/gl/Debug.h"
+#include "dermis/gl/Debug.h"
 
 namespace dermis {
 

@@ -1,9 +1,9 @@
-#include "core/render/passes/OutputPass.h"
+#include "dermis/render/passes/OutputPass.h"
 
 #include <cmath>
 
-#include "core/gl/Debug.h"
-#include "core/scene/Limits.h"
+#include "dermis/gl/Debug.h"
+#include "dermis/scene/Limits.h"
 
 namespace dermis {
 

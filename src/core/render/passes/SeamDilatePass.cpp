@@ -1,7 +1,7 @@
-#include "core/render/passes/SeamDilatePass.h"
+#include "dermis/render/passes/SeamDilatePass.h"
 
-#include "core/gl/Debug.h"
-#include "core/scene/Limits.h"
+#include "dermis/gl/Debug.h"
+#include "dermis/scene/Limits.h"
 
 namespace dermis {
 

@@ -1,10 +1,10 @@
-#include "core/render/passes/ShadowPass.h"
+#include "dermis/render/passes/ShadowPass.h"
 
 #include <algorithm>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "core/gl/Debug.h"
+#include "dermis/gl/Debug.h"
 
 namespace dermis {
 

@@ -1,10 +1,10 @@
-#include "core/render/passes/StretchPass.h"
+#include "dermis/render/passes/StretchPass.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "core/gl/Debug.h"
-#include "core/physics/Error.h"
+#include "dermis/base/Error.h"
+#include "dermis/gl/Debug.h"
 
 namespace dermis {
 

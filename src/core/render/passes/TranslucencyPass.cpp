@@ -1,6 +1,6 @@
-#include "core/render/passes/TranslucencyPass.h"
+#include "dermis/render/passes/TranslucencyPass.h"
 
-#include "core/gl/Debug.h"
+#include "dermis/gl/Debug.h"
 
 namespace dermis {
 

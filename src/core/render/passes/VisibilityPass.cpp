@@ -1,11 +1,11 @@
-#include "core/render/passes/VisibilityPass.h"
+#include "dermis/render/passes/VisibilityPass.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "core/gl/Debug.h"
-#include "core/physics/BlurKernel.h"
-#include "core/physics/Error.h"
+#include "dermis/base/Error.h"
+#include "dermis/gl/Debug.h"
+#include "dermis/physics/BlurKernel.h"
 
 namespace dermis {
 

@@ -1,7 +1,7 @@
 // The camera's keys (camera.*): projection, eye, target, up and the field of view.
 #include <glm/geometric.hpp>
 
-#include "core/scene/keys/Schemas.h"
+#include "keys/Schemas.h"
 
 namespace dermis::scene_detail {
 

@@ -1,5 +1,5 @@
 // A light's keys (lights[].*): type, position or direction, cones, colour, intensity, shadow.
-#include "core/scene/keys/Schemas.h"
+#include "keys/Schemas.h"
 
 namespace dermis::scene_detail {
 

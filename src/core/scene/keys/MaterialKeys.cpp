@@ -1,7 +1,7 @@
 // A material's keys (materials.NAME.*): albedo, maps, profile, specular, rim and detail.
 #include <cmath>
 
-#include "core/scene/keys/Schemas.h"
+#include "keys/Schemas.h"
 
 namespace dermis::scene_detail {
 

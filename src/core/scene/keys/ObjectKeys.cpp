@@ -1,6 +1,6 @@
 // An object's keys (objects[].*): mesh, transform, material, animation, pose, morph weights.
-#include "core/scene/Rig.h"
-#include "core/scene/keys/Schemas.h"
+#include "dermis/asset/Rig.h"
+#include "keys/Schemas.h"
 
 namespace dermis::scene_detail {
 

@@ -1,5 +1,5 @@
 // A custom diffusion profile's keys (materials.NAME.profile.*): the sum of Gaussians.
-#include "core/scene/keys/Schemas.h"
+#include "keys/Schemas.h"
 
 namespace dermis::scene_detail {
 

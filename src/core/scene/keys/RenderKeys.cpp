@@ -1,6 +1,6 @@
 // The render keys (render.*): output size and view, technique switches, exposure, tone curve.
-#include "core/scene/View.h"
-#include "core/scene/keys/Schemas.h"
+#include "dermis/scene/View.h"
+#include "keys/Schemas.h"
 
 namespace dermis::scene_detail {
 

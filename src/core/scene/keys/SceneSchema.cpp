@@ -1,7 +1,7 @@
 // The scene document's top-level keys (units, camera, lights, environment, objects,
 // materials, render), and readScene / writeScene, which read and write a whole document.
-#include "core/scene/SceneKeys.h"
-#include "core/scene/keys/Schemas.h"
+#include "keys/SceneKeys.h"
+#include "keys/Schemas.h"
 
 namespace dermis::scene_detail {
 

@@ -3,8 +3,8 @@
 // returns a function-local static built on first use (never a global object, so no table
 // depends on another file's static initialisation order). Defined one file per section in
 // this folder; sceneSchema() is the document's top level.
-#include "core/scene/SceneDesc.h"
-#include "core/scene/schema/Schema.h"
+#include "dermis/scene/SceneDesc.h"
+#include "schema/Schema.h"
 
 namespace dermis::scene_detail {
 

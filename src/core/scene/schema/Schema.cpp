@@ -1,6 +1,6 @@
 // The key-table machinery's non-template parts: key paths and value names for messages,
 // ParseContext::fail, the ranges and the value readers and writers the fields use.
-#include "core/scene/schema/Schema.h"
+#include "schema/Schema.h"
 
 #include <cctype>
 #include <cfloat>
@@ -8,9 +8,9 @@
 #include <cstdlib>
 #include <glm/geometric.hpp>
 
-#include "core/io/MessageText.h"
-#include "core/physics/Error.h"
-#include "core/scene/AssetSearch.h"
+#include "assets/AssetSearch.h"
+#include "dermis/base/Error.h"
+#include "dermis/base/MessageText.h"
 
 namespace dermis::scene_detail {
 

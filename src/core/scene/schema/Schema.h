@@ -20,10 +20,10 @@
 #include <utility>
 #include <vector>
 
-#include "core/physics/Error.h"
-#include "core/scene/SceneLoader.h"
-#include "core/scene/Suggest.h"
-#include "core/scene/schema/ParseContext.h"
+#include "dermis/base/Error.h"
+#include "dermis/scene/SceneLoader.h"
+#include "dermis/scene/Suggest.h"
+#include "schema/ParseContext.h"
 
 namespace dermis::scene_detail {
 

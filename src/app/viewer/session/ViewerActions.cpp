@@ -1,0 +1,168 @@
+// The viewer's edits: the scene-file document re-parsed after each change, files opened,
+// reloaded and saved, errors reported.
+#include "viewer/session/ViewerActions.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <span>
+
+#include "dermis/base/Error.h"
+#include "dermis/base/FileIo.h"
+#include "dermis/render/Renderer.h"
+#include "dermis/scene/SceneLoader.h"
+#include "dermis/scene/View.h"
+#include "viewer/session/ViewerState.h"
+
+namespace dermis::viewer::detail {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+void reportError(ViewerState& state, const std::string& message) {
+    state.error = message;
+    state.errorLog.push_back(message);
+    if (state.errorLog.size() > 20) state.errorLog.pop_front();
+    std::fprintf(stderr, "dermis view: %s\n", message.c_str());
+}
+
+bool applyDoc(ViewerState& state, const std::string& what) {
+    try {
+        Scene scene = parseScene(state.doc, state.sceneFile);
+        state.renderer->setScene(scene);
+        state.error.clear();
+        return true;
+    } catch (const std::exception& e) {
+        // dermis::Error for any bad value or file; anything else is reported the same way
+        // rather than ending the session.
+        reportError(state, fmt::format("{}: {} (not applied; the previous scene keeps rendering)",
+                                       what, e.what()));
+        return false;
+    }
+}
+
+void setKey(ViewerState& state, const std::string& assignment) {
+    json doc = state.doc;
+    applyOverride(doc, assignment, "--script set");
+    const json before = state.doc;
+    state.doc = doc;
+    if (!applyDoc(state, "set " + assignment)) {
+        state.doc = before;
+        if (state.scripted) throw Error("{}", state.error);
+    }
+}
+
+void setView(ViewerState& state, const std::string& view) {
+    const json before = state.doc;
+    state.doc["render"]["view"] = view;
+    if (!applyDoc(state, "view " + view)) state.doc = before;
+}
+
+void loadSceneFile(ViewerState& state, const fs::path& file,
+                   const std::vector<std::string>& overrides) {
+    try {
+        Scene scene = loadScene(file, overrides);
+        scene.render.width = state.renderer->scene().render.width;
+        scene.render.height = state.renderer->scene().render.height;
+        state.renderer->setScene(scene);
+        state.sceneFile = fs::absolute(file);
+        state.overrides = overrides;
+        state.doc = sceneToJson(state.renderer->scene());
+        state.homeCamera = state.doc["camera"];
+        state.sceneMtime = fs::last_write_time(state.sceneFile);
+        state.error.clear();
+    } catch (const Error& e) {
+        reportError(state, fmt::format("{} (the previous scene keeps rendering)", e.what()));
+    } catch (const fs::filesystem_error& e) {
+        reportError(state, fmt::format("{}: {}", file.string(), e.what()));
+    } catch (const std::exception& e) {
+        // Reached from GLFW's C drop callback: nothing may escape (a crash), as applyDoc.
+        reportError(state, fmt::format("{}: {}", file.string(), e.what()));
+    }
+}
+
+// A dropped or opened file, by what it is: a scene (or a `dermis fit --json` profile) for
+// .json, the first object's mesh for .glb/.gltf/.obj, the environment for .hdr.
+void openFile(ViewerState& state, const std::string& path) {
+    const std::string ext = io::lowerExtension(fs::path(path));
+    const json before = state.doc;
+    if (ext == ".json") {
+        std::ifstream in(path, std::ios::binary);
+        json j;
+        try {
+            j = json::parse(in, nullptr, true, true);
+        } catch (const std::exception&) {
+            j = nullptr;  // loadScene names the problem
+        }
+        if (j.is_object() && j.contains("gaussians") && !j.contains("objects")) {
+            const std::string material = state.renderer->scene().objects.at(0).material;
+            state.doc["materials"][material]["profile"] = j;
+            if (!applyDoc(state, path + " (profile for material " + material + ")"))
+                state.doc = before;
+            return;
+        }
+        loadSceneFile(state, path, {});
+        return;
+    }
+    if (ext == ".glb" || ext == ".gltf" || ext == ".obj") {
+        state.doc["objects"][0]["mesh"] = fs::absolute(path).string();
+    } else if (ext == ".hdr") {
+        state.doc["environment"] = fs::absolute(path).string();
+    } else {
+        reportError(state,
+                    fmt::format("{}: not a scene (.json), mesh (.glb, .gltf, .obj) or environment "
+                                "(.hdr)",
+                                path));
+        return;
+    }
+    if (!applyDoc(state, path)) state.doc = before;
+}
+
+void saveScene(ViewerState& state, const fs::path& file) {
+    try {
+        const fs::path abs = fs::absolute(file);
+        const std::string text =
+            sceneToJson(state.renderer->scene(), abs.parent_path()).dump(2) + "\n";
+        io::writeFileAtomic(abs,
+                            std::span(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
+        std::fprintf(stderr, "dermis view: saved %s\n", file.string().c_str());
+    } catch (const Error& e) {
+        reportError(state, e.what());
+        if (state.scripted) throw;
+    }
+}
+
+// The image takes the whole framebuffer; UV-space views render square (the texture
+// fitted, not stretched) and are centred.
+void fitRenderSize(ViewerState& state, int fbWidth, int fbHeight) {
+    if (fbWidth <= 0 || fbHeight <= 0) return;  // minimised
+    const auto view = parseView(state.renderer->scene().render.view);
+    int w = fbWidth, h = fbHeight;
+    if (view && view->isUvSpace()) w = h = std::min(fbWidth, fbHeight);
+    const RenderDesc& r = state.renderer->scene().render;
+    if (r.width == w && r.height == h) return;
+    const json before = state.doc;
+    state.doc["render"]["width"] = w;
+    state.doc["render"]["height"] = h;
+    if (!applyDoc(state, "window size")) state.doc = before;
+}
+
+void watchFile(ViewerState& state) {
+    if (!state.watch || state.sceneFile.empty()) return;
+    if (Clock::now() - state.lastWatch < std::chrono::milliseconds(500)) return;
+    state.lastWatch = Clock::now();
+    std::error_code ec;
+    const auto t = fs::last_write_time(state.sceneFile, ec);
+    if (ec || t == state.sceneMtime) return;
+    state.sceneMtime = t;
+    std::fprintf(stderr, "dermis view: %s changed on disk; reloading\n",
+                 state.sceneFile.string().c_str());
+    loadSceneFile(state, state.sceneFile, state.overrides);
+}
+
+}  // namespace dermis::viewer::detail

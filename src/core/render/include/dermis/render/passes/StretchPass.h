@@ -1,0 +1,44 @@
+#pragma once
+// The stretch pass (technique §3.3), once per rigid mesh and irradiance size:
+//   in:  the mesh rasterised at its UVs (GpuObject), units_mm
+//   out: stretch level 0, S = 1/|∂P/∂x_tex| in texels per mm along U and V (RG16F; into
+//        the stretch scratch when it is dilated afterwards), the chart coverage mask,
+//        the mean stretch over the charts (for the uniform-blur comparison) and the
+//        nearest-covered-texel map (seam dilation, the composite's sliver fallback)
+// Throws dermis::Error when the mesh covers no texel of its UV space.
+#include <vector>
+
+#include "dermis/gl/Program.h"
+#include "dermis/render/resources/GpuScene.h"
+#include "dermis/render/resources/Targets.h"
+
+namespace dermis {
+
+class StretchPass {
+public:
+    explicit StretchPass(const gl::ShaderLibrary& library);
+    // What a layout run read back (size² texels, row 0 = GL's bottom row): the coverage
+    // (R) and the undilated stretch level 0 (RG, texels per mm), for the renderer's other
+    // per-layout work (the culling's tile reach, the blur chain's interior split).
+    struct LayoutReadback {
+        std::vector<float> coverage;
+        std::vector<float> stretch;
+    };
+    // `layout` false (a deforming mesh's per-frame rerun): only stretch level 0 is redrawn;
+    // coverage, the nearest-covered map and the mean stretch stay those of the layout (the
+    // UVs do not move), which also keeps render() free of this pass's readbacks and errors;
+    // the readback returned is then empty.
+    LayoutReadback run(const GpuObject& object, double unitsMm, bool dilated, UvTargets& targets,
+                       bool layout = true);
+
+private:
+    gl::Program mStretch;
+};
+
+// Nearest covered texel for every texel of a coverage mask (exact Euclidean distance
+// transform, Felzenszwalb & Huttenlocher), as RGBA: uv of that texel's centre, b = 1 when
+// it lies within `reachTexels`. Row 0 = GL's bottom row. Exposed for tests.
+std::vector<float> computeNearestCovered(const std::vector<float>& coverage, int size,
+                                         double reachTexels);
+
+}  // namespace dermis

@@ -1,0 +1,91 @@
+#pragma once
+// Pass 1b, texture-space culling (docs/architecture.md "Culling and LOD"; Jimenez &
+// Gutierrez, "Faster Rendering of Human Skin", CEIG 2008): which UV texels this frame's
+// composite can read, so the irradiance pass shades and the blur chain blurs only those.
+//   in:  the camera, the meshes, the translucent shadow maps (uv_A of transmitted light),
+//        per UV target the chain's reach per tile (prepareCullTiles, once per layout)
+//   out: per UV target the needed tiles and a stencil of 1 on them, which every irradiance,
+//        seam-dilation and blur draw of the object tests (early stencil rejection)
+// A tile is needed when a visible pixel reads it, or it lies within the blur chain's reach
+// (the sum of every pass's 3 tap spacings, at the largest stretch nearby) of such a tile.
+#include <cstdint>
+#include <vector>
+
+#include "dermis/gl/Buffer.h"
+#include "dermis/gl/Program.h"
+#include "dermis/render/resources/Camera.h"
+#include "dermis/render/resources/Fullscreen.h"
+#include "dermis/render/resources/GpuScene.h"
+#include "dermis/render/resources/ShaderUniforms.h"
+#include "dermis/render/resources/Targets.h"
+
+namespace dermis {
+
+// The share of a texel's diffusion that may come from beyond the culling's reach (from texels
+// not computed this frame): 1/512, half a step of 8-bit output.
+inline constexpr double kCullTolerance = 1.0 / 512.0;
+
+// The tile reach of one UV target (CPU, once per layout), from its coverage (R, size²) and
+// level-0 stretch (RG texels/mm, size²): per tile the Chebyshev radius in tiles that the
+// chain carries light over, `chainReachMm` [mm] at the largest mean stretch of the tile's
+// 3 × 3 neighbourhood plus `extraTexels`, rounded up to tiles, + 1 (the texel's place in
+// its tile).
+struct CullTiles {
+    std::vector<uint8_t> reachTiles;      // tilesPerSide², row 0 = v = 0
+    std::vector<uint32_t> coveredTexels;  // per tile
+    int maxReachTiles = 0;
+};
+CullTiles computeCullTiles(const std::vector<float>& coverage, const std::vector<float>& stretch,
+                           int sizeTexels, int tilesPerSide, double chainReachMm,
+                           double extraTexels);
+// computeCullTiles for `t`'s plan, uploaded into t.tileReach (per layout, from the stretch
+// pass's readback: StretchPass::LayoutReadback).
+void prepareCullTiles(UvTargets& t, const std::vector<float>& coverage,
+                      const std::vector<float>& stretch);
+// The plan's chain reach in mm: the radius outside which kCullTolerance of the diffusion
+// lies (at most the passes' support), and the texels added regardless of stretch.
+double chainReachMm(const UvPlan& plan);
+double chainReachExtraTexels(const UvPlan& plan);
+
+class VisibilityPass {
+public:
+    explicit VisibilityPass(const gl::ShaderLibrary& library);
+
+    // Screen depth of every object, for the marks' depth test (clears the screen depth).
+    void depthPrepass(const GpuScene& scene, const CameraMatrices& camera, ScreenTargets& screen);
+    // Clears t.tileMarked and marks the tiles object's visible pixels read (depthPrepass
+    // first). `transmits`: the composite fetches transmitted light at uv_A for this object.
+    void mark(const GpuObject& object, int objectId, const FrameLighting& lighting,
+              const CameraMatrices& camera, bool transmits, UvTargets& t, ScreenTargets& screen);
+    // t.tileNeeded = the marks dilated by the reach (+ extraTiles), ∪ t.tileComputed with
+    // `unionComputed`; counts the needed tiles t.tileComputed lacks into t's counter.
+    void dilate(UvTargets& t, bool unionComputed, int extraTiles = 0);
+    // The count of the last dilate (reads back: waits for the GPU).
+    uint32_t missingTiles(const UvTargets& t) const;
+    // Stencil = 1 on t.tileNeeded, and t.tileComputed = t.tileNeeded (the levels about to be
+    // computed).
+    void writeStencil(UvTargets& t);
+    // Culling off this frame: the stencil covers every texel and every tile is computed.
+    void writeStencilAll(UvTargets& t);
+    // Fraction of the covered texels on computed tiles: what the levels hold (reads back;
+    // statistics only).
+    static double shadedFraction(const UvTargets& t);
+
+private:
+    gl::Program mMark, mDilate, mStencil;
+    FullscreenTriangle mTriangle;
+};
+
+// Enables the stencil test against a UV target's culling stencil (bit 0) for its lifetime
+// (the irradiance chain's framebuffers carry the stencil; Targets.h). With culling off the
+// bit is 1 everywhere (writeStencilAll), so the test still runs: the blur chain's interior
+// split (BlurChainPass) needs it.
+class ScopedCullStencil {
+public:
+    ScopedCullStencil();
+    ~ScopedCullStencil();
+    ScopedCullStencil(const ScopedCullStencil&) = delete;
+    ScopedCullStencil& operator=(const ScopedCullStencil&) = delete;
+};
+
+}  // namespace dermis

@@ -1,0 +1,143 @@
+#pragma once
+// The textures that flow between passes, and one framebuffer per texture a pass writes
+// (built and checked complete when the targets are allocated, never re-attached per
+// draw). Passes do not own these; the renderer does, so resizing happens in one place
+// and any pass can be tested against any target. Sizes are checked against the GL limits.
+#include <cstdint>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <vector>
+
+#include "dermis/gl/Buffer.h"
+#include "dermis/gl/Framebuffer.h"
+#include "dermis/gl/Texture.h"
+#include "dermis/physics/BlurSchedule.h"
+
+namespace dermis {
+
+// What the level hierarchy of one object needs: from its profile and texel size.
+struct UvPlan {
+    physics::LevelPlan plan;                // which level each profile term reads
+    std::vector<physics::BlurPass> passes;  // the separable passes that build levels 1..k
+    // Per level, the sum of the profile weights w_i/Σw (per channel, technique §4.3 step 2)
+    // of the terms that read it: what the level adds to the diffusion.
+    std::vector<glm::vec3> levelWeights;
+    double dilationReachMm = 0.0;  // 3σ of the widest term (seams = "dilate")
+    // The terms that carry light through thin parts (physics/Transmission.h): each is
+    // fetched at the light-facing point's uv from its level, faded by the thickness that
+    // the level below it blurred (technique §6.4: G4 with level 3's alpha, and so on).
+    struct TransmitTerm {
+        int level = 0;           // the level holding this term's convolved irradiance
+        int thicknessLevel = 0;  // the level whose alpha gives its thickness
+        glm::vec3 weight{0.0f};  // w_i/Σw per channel (the white-normalised weight)
+        float varianceMm2 = 0.0f;
+    };
+    std::vector<TransmitTerm> transmitTerms;
+    int levelCount() const { return static_cast<int>(plan.steps.size()); }  // steps[0] = level 0
+};
+
+// Per object: its UV-space targets (texture-space diffusion is per character).
+struct UvTargets {
+    int sizeTexels = 0;
+    UvPlan plan;
+    gl::Texture coverage;              // R8: 1 inside the UV charts (static per layout)
+    gl::Texture nearestCovered;        // RGBA16F: uv of nearest covered texel, b = within reach
+    std::vector<gl::Texture> stretch;  // RG16F per level: texels per mm along U, V
+    gl::Texture stretchScratch;        // RG16F: U-pass output; undilated stretch with "dilate"
+    gl::Texture irradianceRaw;         // RGBA16F, only for seams = "dilate"
+    // RGBA16F, one layer per level (0 = unblurred): rgb = subsurface irradiance, a = the
+    // thickness encoding exp(−k·t) of technique §6.3 (0 without transmission). The
+    // composite samples every level through this array (transmission, technique §6.4).
+    gl::Texture irradianceLevels;
+    std::vector<gl::Texture> irradiance;  // per level: a 2D view of irradianceLevels' layer
+    gl::Texture scratch;                  // RGBA16F, the U pass output
+    gl::Texture diffusion;  // RGBA16F: Σ_levels weight ⊙ level, what the composite reads
+    glm::vec2 meanStretchTexelsPerMm{0.0f};  // over covered texels (uniform-blur mode)
+    uint64_t generation = 0;                 // distinct for every allocate() in the process
+
+    // Texture-space culling (VisibilityPass, docs/architecture.md "Culling and LOD"): the UV
+    // square in tilesPerSide² tiles of tileTexels² texels, R8UI one texel per tile.
+    int tilesPerSide = 0, tileTexels = 0;
+    gl::Texture tileMarked;  // 1: a visible pixel (or a light-facing point it transmits from) reads
+                             // this tile
+    gl::Texture tileRowReach;  // dilation, first pass: 1 + the reach of the row's nearest marks
+    gl::Texture
+        tileNeeded;  // 1: shaded and blurred this frame (the marks dilated by the chain's reach)
+    gl::Texture
+        tileComputed;       // 1: the levels hold this frame's light there (the last run's needed)
+    gl::Texture tileReach;  // static per layout: the chain's reach from the tile, in tiles
+    int maxReachTiles = 0;
+    std::vector<uint32_t> coveredTexelsPerTile;  // static per layout (shaded-fraction statistics)
+    // STENCIL_INDEX8. Bit 0: the culling (1 where tileNeeded), tested by every UV-space draw.
+    // Bit 1 + p (p < interiorPasses): every tap of irradiance-chain pass p lands inside the
+    // charts, so with seams = "mask" that texel takes the unmasked kernel (per layout,
+    // BlurChainPass::prepareInterior).
+    gl::Texture stencil;
+    int interiorPasses = 0;
+    gl::Framebuffer stencilFb;
+    gl::Buffer cullCounter;     // one uint: needed tiles not yet computed (VisibilityPass::dilate)
+    bool computedAll = false;   // the last run shaded every texel (culling off): nothing to add
+    bool stretchStale = false;  // a deforming mesh moved since this target's stretch chain ran
+
+    // One framebuffer per written texture. The stretch pass writes stretch (level 0, or the
+    // scratch when it is dilated afterwards) and coverage together.
+    gl::Framebuffer stretchAndCoverageFb;
+    std::vector<gl::Framebuffer> stretchFb;
+    gl::Framebuffer stretchScratchFb;
+    gl::Framebuffer irradianceRawFb;
+    std::vector<gl::Framebuffer> irradianceFb;
+    // Level k (k ≥ 1) and, as a second draw buffer blended additively, the diffusion:
+    // the last pass of each level adds weight ⊙ level in the same draw.
+    std::vector<gl::Framebuffer> irradianceAndDiffusionFb;
+    gl::Framebuffer scratchFb;
+    gl::Framebuffer diffusionFb;
+
+    // GPU bytes allocate() takes for this size, level count and seam mode.
+    static uint64_t bytesFor(int size, int levelCount, bool dilate);
+    void allocate(int size, const UvPlan& plan, bool dilate);
+};
+
+// Tiles per side of the culling masks: a tile is ≥ 4 texels and there are at most 128 per
+// side (8 texels at 1024², 16 at 2048²).
+int cullTilesPerSide(int sizeTexels);
+
+// The shadow maps: one DEPTH32F layer per shadowed light, a framebuffer per layer. With
+// transmission, each layer's framebuffer also writes that light's modified translucent
+// shadow map (technique §6.1) in the same draw: an RGBA32UI layer holding, for the surface
+// nearest the light, x = its distance along the light's path (float bits, scene units),
+// y = its uv (packUnorm2x16), z = its normal (octahedral, packSnorm2x16), w = object
+// index + 1 (0: no surface). Layout and decoding: shaders/common/tsm.glsl. A second
+// R32F layer per light holds the nearest distance at which the light's path leaves any
+// surface (the nearest surface facing away from the light): a shaded point farther than
+// that is behind an air gap, which the thickness must not count as tissue.
+struct ShadowTargets {
+    gl::Texture maps;
+    gl::Texture translucent;  // RGBA32UI array, empty without transmission
+    gl::Texture exits;        // R32F array, empty without transmission
+    std::vector<gl::Framebuffer> layerFb;
+    std::vector<gl::Framebuffer> exitFb;  // per layer, with transmission
+    // GPU bytes ensure() takes for this size and layer count.
+    static uint64_t bytesFor(int size, int layers, bool translucent);
+    // (Re)allocates when the size, layer count or TSM need changed; no-op otherwise.
+    void ensure(int size, int layers, bool withTranslucent);
+};
+
+struct ScreenTargets {
+    int width = 0, height = 0;
+    gl::Texture hdr;              // RGBA16F linear radiance (EXR output reads this)
+    gl::Texture depth;            // DEPTH32F
+    gl::Texture output;           // SRGB8_ALPHA8 (RGBA8 with render.gamma off)
+    gl::Framebuffer hdrFb;        // hdr + depth (composite)
+    gl::Framebuffer hdrColourFb;  // hdr alone (UV-space texture views)
+    gl::Framebuffer depthFb;      // depth alone (the culling's visibility pre-pass)
+    gl::Framebuffer outputFb;
+    bool gamma = true;
+    uint64_t generation = 0;  // distinct for every allocate() in the process
+    void allocate(int w, int h, bool gammaOn);
+};
+
+// Throws dermis::Error "<what>: N is outside this OpenGL implementation's texture size
+// range [1, M]" when needed.
+void checkTextureSize(int size, const char* what);
+
+}  // namespace dermis

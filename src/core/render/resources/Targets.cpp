@@ -1,0 +1,195 @@
+#include "dermis/render/resources/Targets.h"
+
+#include <algorithm>
+#include <string>
+
+#include "dermis/base/Error.h"
+
+namespace dermis {
+
+void checkTextureSize(int size, const char* what) {
+    GLint maxSize = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maxSize);
+    if (size < 1 || size > maxSize)
+        throw Error("{}: {} is outside this OpenGL implementation's texture size range [1, {}]",
+                    what, size, maxSize);
+}
+
+uint64_t UvTargets::bytesFor(int size, int levelCount, bool dilate) {
+    // coverage R8, nearest RGBA16F, stretch RG16F × (levels + scratch), irradiance
+    // RGBA16F × (levels + scratch + diffusion [+ raw]).
+    const uint64_t texels = uint64_t(size) * uint64_t(size);
+    // + the culling stencil (1 byte per texel; the tile masks are negligible).
+    const uint64_t perTexel = 1 + 8 + 4 * (uint64_t(levelCount) + 1) +
+                              8 * (uint64_t(levelCount) + 2 + (dilate ? 1 : 0)) + 1;
+    return texels * perTexel;
+}
+
+int cullTilesPerSide(int sizeTexels) {
+    return std::max(1, std::min(128, sizeTexels / 4));
+}
+
+namespace {
+uint64_t nextGeneration() {
+    static uint64_t counter = 0;
+    return ++counter;
+}
+}  // namespace
+
+void UvTargets::allocate(int size, const UvPlan& p, bool dilate) {
+    checkTextureSize(size, "render.irradiance_size");
+    generation = nextGeneration();
+    sizeTexels = size;
+    plan = p;
+    const int levels = p.levelCount();
+    auto texture = [size](GLenum format, const std::string& label) {
+        return gl::Texture({.internalFormat = format, .width = size, .height = size}, label);
+    };
+    coverage = texture(GL_R8, "uv coverage");
+    nearestCovered = texture(GL_RGBA16F, "uv nearest covered");
+    nearestCovered.setFilter(GL_NEAREST, GL_NEAREST);
+    stretch.clear();
+    irradiance.clear();
+    irradianceLevels =
+        gl::Texture({.internalFormat = GL_RGBA16F, .width = size, .height = size, .layers = levels},
+                    "irradiance levels");
+    for (int i = 0; i < levels; ++i) {
+        stretch.push_back(texture(GL_RG16F, "stretch " + std::to_string(i)));
+        irradiance.push_back(
+            gl::Texture::layerView(irradianceLevels, i, "irradiance " + std::to_string(i)));
+    }
+    stretchScratch = texture(GL_RG16F, "stretch scratch");
+    scratch = texture(GL_RGBA16F, "blur scratch");
+    diffusion = texture(GL_RGBA16F, "diffusion");
+    irradianceRaw = dilate ? texture(GL_RGBA16F, "irradiance raw") : gl::Texture{};
+    stencil = texture(GL_STENCIL_INDEX8, "uv cull stencil");
+    tilesPerSide = cullTilesPerSide(size);
+    tileTexels = (size + tilesPerSide - 1) / tilesPerSide;
+    auto tiles = [this](const std::string& label) {
+        gl::Texture t({.internalFormat = GL_R8UI, .width = tilesPerSide, .height = tilesPerSide},
+                      label);
+        t.setFilter(GL_NEAREST, GL_NEAREST);  // integer: never filtered
+        const uint8_t zero = 0;
+        glClearTexImage(t.id(), 0, GL_RED_INTEGER, GL_UNSIGNED_BYTE, &zero);
+        return t;
+    };
+    tileMarked = tiles("uv tiles marked");
+    tileRowReach = tiles("uv tiles row reach");
+    tileNeeded = tiles("uv tiles needed");
+    tileComputed = tiles("uv tiles computed");
+    tileReach = tiles("uv tiles reach");
+    maxReachTiles = 0;
+    interiorPasses = 0;
+    computedAll = false;
+    stretchStale = false;
+    stencilFb = gl::Framebuffer({{GL_STENCIL_ATTACHMENT, &stencil}}, "uv cull stencil");
+    const uint32_t zeroCount = 0;
+    cullCounter =
+        gl::Buffer(sizeof(uint32_t), &zeroCount, GL_DYNAMIC_STORAGE_BIT, "uv cull counter");
+
+    stretchAndCoverageFb =
+        gl::Framebuffer({{GL_COLOR_ATTACHMENT0, dilate ? &stretchScratch : &stretch[0]},
+                         {GL_COLOR_ATTACHMENT1, &coverage}},
+                        "stretch + coverage");
+    stretchFb.clear();
+    irradianceFb.clear();
+    irradianceAndDiffusionFb.clear();
+    for (int i = 0; i < levels; ++i) {
+        const std::string n = std::to_string(i);
+        stretchFb.emplace_back(
+            std::initializer_list<gl::Attachment>{{GL_COLOR_ATTACHMENT0, &stretch[i]}},
+            "stretch " + n);
+        irradianceFb.emplace_back(
+            std::initializer_list<gl::Attachment>{{GL_COLOR_ATTACHMENT0, &irradiance[i]},
+                                                  {GL_STENCIL_ATTACHMENT, &stencil}},
+            "irradiance " + n);
+        irradianceAndDiffusionFb.emplace_back(
+            std::initializer_list<gl::Attachment>{{GL_COLOR_ATTACHMENT0, &irradiance[i]},
+                                                  {GL_COLOR_ATTACHMENT1, &diffusion},
+                                                  {GL_STENCIL_ATTACHMENT, &stencil}},
+            "irradiance " + n + " + diffusion");
+    }
+    stretchScratchFb =
+        gl::Framebuffer({{GL_COLOR_ATTACHMENT0, &stretchScratch}}, "stretch scratch");
+    // The irradiance chain's framebuffers carry the culling stencil (its test is enabled
+    // only while that chain runs); the stretch chain's do not.
+    scratchFb = gl::Framebuffer(
+        {{GL_COLOR_ATTACHMENT0, &scratch}, {GL_STENCIL_ATTACHMENT, &stencil}}, "blur scratch");
+    diffusionFb = gl::Framebuffer(
+        {{GL_COLOR_ATTACHMENT0, &diffusion}, {GL_STENCIL_ATTACHMENT, &stencil}}, "diffusion");
+    irradianceRawFb = dilate ? gl::Framebuffer({{GL_COLOR_ATTACHMENT0, &irradianceRaw},
+                                                {GL_STENCIL_ATTACHMENT, &stencil}},
+                                               "irradiance raw")
+                             : gl::Framebuffer{};
+}
+
+uint64_t ShadowTargets::bytesFor(int size, int layers, bool withTranslucent) {
+    // DEPTH32F, plus RGBA32UI and R32F for the translucent shadow maps.
+    return uint64_t(size) * uint64_t(size) * uint64_t(std::max(layers, 1)) *
+           (4 + (withTranslucent ? 20 : 0));
+}
+
+void ShadowTargets::ensure(int size, int layers, bool withTranslucent) {
+    layers = std::max(layers, 1);
+    if (maps && maps.width() == size && maps.layers() == layers &&
+        bool(translucent) == withTranslucent)
+        return;
+    translucent =
+        withTranslucent
+            ? gl::Texture(
+                  {.internalFormat = GL_RGBA32UI, .width = size, .height = size, .layers = layers},
+                  "translucent shadow maps")
+            : gl::Texture{};
+    if (translucent) translucent.setFilter(GL_NEAREST, GL_NEAREST);  // integer: never filtered
+    exits = withTranslucent
+                ? gl::Texture(
+                      {.internalFormat = GL_R32F, .width = size, .height = size, .layers = layers},
+                      "tsm exits")
+                : gl::Texture{};
+    if (exits) exits.setFilter(GL_NEAREST, GL_NEAREST);
+    maps = gl::Texture(
+        {.internalFormat = GL_DEPTH_COMPONENT32F, .width = size, .height = size, .layers = layers},
+        "shadow maps");
+    glTextureParameteri(maps.id(), GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+    glTextureParameteri(maps.id(), GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+    layerFb.clear();
+    exitFb.clear();
+    for (int i = 0; i < layers; ++i) {
+        const std::string n = std::to_string(i);
+        if (exits)
+            exitFb.emplace_back(
+                std::initializer_list<gl::Attachment>{{GL_COLOR_ATTACHMENT0, &exits, i}},
+                "tsm exits " + n);
+        if (translucent)
+            layerFb.emplace_back(
+                std::initializer_list<gl::Attachment>{{GL_COLOR_ATTACHMENT0, &translucent, i},
+                                                      {GL_DEPTH_ATTACHMENT, &maps, i}},
+                "shadow map + tsm " + n);
+        else
+            layerFb.emplace_back(
+                std::initializer_list<gl::Attachment>{{GL_DEPTH_ATTACHMENT, &maps, i}},
+                "shadow map " + n);
+    }
+}
+
+void ScreenTargets::allocate(int w, int h, bool gammaOn) {
+    checkTextureSize(w, "render.width");
+    checkTextureSize(h, "render.height");
+    width = w;
+    height = h;
+    gamma = gammaOn;
+    generation = nextGeneration();
+    hdr = gl::Texture({.internalFormat = GL_RGBA16F, .width = w, .height = h}, "scene hdr");
+    depth = gl::Texture({.internalFormat = GL_DEPTH_COMPONENT32F, .width = w, .height = h},
+                        "scene depth");
+    output = gl::Texture(
+        {.internalFormat = GLenum(gammaOn ? GL_SRGB8_ALPHA8 : GL_RGBA8), .width = w, .height = h},
+        "output");
+    hdrFb = gl::Framebuffer({{GL_COLOR_ATTACHMENT0, &hdr}, {GL_DEPTH_ATTACHMENT, &depth}},
+                            "scene hdr + depth");
+    hdrColourFb = gl::Framebuffer({{GL_COLOR_ATTACHMENT0, &hdr}}, "scene hdr");
+    depthFb = gl::Framebuffer({{GL_DEPTH_ATTACHMENT, &depth}}, "scene depth");
+    outputFb = gl::Framebuffer({{GL_COLOR_ATTACHMENT0, &output}}, "output");
+}
+
+}  // namespace dermis

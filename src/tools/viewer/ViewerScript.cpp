@@ -1,0 +1,132 @@
+#include "dermis/tools/viewer/ViewerScript.h"
+
+#include <fmt/format.h>
+
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "dermis/base/Error.h"
+
+namespace dermis::viewer {
+
+using json = nlohmann::json;
+
+namespace {
+int frameCount(const json& j, const std::string& where) {
+    if (!j.is_number_integer() || j.get<long long>() < 0 || j.get<long long>() > 1000000)
+        throw Error("{}: frames must be an integer in [0, 1000000]", where);
+    return j.get<int>();
+}
+
+float degrees(const json& obj, const char* key, const std::string& where) {
+    if (!obj.contains(key)) return 0.0f;
+    const json& j = obj[key];
+    if (!j.is_number() || !(std::abs(j.get<double>()) <= 360.0))
+        throw Error("{}: {} must be a number in [-360, 360]", where, key);
+    return j.get<float>();
+}
+
+std::string pathOf(const json& j, const std::string& where) {
+    if (!j.is_string() || j.get<std::string>().empty())
+        throw Error("{}: expected a file name", where);
+    return j.get<std::string>();
+}
+}  // namespace
+
+std::vector<ScriptStep> parseScript(const std::string& text, const std::string& fileLabel) {
+    json doc;
+    try {
+        doc = json::parse(text, nullptr, true, true);
+    } catch (const json::parse_error& e) {
+        throw Error("{}: not valid JSON: {}", fileLabel, e.what());
+    }
+    if (!doc.is_object() || !doc.contains("steps") || !doc["steps"].is_array())
+        throw Error("{}: expected an object {{\"steps\": [...]}}", fileLabel);
+    static const std::map<std::string, ScriptStep::Kind> kKinds = {
+        {"set", ScriptStep::Kind::Set},
+        {"orbit", ScriptStep::Kind::Orbit},
+        {"move_light", ScriptStep::Kind::MoveLight},
+        {"wait", ScriptStep::Kind::Wait},
+        {"screenshot", ScriptStep::Kind::Screenshot},
+        {"window_screenshot", ScriptStep::Kind::WindowScreenshot},
+        {"save_scene", ScriptStep::Kind::SaveScene},
+        {"stats", ScriptStep::Kind::Stats},
+        {"open", ScriptStep::Kind::Open},
+        {"gui", ScriptStep::Kind::Gui},
+        {"vsync", ScriptStep::Kind::Vsync},
+        {"quit", ScriptStep::Kind::Quit}};
+    std::vector<ScriptStep> steps;
+    for (size_t i = 0; i < doc["steps"].size(); ++i) {
+        const json& s = doc["steps"][i];
+        const std::string where = fmt::format("{}: steps[{}]", fileLabel, i);
+        if (!s.is_object() || s.size() != 1)
+            throw Error(
+                "{}: expected an object with one key (one of: set, orbit, move_light, "
+                "wait, screenshot, window_screenshot, save_scene, stats, open, gui, vsync, quit)",
+                where);
+        const std::string key = s.begin().key();
+        const json& v = s.begin().value();
+        const auto kind = kKinds.find(key);
+        if (kind == kKinds.end()) throw Error("{}: unknown step '{}'", where, key);
+        ScriptStep step;
+        step.kind = kind->second;
+        step.label = fmt::format("steps[{}] ({})", i, key);
+        switch (step.kind) {
+            case ScriptStep::Kind::Set:
+                if (v.is_string()) {
+                    step.assignments.push_back(v.get<std::string>());
+                } else if (v.is_array()) {
+                    for (const auto& a : v) {
+                        if (!a.is_string())
+                            throw Error("{}: set takes key.path=value strings", where);
+                        step.assignments.push_back(a.get<std::string>());
+                    }
+                } else {
+                    throw Error("{}: set takes a key.path=value string or an array of them", where);
+                }
+                break;
+            case ScriptStep::Kind::Orbit:
+            case ScriptStep::Kind::MoveLight:
+                if (!v.is_object()) throw Error("{}: expected an object", where);
+                step.frames = v.contains("frames") ? frameCount(v["frames"], where) : 1;
+                step.yawDeg = degrees(v, "yaw_deg", where);
+                step.pitchDeg = degrees(v, "pitch_deg", where);
+                if (v.contains("light")) {
+                    if (!v["light"].is_number_integer() || v["light"].get<int>() < 0)
+                        throw Error("{}: light must be a light's index", where);
+                    step.light = v["light"].get<int>();
+                }
+                break;
+            case ScriptStep::Kind::Wait:
+                step.frames = frameCount(v, where);
+                break;
+            case ScriptStep::Kind::Screenshot:
+            case ScriptStep::Kind::WindowScreenshot:
+            case ScriptStep::Kind::SaveScene:
+            case ScriptStep::Kind::Stats:
+            case ScriptStep::Kind::Open:
+                step.path = pathOf(v, where);
+                break;
+            case ScriptStep::Kind::Gui:
+            case ScriptStep::Kind::Vsync:
+            case ScriptStep::Kind::Quit:
+                if (!v.is_boolean()) throw Error("{}: expected true or false", where);
+                step.flag = v.get<bool>();
+                break;
+        }
+        steps.push_back(std::move(step));
+    }
+    return steps;
+}
+
+std::vector<ScriptStep> loadScript(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw Error("{}: cannot open script file", file.string());
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return parseScript(ss.str(), file.string());
+}
+
+}  // namespace dermis::viewer
