@@ -1,5 +1,5 @@
 // dermis_bench_blur: one blur level (a U pass then a V pass) of the blur chain's kernel
-// against a bare separable Gaussian, on a headless EGL context (issue 11; bench/README.md
+// against a bare separable Gaussian, on a headless EGL context (bench/README.md
 // §Blur microbenchmark). Per size (RGBA16F, square):
 //   reference   bench/shaders/bench/reference_blur.frag: 7 taps at a fixed spacing, one
 //               output; no stretch map, no coverage mask, no accumulation

@@ -1,7 +1,7 @@
 # Benchmarks beyond `dermis bench` (bench/README.md). Google Benchmark and Python 3 are
 # optional: without them the microbenchmark, or the suite's smoke test, is left out.
 
-# bench/run --quick (label "bench"): the whole issue 11 suite at small sizes and 2 frames,
+# bench/run --quick (label "bench"): the whole benchmark suite at small sizes and 2 frames,
 # ~20 s on llvmpipe; skipped (77) without the head's assets. Python 3 (standard library) runs
 # the script; a machine without it (a bare Debian) just does not get the test.
 find_package(Python3 COMPONENTS Interpreter QUIET)

@@ -84,9 +84,9 @@ dermis::Mesh makeDome() {
 }
 
 // The application's own texture: freckled skin tones, sRGB-encoded RGB.
-dermis::io::Image8 makeAlbedo() {
+dermis::Image8 makeAlbedo() {
     const int size = 256;
-    dermis::io::Image8 img{size, size, 3, std::vector<uint8_t>(size_t(size) * size * 3)};
+    dermis::Image8 img{size, size, 3, std::vector<uint8_t>(size_t(size) * size * 3)};
     for (int y = 0; y < size; ++y)
         for (int x = 0; x < size; ++x) {
             const bool freckle = std::sin(x * 0.9f) * std::sin(y * 0.7f) > 0.93f;
@@ -145,8 +145,7 @@ int main(int argc, char** argv) {
                                GL_COLOR_BUFFER_BIT, GL_NEAREST);
         // The output texture holds sRGB-encoded bytes; the blit copies them unchanged
         // while GL_FRAMEBUFFER_SRGB is off (the default).
-        dermis::io::Image8 image{width, height, 4,
-                                 std::vector<uint8_t>(size_t(width) * height * 4)};
+        dermis::Image8 image{width, height, 4, std::vector<uint8_t>(size_t(width) * height * 4)};
         std::vector<uint8_t> rows(image.pixels.size());
         glGetTextureImage(appColour, 0, GL_RGBA, GL_UNSIGNED_BYTE,
                           static_cast<GLsizei>(rows.size()), rows.data());

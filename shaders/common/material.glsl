@@ -16,7 +16,7 @@ uniform int uHasNormalMap;
 // uv, uv + ddx(uv) and uv + ddy(uv), and one normal is derived from the sum:
 // n = normalize(h_c − h_o, s·(h_c − h_u), |ddx uv|·K), s = |ddx uv| / |ddy uv|. An average
 // of per-tile normals (uDetailAverageNormals, detail.combine = "normals") exists only for
-// the talk's comparison (SPEC §9 row 16): it flattens the bumps. In the UV-space pass the derivatives are one texel along
+// the talk's comparison (technique §9 row 16): it flattens the bumps. In the UV-space pass the derivatives are one texel along
 // u and v, so the normal is exact there; on screen they follow the pixel footprint.
 layout(binding = DERMIS_UNIT_DETAIL_TILES) uniform sampler2DArray uDetailTileMaps;
 uniform int uDetailCount;

@@ -45,11 +45,11 @@ int main(int argc, char** argv) {
     } catch (const Error& e) {
         // One line whatever the message quotes (a file name with a newline, a token): the
         // loaders escape and clip already; this is the last guard.
-        std::fprintf(stderr, "dermis: %s\n", io::oneLineText(e.what(), 4096).c_str());
+        std::fprintf(stderr, "dermis: %s\n", base::oneLineText(e.what(), 4096).c_str());
         return 1;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "dermis: internal error: %s\n",
-                     io::oneLineText(e.what(), 4096).c_str());
+                     base::oneLineText(e.what(), 4096).c_str());
         return 2;
     }
 }

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "dermis/base/Error.h"
+#include "dermis/gl/DebugSink.h"
 #include "dermis/platform/GlContext.h"
 
 namespace dermis::platform {
@@ -26,12 +27,6 @@ std::string GlContext::versionString() const {
     return s ? reinterpret_cast<const char*>(s) : "unknown";
 }
 
-static void GLAPIENTRY debugCallback(GLenum, GLenum type, GLuint, GLenum severity, GLsizei,
-                                     const GLchar* message, const void*) {
-    if (severity == GL_DEBUG_SEVERITY_NOTIFICATION) return;
-    std::fprintf(stderr, "GL %s: %s\n", type == GL_DEBUG_TYPE_ERROR ? "error" : "debug", message);
-}
-
 bool debugOutputRequested() {
 #ifndef NDEBUG
     return true;
@@ -41,10 +36,15 @@ bool debugOutputRequested() {
 #endif
 }
 
-void enableDebugOutput() {
-    glEnable(GL_DEBUG_OUTPUT);
-    glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
-    glDebugMessageCallback(debugCallback, nullptr);
+GlContext::GlContext() = default;
+GlContext::~GlContext() = default;
+
+void GlContext::enableDebugOutput() {
+    mDebugSink = std::make_unique<gl::DebugSink>(gl::printDebugMessage);
+}
+
+void GlContext::releaseDebugOutput() {
+    mDebugSink.reset();
 }
 
 namespace {
@@ -102,12 +102,14 @@ class EglContext final : public GlContext {
 public:
     EglContext(EGLDisplay display, EGLContext context) : mDisplay(display), mContext(context) {}
     ~EglContext() override {
+        releaseDebugOutput();
         eglMakeCurrent(mDisplay, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
         eglDestroyContext(mDisplay, mContext);
         eglTerminate(mDisplay);
     }
     EglContext(const EglContext&) = delete;
     EglContext& operator=(const EglContext&) = delete;
+    using GlContext::enableDebugOutput;
     void makeCurrent() override {
         if (!eglMakeCurrent(mDisplay, EGL_NO_SURFACE, EGL_NO_SURFACE, mContext))
             throw Error("EGL: eglMakeCurrent failed (0x{:x})", eglGetError());
@@ -184,7 +186,7 @@ std::unique_ptr<GlContext> createHeadlessContext(const ContextOptions& options) 
         }
         auto result = std::make_unique<EglContext>(display, context);
         result->makeCurrent();
-        if (options.debug) enableDebugOutput();
+        if (options.debug) result->enableDebugOutput();
         return result;
     }
     if (reasons.empty()) reasons = " no EGL display found;";

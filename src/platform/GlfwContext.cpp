@@ -41,7 +41,11 @@ GlfwWindow::GlfwWindow(int width, int height, const std::string& title,
 }
 
 GlfwWindow::~GlfwWindow() {
-    if (mWindow) glfwDestroyWindow(mWindow);
+    if (mWindow) {
+        glfwMakeContextCurrent(mWindow);
+        releaseDebugOutput();
+        glfwDestroyWindow(mWindow);
+    }
     glfwTerminate();
 }
 

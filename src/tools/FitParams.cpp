@@ -31,12 +31,13 @@ glm::dvec3 jsonRgb(const json& j, const std::string& what) {
     if (j.is_number()) return glm::dvec3(j.get<double>());
     if (j.is_array() && j.size() == 3 && j[0].is_number() && j[1].is_number() && j[2].is_number())
         return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()};
-    throw Error("{}: expected a number or [r, g, b], got {}", what, io::oneLineText(j.dump(), 80));
+    throw Error("{}: expected a number or [r, g, b], got {}", what,
+                base::oneLineText(j.dump(), 80));
 }
 
 double jsonNumber(const json& j, const std::string& what) {
     if (!j.is_number())
-        throw Error("{}: expected a number, got {}", what, io::oneLineText(j.dump(), 80));
+        throw Error("{}: expected a number, got {}", what, base::oneLineText(j.dump(), 80));
     return j.get<double>();
 }
 
@@ -45,7 +46,7 @@ double jsonThickness(const json& j, const std::string& what) {
         return kSemiInfinite;
     if (!j.is_number())
         throw Error("{}: expected a number (mm) or \"inf\", got {}", what,
-                    io::oneLineText(j.dump(), 80));
+                    base::oneLineText(j.dump(), 80));
     return j.get<double>();
 }
 
@@ -59,7 +60,7 @@ void readMedium(const json& j, const std::string& where, const std::vector<std::
                         std::find(extra.begin(), extra.end(), key) != extra.end();
         if (!ok)
             throw Error("{}: unknown key {} (expected sigma_a, sigma_s_prime, eta, thickness_mm{})",
-                        where, io::quotedInput(key),
+                        where, base::quotedInput(key),
                         extra.empty() ? "" : ", model, dipole_pairs, layers");
         if (key == "sigma_a") sa = jsonRgb(value, where + ".sigma_a");
         if (key == "sigma_s_prime") ss = jsonRgb(value, where + ".sigma_s_prime");
@@ -72,24 +73,24 @@ void readMedium(const json& j, const std::string& where, const std::vector<std::
 
 // Every message about the file starts with its name (`path` below is that name, made
 // one line). The file is read with the limits of scene files: a regular file of at most
-// io::kMaxDocumentFileBytes, JSON nested at most io::kMaxJsonDepth levels.
+// base::kMaxDocumentFileBytes, JSON nested at most base::kMaxJsonDepth levels.
 ModelParams readParamsFile(const std::string& fileName) {
-    const std::string path = io::displayPath(fileName);
-    const std::vector<uint8_t> bytes = io::readFileBytes(fileName, io::kMaxDocumentFileBytes);
+    const std::string path = base::displayPath(fileName);
+    const std::vector<uint8_t> bytes = base::readFileBytes(fileName, base::kMaxDocumentFileBytes);
     return parseParamsText(std::string(bytes.begin(), bytes.end()), path);
 }
 
 ModelParams parseParamsText(const std::string& text, const std::string& path) {
     json j;
     try {
-        j = io::parseJsonBounded(text, path);
+        j = base::parseJsonBounded(text, path);
     } catch (const json::exception& e) {
         // "[json.exception.parse_error.101] parse error at …" without the tag, clipped.
         std::string msg = e.what();
         if (const size_t tag = msg.find("] ");
             msg.starts_with("[json.exception") && tag != std::string::npos)
             msg = msg.substr(tag + 2);
-        throw Error("{}: not valid JSON ({})", path, io::oneLineText(msg, 300));
+        throw Error("{}: not valid JSON ({})", path, base::oneLineText(msg, 300));
     }
     if (!j.is_object()) throw Error("{}: expected a JSON object, got {}", path, j.type_name());
     ModelParams p;
@@ -108,7 +109,7 @@ ModelParams parseParamsText(const std::string& text, const std::string& path) {
                                   : d.get<int64_t>();
         if (pairs != kAutoDipolePairs && (pairs < 0 || pairs > kMaxDipolePairs))
             throw Error("{}: dipole_pairs: must be -1 (automatic) or in [0, {}], got {}", path,
-                        kMaxDipolePairs, io::oneLineText(d.dump(), 40));
+                        kMaxDipolePairs, base::oneLineText(d.dump(), 40));
         p.dipolePairs = int(pairs);
         top.erase("dipole_pairs");
     }

@@ -124,7 +124,7 @@ std::string fitPlotSvg(const FitPlotData& data) {
     return plot::figureSvg(buildFigure(data));
 }
 
-io::Image8 fitPlotImage(const FitPlotData& data) {
+Image8 fitPlotImage(const FitPlotData& data) {
     return plot::figureImage(buildFigure(data));
 }
 

@@ -44,7 +44,7 @@ double luma(const uint8_t* p) {
     return 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
 }
 
-std::vector<double> lumaOf(const io::Image8& image) {
+std::vector<double> lumaOf(const Image8& image) {
     std::vector<double> out(size_t(image.width) * image.height);
     for (size_t i = 0; i < out.size(); ++i) {
         const uint8_t* p = &image.pixels[i * size_t(image.channels)];
@@ -53,13 +53,13 @@ std::vector<double> lumaOf(const io::Image8& image) {
     return out;
 }
 
-void checkSameSize(const io::Image8& a, const io::Image8& b) {
+void checkSameSize(const Image8& a, const Image8& b) {
     if (a.width != b.width || a.height != b.height || a.channels != b.channels)
         throw Error("gallery: panels of different sizes ({}x{}x{} and {}x{}x{})", a.width, a.height,
                     a.channels, b.width, b.height, b.channels);
 }
 
-uint8_t channel(const io::Image8& image, size_t pixel, int c) {
+uint8_t channel(const Image8& image, size_t pixel, int c) {
     return image.pixels[pixel * size_t(image.channels) + size_t(std::min(c, image.channels - 1))];
 }
 
@@ -287,7 +287,7 @@ std::vector<int> parseRowList(const std::string& text, const std::string& what) 
 
 // ---- measures ----------------------------------------------------------------------------
 
-Difference difference(const io::Image8& a, const io::Image8& b) {
+Difference difference(const Image8& a, const Image8& b) {
     checkSameSize(a, b);
     Difference d;
     const size_t n = size_t(a.width) * a.height;
@@ -322,9 +322,9 @@ Difference difference(const io::Image8& a, const io::Image8& b) {
     return d;
 }
 
-io::Image8 differenceImage(const io::Image8& a, const io::Image8& b, int scale) {
+Image8 differenceImage(const Image8& a, const Image8& b, int scale) {
     checkSameSize(a, b);
-    io::Image8 out{a.width, a.height, 3, {}};
+    Image8 out{a.width, a.height, 3, {}};
     const size_t n = size_t(a.width) * a.height;
     out.pixels.resize(n * 3);
     for (size_t i = 0; i < n; ++i)
@@ -334,14 +334,14 @@ io::Image8 differenceImage(const io::Image8& a, const io::Image8& b, int scale) 
     return out;
 }
 
-std::vector<uint8_t> objectMask(const io::Image8& image) {
+std::vector<uint8_t> objectMask(const Image8& image) {
     const std::vector<double> l = lumaOf(image);
     std::vector<uint8_t> mask(l.size());
     for (size_t i = 0; i < l.size(); ++i) mask[i] = l[i] > 0.0 ? 1 : 0;
     return mask;
 }
 
-double detail(const io::Image8& image) {
+double detail(const Image8& image) {
     const std::vector<double> l = lumaOf(image);
     const std::vector<uint8_t> mask = objectMask(image);
     const int w = image.width, h = image.height;
@@ -361,14 +361,14 @@ double detail(const io::Image8& image) {
     return count ? sum / double(count) : 0.0;
 }
 
-double meanLuma(const io::Image8& image) {
+double meanLuma(const Image8& image) {
     const std::vector<double> l = lumaOf(image);
     double sum = 0.0;
     for (double v : l) sum += v;
     return l.empty() ? 0.0 : sum / double(l.size());
 }
 
-Silhouette silhouette(const io::Image8& a, const io::Image8& b, int bandPx) {
+Silhouette silhouette(const Image8& a, const Image8& b, int bandPx) {
     checkSameSize(a, b);
     const std::vector<double> la = lumaOf(a), lb = lumaOf(b);
     std::vector<uint8_t> mask = objectMask(a);
@@ -414,7 +414,7 @@ Silhouette silhouette(const io::Image8& a, const io::Image8& b, int bandPx) {
     return s;
 }
 
-Transmitted transmitted(const io::Image8& a, const io::Image8& b) {
+Transmitted transmitted(const Image8& a, const Image8& b) {
     checkSameSize(a, b);
     const std::vector<double> la = lumaOf(a), lb = lumaOf(b);
     Transmitted t;
@@ -431,7 +431,7 @@ Transmitted transmitted(const io::Image8& a, const io::Image8& b) {
     return t;
 }
 
-double darkerPercent(const io::Image8& a, const io::Image8& b) {
+double darkerPercent(const Image8& a, const Image8& b) {
     checkSameSize(a, b);
     const std::vector<double> la = lumaOf(a), lb = lumaOf(b);
     const std::vector<uint8_t> mask = objectMask(b);
@@ -444,10 +444,10 @@ double darkerPercent(const io::Image8& a, const io::Image8& b) {
     return object ? 100.0 * double(darker) / double(object) : 0.0;
 }
 
-io::Image8 thumbnail(const io::Image8& image, int maxSide) {
+Image8 thumbnail(const Image8& image, int maxSide) {
     const int longer = std::max(image.width, image.height);
     const int factor = std::max(1, (longer + maxSide - 1) / maxSide);
-    io::Image8 out{std::max(1, image.width / factor), std::max(1, image.height / factor), 3, {}};
+    Image8 out{std::max(1, image.width / factor), std::max(1, image.height / factor), 3, {}};
     out.pixels.resize(size_t(out.width) * out.height * 3);
     for (int y = 0; y < out.height; ++y)
         for (int x = 0; x < out.width; ++x)
@@ -490,7 +490,7 @@ details { margin: 0.4em 0; } pre { white-space: pre-wrap; word-break: break-all;
 )";
     h += "<body>\n<h1>" + htmlEscape(info.title) + "</h1>\n";
     h += "<p class=\"meta\">The comparisons of d'Eon &amp; Luebke's GDC 2007 talk and GPU Gems 3 "
-         "chapter 14 (SPEC §9), rendered by dermis. Every panel differs from one common "
+         "chapter 14 (technique §9), rendered by dermis. Every panel differs from one common "
          "baseline in the knob its row names, and nothing else. Click an image for full "
          "size.</p>\n";
     h += "<p class=\"meta\">Scene: <code>" + htmlEscape(info.scene) + "</code> &middot; panels " +
@@ -603,8 +603,8 @@ std::string asciiText(const std::string& s) {
 }
 }  // namespace
 
-io::Image8 contactSheet(const std::vector<RowResult>& results,
-                        const std::vector<const Row*>& pending, int thumbSide) {
+Image8 contactSheet(const std::vector<RowResult>& results, const std::vector<const Row*>& pending,
+                    int thumbSide) {
     constexpr int kMargin = 8, kLabelWidth = 230, kCaption = 12;
     const std::array<uint8_t, 3> ink{30, 30, 30}, grey{110, 110, 110}, amber{150, 95, 0};
     int columns = 1;
@@ -614,8 +614,8 @@ io::Image8 contactSheet(const std::vector<RowResult>& results,
     const int width = kLabelWidth + columns * (thumbSide + kMargin) + kMargin;
     const int height = kMargin + int(results.size()) * rowHeight + int(pending.size()) * 12 +
                        (pending.empty() ? 0 : 16) + kMargin;
-    io::Image8 sheet{width, height, 3, std::vector<uint8_t>(size_t(width) * height * 3, 245)};
-    auto blit = [&](const io::Image8& img, int left, int top) {
+    Image8 sheet{width, height, 3, std::vector<uint8_t>(size_t(width) * height * 3, 245)};
+    auto blit = [&](const Image8& img, int left, int top) {
         for (int y = 0; y < img.height && top + y < height; ++y)
             for (int x = 0; x < img.width && left + x < width; ++x)
                 for (int ch = 0; ch < 3; ++ch)
@@ -659,8 +659,8 @@ io::Image8 contactSheet(const std::vector<RowResult>& results,
             }
         }
         int left = kLabelWidth;
-        auto cell = [&](const io::Image8& image, const std::string& caption) {
-            const io::Image8 t = thumbnail(image, thumbSide);
+        auto cell = [&](const Image8& image, const std::string& caption) {
+            const Image8 t = thumbnail(image, thumbSide);
             blit(t, left + (thumbSide - t.width) / 2, top + (thumbSide - t.height) / 2);
             drawPixelText(sheet, left, top + thumbSide + 3,
                           caption.substr(0, size_t(thumbSide / 6)), 1, ink);

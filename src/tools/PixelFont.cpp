@@ -107,7 +107,7 @@ const std::array<const char*, 7>& pixelGlyph(char c) {
     return kUnknownGlyph;
 }
 
-void drawPixelText(io::Image8& image, int left, int top, std::string_view text, int scale,
+void drawPixelText(Image8& image, int left, int top, std::string_view text, int scale,
                    std::array<uint8_t, 3> colour) {
     const int advance = 6 * scale;
     for (char ch : text) {

@@ -20,7 +20,7 @@ constexpr int pixelTextWidth(std::string_view text, int scale) {
 
 // Draws `text` with its top-left corner at (left, top), each font pixel a scale×scale
 // block of `colour`; clipped to the image.
-void drawPixelText(io::Image8& image, int left, int top, std::string_view text, int scale,
+void drawPixelText(Image8& image, int left, int top, std::string_view text, int scale,
                    std::array<uint8_t, 3> colour);
 
 }  // namespace dermis::app

@@ -131,7 +131,7 @@ public:
         }
     }
 
-    io::Image8 image() const { return io::Image8{mW, mH, 3, mPixels}; }
+    Image8 image() const { return Image8{mW, mH, 3, mPixels}; }
 
 private:
     void blend(int x, int y, Rgb c, float a) {
@@ -176,7 +176,7 @@ std::string figureSvg(const Figure& f) {
     return s;
 }
 
-io::Image8 figureImage(const Figure& f) {
+Image8 figureImage(const Figure& f) {
     Canvas canvas(f.width, f.height);
     for (const Polyline& l : f.lines) {
         if (l.dashed)
@@ -189,11 +189,11 @@ io::Image8 figureImage(const Figure& f) {
 }
 
 void writeFigure(const std::filesystem::path& path, const Figure& f, const std::string& option) {
-    const std::string ext = io::lowerExtension(path);
+    const std::string ext = base::lowerExtension(path);
     if (ext == ".svg") {
         const std::string svg = figureSvg(f);
-        io::writeFileAtomic(path,
-                            std::span(reinterpret_cast<const uint8_t*>(svg.data()), svg.size()));
+        base::writeFileAtomic(path,
+                              std::span(reinterpret_cast<const uint8_t*>(svg.data()), svg.size()));
     } else if (ext == ".png") {
         io::writePng(path, figureImage(f));
     } else {

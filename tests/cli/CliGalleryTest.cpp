@@ -68,7 +68,7 @@ void checkEveryRenderableRowHasItsPanelsAndThePendingOneIsListed(const Built& g)
         for (const auto& p : r["panels"]) {
             const std::string file = p["file"];
             ASSERT_TRUE(g.files.count(file)) << file;
-            const io::Image8 img = io::loadImage8(g.out / file);
+            const Image8 img = io::loadImage8(g.out / file);
             if (r["number"] != 5) {
                 EXPECT_EQ(img.width, 128);
                 EXPECT_EQ(img.height, 128);
@@ -200,7 +200,7 @@ void checkPageRendersInHeadlessChromium(const Built& g, const char* chromium, in
                                 "--window-size=1280,1400 --screenshot=" + q(shot) + " " + q(url) +
                                 " > /dev/null 2>&1";
     ASSERT_EQ(std::system(("timeout 120 " + capture).c_str()), 0) << capture;
-    const io::Image8 page = io::loadImage8(shot, 3);
+    const Image8 page = io::loadImage8(shot, 3);
     ASSERT_EQ(page.width, 1280);
     // Skin-coloured pixels (red > green > blue, lit) from the first rows' panels, and the
     // page's dark text on its light background.

@@ -112,12 +112,12 @@ TEST_P(CliView, WritesTheSelectedImage) {
                              q(std::string(c.view)));
     ASSERT_EQ(r.exitCode, 0) << trace(r);
     EXPECT_NE(r.err.find(std::string("view ") + c.view), std::string::npos) << trace(r);
-    const dermis::io::Image8 img = dermis::io::loadImage8(out, 3);
+    const dermis::Image8 img = dermis::io::loadImage8(out, 3);
     ASSERT_EQ(img.width, 16);
     ASSERT_EQ(img.height, 16);
     // ±2 codes: fp16 targets and the GPU's sRGB encode.
     for (int ch = 0; ch < 3; ++ch) {
-        const int expected = dermis::io::encodeSrgb8(static_cast<float>(c.linear[ch]));
+        const int expected = dermis::physics::encodeSrgb8(static_cast<float>(c.linear[ch]));
         for (size_t i = 0; i < size_t(img.width) * img.height; ++i)
             ASSERT_NEAR(int(img.pixels[i * 3 + ch]), expected, 2)
                 << c.view << " channel " << ch << " pixel " << i;
@@ -153,7 +153,7 @@ TEST(CliRender, TransmissionViewShowsLightThroughASlab) {
     auto r =
         runDermis("render " + q(dir / "slab.json") + " --out " + q(out) + " --view transmission");
     ASSERT_EQ(r.exitCode, 0) << trace(r);
-    const dermis::io::Image8 img = dermis::io::loadImage8(out, 3);
+    const dermis::Image8 img = dermis::io::loadImage8(out, 3);
     const size_t centre = (size_t(img.height / 2) * img.width + img.width / 2) * 3;
     EXPECT_GT(int(img.pixels[centre]), 100);                         // red crosses 2 mm
     EXPECT_GT(int(img.pixels[centre]), 3 * img.pixels[centre + 1]);  // far more than green
@@ -250,7 +250,7 @@ TEST(CliBenchPlot, WritesThePng) {
         {"title": "b", "series": [{"name": "one point", "points": [[1, 2]]}]}]})");
     const auto r = runDermis("bench-plot " + q(dir / "plot.json") + " --out " + q(dir / "p.png"));
     ASSERT_EQ(r.exitCode, 0) << trace(r);
-    const dermis::io::Image8 img = dermis::io::loadImage8(dir / "p.png");
+    const dermis::Image8 img = dermis::io::loadImage8(dir / "p.png");
     EXPECT_GT(img.width, 1000);
     EXPECT_GT(img.height, 300);
 }

@@ -12,7 +12,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const auto path = dermis::fuzz::writeInput(dermis::fuzz::image8Name(data, size), data, size);
     try {
-        const dermis::io::Image8 image = dermis::io::loadImage8(path, int(size % 5));
+        const dermis::Image8 image = dermis::io::loadImage8(path, int(size % 5));
         if (image.pixels.size() != image.expectedSize()) __builtin_trap();
     } catch (const dermis::Error&) {
     }

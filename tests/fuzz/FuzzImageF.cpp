@@ -10,9 +10,9 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const auto path = dermis::fuzz::writeInput("input.img", data, size);
     try {
-        const dermis::io::ImageF image = dermis::io::loadImageF(path);
+        const dermis::ImageF image = dermis::io::loadImageF(path);
         if (image.pixels.size() != image.expectedSize()) __builtin_trap();
-        if (dermis::io::findNonFinite(image)) __builtin_trap();
+        if (dermis::asset::findNonFinite(image)) __builtin_trap();
     } catch (const dermis::Error&) {
     }
     return 0;

@@ -31,10 +31,10 @@ struct GoldenCase {
 struct Comparison {
     int maxAbs = 0;
     double failFraction = 0.0;
-    io::Image8 diff;
+    Image8 diff;
 };
 
-Comparison compare(const io::Image8& actual, const io::Image8& expected, int tolerance) {
+Comparison compare(const Image8& actual, const Image8& expected, int tolerance) {
     Comparison c;
     c.diff = {actual.width, actual.height, 3,
               std::vector<uint8_t>(size_t(actual.width) * actual.height * 3, 0)};
@@ -77,7 +77,7 @@ TEST_P(Golden, MatchesReference) {
     gl::ShaderLibrary library;
     Renderer renderer(scene, library);
     renderer.render();
-    const io::Image8 actual = renderer.readOutput8();
+    const Image8 actual = renderer.readOutput8();
 
     const auto reference = kGoldenDir / "references" / (std::string(c.name) + ".png");
     if (std::getenv("DERMIS_UPDATE_GOLDENS")) {
@@ -86,7 +86,7 @@ TEST_P(Golden, MatchesReference) {
     }
     ASSERT_TRUE(std::filesystem::exists(reference))
         << reference << " is missing; run scripts/update-goldens";
-    const io::Image8 expected = io::loadImage8(reference, 4);
+    const Image8 expected = io::loadImage8(reference, 4);
     ASSERT_EQ(expected.width, actual.width);
     ASSERT_EQ(expected.height, actual.height);
 

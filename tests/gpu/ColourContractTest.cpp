@@ -19,8 +19,8 @@ Probe renderCentre(const nlohmann::json& doc, gl::ShaderLibrary& lib) {
     Scene scene = parseScene(doc, {});
     Renderer r(scene, lib);
     r.render();
-    const io::ImageF hdr = r.readRadiance();
-    const io::Image8 png = r.readOutput8();
+    const ImageF hdr = r.readRadiance();
+    const Image8 png = r.readOutput8();
     const size_t i = (size_t(hdr.height / 2) * hdr.width + hdr.width / 2) * 4;
     return {{hdr.pixels[i], hdr.pixels[i + 1], hdr.pixels[i + 2]},
             {png.pixels[i], png.pixels[i + 1], png.pixels[i + 2]}};
@@ -45,7 +45,7 @@ TEST_P(ColourContract, FlatLitSurfaceGivesAlbedoTimesIntensity) {
             EXPECT_NEAR(p.radiance[c], expected, 2e-3f * std::max(expected, 1.0f))
                 << profile << " channel " << c;
             // PNG: the sRGB encoding of a·I, clamped to [0, 1]; ±1 code for GPU rounding.
-            EXPECT_NEAR(p.png[c], io::encodeSrgb8(expected), 1) << profile << " channel " << c;
+            EXPECT_NEAR(p.png[c], physics::encodeSrgb8(expected), 1) << profile << " channel " << c;
         }
     }
 }

@@ -9,7 +9,7 @@ namespace dermis::test {
 namespace {
 
 // Standard deviation of the luma (linear radiance) of an image.
-double lumaDeviation(const io::ImageF& img) {
+double lumaDeviation(const ImageF& img) {
     double sum = 0.0, sum2 = 0.0;
     const size_t n = size_t(img.width) * img.height;
     for (size_t i = 0; i < n; ++i) {
@@ -22,7 +22,7 @@ double lumaDeviation(const io::ImageF& img) {
     return std::sqrt(std::max(0.0, sum2 / double(n) - mean * mean));
 }
 
-io::ImageF renderRadiance(const nlohmann::json& doc, gl::ShaderLibrary& lib) {
+ImageF renderRadiance(const nlohmann::json& doc, gl::ShaderLibrary& lib) {
     Renderer r(parseScene(doc, {}), lib);
     r.render();
     return r.readRadiance();
@@ -48,9 +48,9 @@ TEST_F(GpuTest, AveragedDetailNormalsFlattenTheBumpsSummedHeightsKeep) {
     // One tile: the average of one normal is that normal, so both agree.
     detail["tiles"] = nlohmann::json::parse(R"([{"scale": 3, "weight": 1}])");
     detail["combine"] = "heights";
-    const io::ImageF one = renderRadiance(doc, library());
+    const ImageF one = renderRadiance(doc, library());
     detail["combine"] = "normals";
-    const io::ImageF oneAveraged = renderRadiance(doc, library());
+    const ImageF oneAveraged = renderRadiance(doc, library());
     double worst = 0.0;
     for (size_t i = 0; i < one.pixels.size(); ++i)
         worst = std::max(worst, double(std::abs(one.pixels[i] - oneAveraged.pixels[i])));
@@ -66,9 +66,9 @@ TEST_F(GpuTest, RawStretchPerLevelMattersOnlyWhereTheStretchVaries) {
     doc["units_mm"] = 0.5;
     doc["lights"][0]["shadow"] = false;
     doc["render"]["blurred_stretch"] = true;
-    const io::ImageF planeBlurred = renderRadiance(doc, library());
+    const ImageF planeBlurred = renderRadiance(doc, library());
     doc["render"]["blurred_stretch"] = false;
-    const io::ImageF planeRaw = renderRadiance(doc, library());
+    const ImageF planeRaw = renderRadiance(doc, library());
     double planeWorst = 0.0;
     for (size_t i = 0; i < planeRaw.pixels.size(); ++i)
         planeWorst =
@@ -79,9 +79,9 @@ TEST_F(GpuTest, RawStretchPerLevelMattersOnlyWhereTheStretchVaries) {
     sphere["objects"][0]["transform"]["scale"] = 40;
     sphere["lights"][0]["to_light"] = {1.0, 0.3, 0.4};
     sphere["render"]["blurred_stretch"] = true;
-    const io::ImageF sphereBlurred = renderRadiance(sphere, library());
+    const ImageF sphereBlurred = renderRadiance(sphere, library());
     sphere["render"]["blurred_stretch"] = false;
-    const io::ImageF sphereRaw = renderRadiance(sphere, library());
+    const ImageF sphereRaw = renderRadiance(sphere, library());
     double sphereSum = 0.0;
     for (size_t i = 0; i < sphereRaw.pixels.size(); ++i)
         sphereSum += std::abs(sphereRaw.pixels[i] - sphereBlurred.pixels[i]);

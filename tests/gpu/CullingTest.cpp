@@ -83,7 +83,7 @@ struct Comparison {
     double beyond6 = 0.0;  // fraction of pixels with a channel more than 6 codes off
 };
 
-Comparison compare(const io::Image8& a, const io::Image8& b) {
+Comparison compare(const Image8& a, const Image8& b) {
     Comparison c;
     EXPECT_EQ(a.pixels.size(), b.pixels.size());
     const size_t n = size_t(a.width) * a.height;
@@ -114,7 +114,7 @@ protected:
         return loadScene(std::filesystem::path(DERMIS_SOURCE_DIR) / "scenes/head.json", all);
     }
     struct Result {
-        io::Image8 image;
+        Image8 image;
         Renderer::CullStats stats;
     };
     Result render(const Scene& scene) {

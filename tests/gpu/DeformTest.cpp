@@ -1,6 +1,6 @@
 // Deforming skin on the GPU (issue 12): the deformation pre-pass against the CPU reference,
 // skinned normals against the analytic ones, and the stretch map following the deformation
-// every frame (SPEC §1.2) — with the stretch frozen it does not.
+// every frame (technique §1.2) — with the stretch frozen it does not.
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -123,7 +123,7 @@ namespace {
 
 // Albedo: a vertical step at u = 0.5 (black left, white right).
 std::filesystem::path writeStep(const std::filesystem::path& dir, int size) {
-    io::Image8 img{size, size, 3, std::vector<uint8_t>(size_t(size) * size * 3, 0)};
+    Image8 img{size, size, 3, std::vector<uint8_t>(size_t(size) * size * 3, 0)};
     for (int y = 0; y < size; ++y)
         for (int x = size / 2; x < size; ++x)
             for (int c = 0; c < 3; ++c) img.pixels[(size_t(y) * size + x) * 3 + c] = 255;
@@ -243,7 +243,7 @@ TEST_F(GpuTest, BentCylinderLightingMatchesItsAnalyticNormal) {
         {"clip", "bend"}, {"time", 1.0}, {"speed", 0}, {"loop", false}};
     Renderer r(parseScene(doc, {}), library());
     r.render();
-    const io::ImageF img = r.readRadiance();
+    const ImageF img = r.readRadiance();
     const float radius = 0.25f, albedo = 0.5f, k = 1.0f / std::sqrt(2.0f);
     double worstUpper = 0, worstLower = 0;
     int upper = 0, lower = 0;

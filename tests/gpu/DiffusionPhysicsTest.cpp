@@ -20,7 +20,7 @@ double phi(double x) {
 // Albedo image: white where x < 0.5 (texel columns), black beyond; one row suffices
 // in principle but we keep it square so mipmapping is ordinary.
 std::filesystem::path writeEdgeAlbedo(const std::filesystem::path& dir, int size) {
-    io::Image8 img{size, size, 3, {}};
+    Image8 img{size, size, 3, {}};
     img.pixels.resize(size_t(size) * size * 3);
     for (int y = 0; y < size; ++y)
         for (int x = 0; x < size; ++x)

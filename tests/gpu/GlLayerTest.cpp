@@ -184,7 +184,7 @@ TEST_P(SetScenePath, MatchesAFreshRenderer) {
     EXPECT_EQ(edited.screen().generation == screenBefore, e.keepsScreenTargets);
     Renderer fresh(scene, library());
     fresh.render();
-    const io::ImageF a = edited.readRadiance(), b = fresh.readRadiance();
+    const ImageF a = edited.readRadiance(), b = fresh.readRadiance();
     ASSERT_EQ(a.pixels.size(), b.pixels.size());
     for (size_t i = 0; i < a.pixels.size(); ++i) ASSERT_FLOAT_EQ(a.pixels[i], b.pixels[i]) << i;
 }
@@ -211,13 +211,13 @@ TEST_F(GpuTest, FailedSetSceneKeepsThePreviousScene) {
         {"gaussians", {{{"variance_mm2", 1.0}, {"weights", {1, 1, 1}}}}}};
     Renderer r(parseScene(doc, {}), library());
     r.render();
-    const io::ImageF before = r.readRadiance();
+    const ImageF before = r.readRadiance();
     auto bad = doc;
     bad["render"]["view"] = "blur:5";  // the profile has one blurred level
     EXPECT_THROW(r.setScene(parseScene(bad, {})), Error);
     EXPECT_EQ(r.scene().render.view, "final");
     r.render();
-    const io::ImageF after = r.readRadiance();
+    const ImageF after = r.readRadiance();
     for (size_t i = 0; i < before.pixels.size(); ++i)
         ASSERT_FLOAT_EQ(before.pixels[i], after.pixels[i]) << i;
 }

@@ -53,9 +53,9 @@ TEST_P(RenderInvalidation, RunsOnlyWhatTheEditNeeds) {
 
     Renderer fresh(scene, library());
     fresh.render();
-    const io::Image8 a = r.readOutput8(), b = fresh.readOutput8();
+    const Image8 a = r.readOutput8(), b = fresh.readOutput8();
     EXPECT_EQ(a.pixels, b.pixels) << "cached passes must give the fresh renderer's image";
-    const io::ImageF ra = r.readRadiance(), rb = fresh.readRadiance();
+    const ImageF ra = r.readRadiance(), rb = fresh.readRadiance();
     ASSERT_EQ(ra.pixels.size(), rb.pixels.size());
     for (size_t i = 0; i < ra.pixels.size(); ++i) ASSERT_FLOAT_EQ(ra.pixels[i], rb.pixels[i]) << i;
 }

@@ -23,7 +23,7 @@ double phi(double x) {
 
 // Albedo 1 for texel columns x < size/2, exactly 0 beyond.
 std::filesystem::path writeBlackWhiteStep(const std::filesystem::path& dir, int size) {
-    io::Image8 img{size, size, 3, std::vector<uint8_t>(size_t(size) * size * 3, 0)};
+    Image8 img{size, size, 3, std::vector<uint8_t>(size_t(size) * size * 3, 0)};
     for (int y = 0; y < size; ++y)
         for (int x = 0; x < size / 2; ++x)
             for (int c = 0; c < 3; ++c) img.pixels[(size_t(y) * size + x) * 3 + c] = 255;
@@ -63,7 +63,7 @@ TEST_P(BlackAlbedoStep, MatchesStepResponse) {
     doc["materials"]["skin"]["profile"] = profileJson(profile);
     Renderer r(parseScene(doc, {}), library());
     r.render();
-    const io::ImageF img = r.readRadiance();
+    const ImageF img = r.readRadiance();
     const auto white = profile.normalizedToWhite();
     const double mmPerPixel = 100.0 / pixels, mmPerTexel = 100.0 / irradianceSize;
     const int y = pixels / 2;
@@ -151,7 +151,7 @@ TEST_P(DiagonalSeam, DefaultModeShowsNoLine) {
     doc["render"].erase("seams");  // the default
     Renderer r(parseScene(doc, {}), library());
     r.render();
-    const io::ImageF img = r.readRadiance();
+    const ImageF img = r.readRadiance();
     const float plateau = img.pixels[(size_t(img.height / 2) * img.width + img.width / 4) * 4];
     float lo = plateau;
     int where = 0;
@@ -165,8 +165,8 @@ TEST_P(DiagonalSeam, DefaultModeShowsNoLine) {
         }
     const double dip = 1.0 - lo / plateau;
     if (std::getenv("DERMIS_DEBUG_SEAM")) {
-        io::Image8 map{img.width, img.height, 3,
-                       std::vector<uint8_t>(size_t(img.width) * img.height * 3)};
+        Image8 map{img.width, img.height, 3,
+                   std::vector<uint8_t>(size_t(img.width) * img.height * 3)};
         for (size_t i = 0; i < size_t(img.width) * img.height; ++i) {
             const double d = 1.0 - img.pixels[i * 4] / plateau;
             map.pixels[i * 3] = static_cast<uint8_t>(std::clamp(d * 255.0 / 0.02, 0.0, 255.0));
@@ -202,7 +202,7 @@ TEST_F(GpuTest, ProfileOfMaximumTermCountRenders) {
     r.render();
     ASSERT_NE(r.uvTargets(0), nullptr);
     EXPECT_EQ(r.uvTargets(0)->irradiance.size(), size_t(kMaxProfileGaussians) + 1);
-    const io::ImageF img = r.readRadiance();
+    const ImageF img = r.readRadiance();
     const size_t centre = (size_t(16) * img.width + 16) * 4;
     for (int ch = 0; ch < 3; ++ch)
         EXPECT_NEAR(img.pixels[centre + ch], 0.5, 0.005) << "channel " << ch;
@@ -228,7 +228,7 @@ TEST_F(GpuTest, AllSpecularLobesContribute) {
         r.render();
         return r.readRadiance();
     };
-    const io::ImageF last = render(true), first = render(false);
+    const ImageF last = render(true), first = render(false);
     const size_t centre = (size_t(16) * last.width + 16) * 4;
     EXPECT_GT(first.pixels[centre], 1e-3f);
     EXPECT_NEAR(last.pixels[centre], first.pixels[centre], 1e-4f);

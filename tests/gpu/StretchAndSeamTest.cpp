@@ -39,7 +39,7 @@ std::filesystem::path writeQuadraticStrip(const std::filesystem::path& dir, doub
 // Albedo: thin vertical lines (one texel wide) at the given u.
 std::filesystem::path writeLines(const std::filesystem::path& dir, int size,
                                  const std::vector<double>& us) {
-    io::Image8 img{size, size, 3, std::vector<uint8_t>(size_t(size) * size * 3, 0)};
+    Image8 img{size, size, 3, std::vector<uint8_t>(size_t(size) * size * 3, 0)};
     for (double u : us) {
         const int x = int(u * size);
         for (int y = 0; y < size; ++y)
@@ -146,7 +146,7 @@ double seamDip(gl::ShaderLibrary& lib, const char* seams) {
     doc["render"]["seams"] = seams;
     Renderer r(parseScene(doc, {}), lib);
     r.render();
-    const io::ImageF img = r.readRadiance();
+    const ImageF img = r.readRadiance();
     const int y = img.height / 2;
     const float plateau = img.pixels[(size_t(y) * img.width + img.width / 4) * 4];
     float lo = plateau;

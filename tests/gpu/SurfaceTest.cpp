@@ -34,7 +34,7 @@ glm::vec3 centreRadiance(gl::ShaderLibrary& lib, double lightDeg, double viewDeg
     doc["render"]["view"] = view;
     Renderer r(parseScene(doc, {}), lib);
     r.render();
-    const io::ImageF img = r.readRadiance();
+    const ImageF img = r.readRadiance();
     const size_t i = (size_t(img.height / 2) * img.width + img.width / 2) * 4;
     return {img.pixels[i], img.pixels[i + 1], img.pixels[i + 2]};
 }
@@ -125,10 +125,10 @@ TEST_F(GpuTest, EnvironmentIrradianceMatchesTheCpuProjection) {
     doc["materials"]["skin"]["albedo"] = {1, 1, 1};
     Renderer r(parseScene(doc, {}), library());
     r.render();
-    const io::ImageF img = r.readRadiance();
+    const ImageF img = r.readRadiance();
     const size_t i = (size_t(img.height / 2) * img.width + img.width / 2) * 4;
     // CPU: the same map projected onto SH, evaluated at the plane's normal (+Z).
-    const io::ImageF map = io::loadImageF(hdr);
+    const ImageF map = io::loadImageF(hdr);
     const auto sh =
         physics::projectEquirect(map.pixels, map.width, map.height, {.rotationYDeg = 30});
     const glm::vec3 expected = physics::evaluate(sh, {0, 0, 1});
@@ -149,7 +149,7 @@ TEST_F(GpuTest, RimLightFollowsOneMinusNdotVToThePower) {
         doc["materials"]["skin"]["rim"] = {{"intensity", 2.0}, {"power", 2.0}};
         Renderer r(parseScene(doc, {}), library());
         r.render();
-        const io::ImageF img = r.readRadiance();
+        const ImageF img = r.readRadiance();
         const size_t i = (size_t(img.height / 2) * img.width + img.width / 2) * 4;
         const double expected =
             2.0 * std::pow(1.0 - std::cos(viewDeg * std::numbers::pi / 180), 2.0);

@@ -48,7 +48,7 @@ nlohmann::json slabScene(double thicknessMm, bool fromBehind, int sizePx) {
 
 // Mean radiance of the central `fraction` of the image (the front face's interior, clear
 // of the island borders by more than the widest kernel's reach).
-glm::dvec3 centreMean(const io::ImageF& img, double fraction) {
+glm::dvec3 centreMean(const ImageF& img, double fraction) {
     const int x0 = int(img.width * (0.5 - fraction / 2)),
               x1 = int(img.width * (0.5 + fraction / 2));
     const int y0 = int(img.height * (0.5 - fraction / 2)),
@@ -61,7 +61,7 @@ glm::dvec3 centreMean(const io::ImageF& img, double fraction) {
     return sum / double((x1 - x0) * (y1 - y0));
 }
 
-glm::dvec3 centreMax(const io::ImageF& img, double fraction) {
+glm::dvec3 centreMax(const ImageF& img, double fraction) {
     const int x0 = int(img.width * (0.5 - fraction / 2)),
               x1 = int(img.width * (0.5 + fraction / 2));
     const int y0 = int(img.height * (0.5 - fraction / 2)),
@@ -129,7 +129,7 @@ TEST_F(GpuTest, SlabLitFromTheFrontIsUnchangedByTransmission) {
     doc["render"]["transmission"] = false;
     Renderer off(parseScene(doc, {}), library());
     off.render();
-    const io::ImageF a = on.readRadiance(), b = off.readRadiance();
+    const ImageF a = on.readRadiance(), b = off.readRadiance();
     double worst = 0.0;
     for (size_t i = 0; i < a.pixels.size(); ++i)
         if (b.pixels[i] > 1e-3) worst = std::max(worst, std::abs(a.pixels[i] / b.pixels[i] - 1.0));
@@ -227,12 +227,12 @@ struct SpeckCount {
     int specks = 0, transmitting = 0;
 };
 SpeckCount countSpecks(const std::vector<float>& rgba, const std::vector<float>& coverage, int n,
-                       io::Image8* map) {
+                       Image8* map) {
     auto covered = [&](int x, int y) { return coverage[size_t(y) * n + x] > 0.5f; };
     auto alpha = [&](int x, int y) { return rgba[(size_t(y) * n + x) * 4 + 3]; };
     SpeckCount c;
     if (map) {  // the encoding as grey, specks in red (top row first)
-        *map = io::Image8{n, n, 3, std::vector<uint8_t>(size_t(n) * n * 3)};
+        *map = Image8{n, n, 3, std::vector<uint8_t>(size_t(n) * n * 3)};
         for (int y = 0; y < n; ++y)
             for (int x = 0; x < n; ++x)
                 for (int k = 0; k < 3; ++k)
@@ -275,7 +275,7 @@ TEST_F(GpuTest, BacklitHeadThicknessHasNoSpeckleAndTransmitsRed) {
     const UvTargets& uv = *r.uvTargets(0);
     const int n = uv.sizeTexels;
     const std::vector<float> coverage = uv.coverage.readFloat(1);
-    io::Image8 map;
+    Image8 map;
     const SpeckCount raw = countSpecks(uv.irradiance[0].readFloat(4), coverage, n, &map);
     const auto out = test::scratchDir("BacklitHeadThickness") / "thickness-uv.png";
     io::writePng(out, map);
@@ -292,7 +292,7 @@ TEST_F(GpuTest, BacklitHeadThicknessHasNoSpeckleAndTransmitsRed) {
     EXPECT_LE(raw.specks, raw.transmitting / 1000);
     EXPECT_EQ(blurred.specks, 0);
 
-    const io::ImageF tr = r.readRadiance();
+    const ImageF tr = r.readRadiance();
     glm::dvec3 sum(0.0);
     for (size_t i = 0; i < tr.pixels.size(); i += tr.channels)
         sum += glm::dvec3(tr.pixels[i], tr.pixels[i + 1], tr.pixels[i + 2]);

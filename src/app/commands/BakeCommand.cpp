@@ -1,5 +1,5 @@
 // dermis bake: precomputed maps from a mesh. `dermis bake ao` writes the ambient-occlusion
-// map the scene key materials.*.ao_map reads (issue 4 item 7, docs/ao-bake.md).
+// map the scene key materials.*.ao_map reads (docs/ao-bake.md).
 #include <unistd.h>
 
 #include <charconv>
@@ -82,18 +82,18 @@ uint64_t parseSeed(const std::string& text) {
     const auto [ptr, ec] = std::from_chars(text.data(), end, seed);
     const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
     if (digits && ec == std::errc::result_out_of_range)
-        throw Error("--seed: {} is out of range (0 to {})", io::quotedInput(text),
+        throw Error("--seed: {} is out of range (0 to {})", base::quotedInput(text),
                     std::numeric_limits<uint64_t>::max());
     if (!digits || ec != std::errc() || ptr != end)
         throw Error("--seed: expected an integer from 0 to {}, got {}",
-                    std::numeric_limits<uint64_t>::max(), io::quotedInput(text));
+                    std::numeric_limits<uint64_t>::max(), base::quotedInput(text));
     return seed;
 }
 
 int runBakeAo(const BakeAoOptions& o) {
     const uint64_t seed = parseSeed(o.seed);
     const std::filesystem::path out = o.out;
-    if (io::lowerExtension(out) != ".png")
+    if (base::lowerExtension(out) != ".png")
         throw Error("{}: output must end in .png (8-bit linear grey)", o.out);
     checkOutputFolder(out);
 

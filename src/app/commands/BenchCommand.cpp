@@ -196,7 +196,7 @@ int runBench(const BenchOptions& o) {
                               {"blur_steps", blurSteps},
                               {"camera_only", o.cameraOnly}};
         const std::string text = doc.dump(2) + "\n";
-        io::writeFileAtomic(
+        base::writeFileAtomic(
             o.json,
             std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
     }

@@ -234,11 +234,11 @@ struct BenchPlotOptions {
 };
 
 int runBenchPlot(const BenchPlotOptions& o) {
-    const std::string ext = io::lowerExtension(o.out);
+    const std::string ext = base::lowerExtension(o.out);
     if (ext != ".png" && ext != ".svg") throw Error("{}: --out must end in .png or .svg", o.out);
     checkOutputFolder(o.out, "--out ");
     // A regular file of document size: a FIFO or /dev/zero is refused, not read forever.
-    const std::vector<uint8_t> text = io::readFileBytes(o.spec, io::kMaxDocumentFileBytes);
+    const std::vector<uint8_t> text = base::readFileBytes(o.spec, base::kMaxDocumentFileBytes);
     nlohmann::json doc;
     try {
         doc = nlohmann::json::parse(text.begin(), text.end());

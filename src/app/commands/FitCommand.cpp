@@ -357,7 +357,7 @@ int runFit(const FitCliOptions& o) {
     // Check the outputs before the work, so a bad path fails fast and writes nothing.
     if (!o.jsonOut.empty()) checkOutputPath(o.jsonOut, "--json");
     if (!o.plotOut.empty()) {
-        const std::string ext = io::lowerExtension(o.plotOut);
+        const std::string ext = base::lowerExtension(o.plotOut);
         if (ext != ".png" && ext != ".svg")
             throw Error("{}: --plot must end in .png or .svg", o.plotOut);
         checkOutputPath(o.plotOut, "--plot");
@@ -365,7 +365,7 @@ int runFit(const FitCliOptions& o) {
 
     // Every error about what a --params file gave starts with the file's name (the model's
     // own checks say "dipole: sigma_a must be ..." without it).
-    const std::string paramsName = o.params.empty() ? std::string() : io::displayPath(o.params);
+    const std::string paramsName = o.params.empty() ? std::string() : base::displayPath(o.params);
     auto naming = [&paramsName](auto&& step) {
         try {
             return step();
@@ -419,8 +419,8 @@ int runFit(const FitCliOptions& o) {
     }
     if (!o.jsonOut.empty()) {
         const std::string text = profileJson(result.gaussians).dump(2) + "\n";
-        io::writeFileAtomic(o.jsonOut,
-                            std::span(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
+        base::writeFileAtomic(
+            o.jsonOut, std::span(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
         if (!o.quiet)
             fmt::print(" wrote profile {} (use it as materials.NAME.profile in a scene)\n",
                        o.jsonOut);

@@ -1,4 +1,4 @@
-// dermis gallery: every comparison of SPEC §9 that dermis can render, as panels that differ
+// dermis gallery: every comparison of technique §9 that dermis can render, as panels that differ
 // from one baseline in one knob, with difference images, measured figures, a static page
 // (index.html), a contact sheet (sheet.png) and gallery.json (docs/gallery.md).
 #include <fmt/format.h>
@@ -105,7 +105,7 @@ physics::FitResult fitTable(int count) {
 // computes and draws.
 struct FitPanel {
     physics::FitResult result;
-    io::Image8 image;
+    Image8 image;
     std::string command;
 };
 FitPanel marbleFit(int count, const std::string& file) {
@@ -180,7 +180,7 @@ int runGallery(const GalleryOptions& o, const std::string& invocation) {
         context.hasPaintedSpecular = !m.specularMap.empty() || !m.roughnessMap.empty();
         double mean = 1.0;
         if (!m.specularMap.empty()) {
-            const io::Image8 map = io::loadImage8(m.specularMap, 1);
+            const Image8 map = io::loadImage8(m.specularMap, 1);
             double sum = 0.0;
             for (uint8_t v : map.pixels) sum += v / 255.0;
             mean = map.pixels.empty() ? 1.0 : sum / double(map.pixels.size());
@@ -280,8 +280,8 @@ int runGallery(const GalleryOptions& o, const std::string& invocation) {
         }
 
         // The figures of the row.
-        const io::Image8& a = result.panels[0].image;
-        const io::Image8& b = result.panels[1].image;
+        const Image8& a = result.panels[0].image;
+        const Image8& b = result.panels[1].image;
         // The row's own figure first, then the difference every row has.
         std::vector<FigureValue> generic;
         auto add = [&](std::string name, std::string value) {
@@ -355,12 +355,12 @@ int runGallery(const GalleryOptions& o, const std::string& invocation) {
 
     // Equal configurations rendered on different paths must agree (setScene from any
     // previous panel vs any other).
-    std::map<std::string, std::vector<const io::Image8*>> byConfiguration;
+    std::map<std::string, std::vector<const Image8*>> byConfiguration;
     for (const RenderedPanel& c : configurations)
         byConfiguration[c.configuration].push_back(&results[c.row].panels[c.panel].image);
     bool identical = true;
     for (const auto& [key, images] : byConfiguration)
-        for (const io::Image8* img : images)
+        for (const Image8* img : images)
             if (img->pixels != images.front()->pixels) identical = false;
     const int baselineRenders = baselineKey.empty() ? 0 : int(byConfiguration[baselineKey].size());
 
@@ -387,8 +387,8 @@ int runGallery(const GalleryOptions& o, const std::string& invocation) {
     record["equal_configurations_identical"] = identical;
     record["rows"] = nlohmann::ordered_json::array();
     auto writeText = [&](const std::string& name, const std::string& text) {
-        io::writeFileAtomic(outDir / name,
-                            std::span(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
+        base::writeFileAtomic(
+            outDir / name, std::span(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
     };
     for (const RowResult& r : results) {
         nlohmann::ordered_json row;
@@ -440,7 +440,8 @@ void registerGalleryCommand(CLI::App& root, CommandAction& action) {
     auto opts = std::make_shared<GalleryOptions>();
     CLI::App* cmd = root.add_subcommand(
         "gallery",
-        "Render the talk's and the chapter's comparisons (SPEC section 9): per row, panels A, B\n"
+        "Render the talk's and the chapter's comparisons (technique section 9): per row, panels A, "
+        "B\n"
         "(and C) that differ from one baseline in one knob, the scaled difference |A - B| and a\n"
         "measured figure, as DIR/index.html (offline page), DIR/sheet.png (contact sheet) and\n"
         "DIR/gallery.json. Each panel's exact `dermis render` command is recorded on the page.\n"

@@ -70,7 +70,7 @@ std::string frameName(const std::string& pattern, int index) {
 
 int runRender(const RenderOptions& o) {
     const std::filesystem::path out = o.out;
-    const std::string ext = io::lowerExtension(out);
+    const std::string ext = base::lowerExtension(out);
     if (ext != ".png" && ext != ".exr")
         throw Error("{}: output must end in .png (sRGB) or .exr (linear radiance)", o.out);
     if (!std::isfinite(o.time)) throw Error("--time: expected a finite number of seconds");

@@ -66,7 +66,7 @@ Viewer::Viewer(const ViewerOptions& o) : mState(o) {
     if (!o.scene.empty()) mState.sceneFile = fs::absolute(o.scene);
     mState.window = std::make_unique<platform::GlfwWindow>(
         o.windowWidth, o.windowHeight, "dermis view", platform::ContextOptions{.debug = true});
-    detail::installGlDebugCallback();
+    mState.glErrorSink = detail::installGlDebugCallback();
     glfwSwapInterval(mState.vsync ? 1 : 0);
     glfwSetWindowUserPointer(mState.window->handle(), &mState);
     glfwSetDropCallback(mState.window->handle(), [](GLFWwindow* w, int count, const char** paths) {

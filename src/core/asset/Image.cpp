@@ -5,7 +5,7 @@
 
 #include "dermis/physics/Srgb.h"
 
-namespace dermis::io {
+namespace dermis::asset {
 
 std::optional<size_t> findNonFinite(const ImageF& image) {
     for (size_t i = 0; i < image.pixels.size(); ++i)
@@ -28,10 +28,10 @@ Image8 toSrgb8(const ImageF& linear) {
             const float clamped = v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f;  // NaN → 0
             out.pixels.push_back(uint8_t(std::lround(double(clamped) * 255.0)));
         } else {
-            out.pixels.push_back(encodeSrgb8(v));
+            out.pixels.push_back(physics::encodeSrgb8(v));
         }
     }
     return out;
 }
 
-}  // namespace dermis::io
+}  // namespace dermis::asset

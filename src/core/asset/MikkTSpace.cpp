@@ -17,7 +17,7 @@
 
 #include "dermis/base/Error.h"
 
-namespace dermis::io {
+namespace dermis::asset {
 namespace {
 
 constexpr uint32_t kNone = std::numeric_limits<uint32_t>::max();
@@ -355,4 +355,4 @@ std::vector<uint32_t> computeMikkTSpaceTangents(Mesh& mesh, const std::vector<bo
     return source;
 }
 
-}  // namespace dermis::io
+}  // namespace dermis::asset

@@ -12,7 +12,7 @@
 #include "dermis/asset/Tangents.h"
 #include "dermis/base/Error.h"
 
-namespace dermis::io {
+namespace dermis::asset {
 
 Mesh makePlane(float sizeX, float sizeY, int segX, int segY) {
     if (!(sizeX > 0.0f) || !(sizeY > 0.0f) || !std::isfinite(sizeX) || !std::isfinite(sizeY))
@@ -127,4 +127,4 @@ Mesh makeCube() {
     return mesh;
 }
 
-}  // namespace dermis::io
+}  // namespace dermis::asset

@@ -5,7 +5,7 @@
 
 #include "dermis/asset/MikkTSpace.h"
 
-namespace dermis::io {
+namespace dermis::asset {
 
 void computeBounds(Mesh& mesh) {
     if (mesh.vertices.empty()) {
@@ -23,4 +23,4 @@ void computeTangents(Mesh& mesh) {
     computeMikkTSpaceTangents(mesh);
 }
 
-}  // namespace dermis::io
+}  // namespace dermis::asset

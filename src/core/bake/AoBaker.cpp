@@ -496,8 +496,8 @@ AoBakeResult computeAmbientOcclusion(const Mesh& mesh, const AoBakeOptions& opti
     return result;
 }
 
-io::Image8 toAo8(const io::ImageF& visibility) {
-    io::Image8 out;
+Image8 toAo8(const ImageF& visibility) {
+    Image8 out;
     out.width = visibility.width;
     out.height = visibility.height;
     out.channels = visibility.channels;
@@ -510,7 +510,7 @@ io::Image8 toAo8(const io::ImageF& visibility) {
     return out;
 }
 
-io::Image8 bakeAmbientOcclusion(const Mesh& mesh, const AoBakeOptions& options) {
+Image8 bakeAmbientOcclusion(const Mesh& mesh, const AoBakeOptions& options) {
     return toAo8(computeAmbientOcclusion(mesh, options).visibility);
 }
 

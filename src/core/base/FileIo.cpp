@@ -16,7 +16,7 @@
 #include "dermis/base/Error.h"
 #include "dermis/base/MessageText.h"
 
-namespace dermis::io {
+namespace dermis::base {
 namespace fs = std::filesystem;
 
 namespace {
@@ -170,4 +170,4 @@ std::string lowerExtension(const fs::path& path) {
     return ext;
 }
 
-}  // namespace dermis::io
+}  // namespace dermis::base

@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-namespace dermis::io {
+namespace dermis::base {
 
 std::string oneLineText(std::string_view text, size_t maxChars) {
     std::string out;
@@ -33,4 +33,4 @@ std::string displayPath(const std::filesystem::path& path) {
     return oneLineText(path.native());
 }
 
-}  // namespace dermis::io
+}  // namespace dermis::base

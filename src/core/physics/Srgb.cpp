@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-namespace dermis::io {
+namespace dermis::physics {
 
 float srgbToLinear(float encoded) {
     // IEC 61966-2-1: linear segment below the knee 0.04045, power 2.4 above it.
@@ -27,4 +27,4 @@ float decodeSrgb8(uint8_t encoded) {
     return srgbToLinear(float(encoded) / 255.0f);
 }
 
-}  // namespace dermis::io
+}  // namespace dermis::physics

@@ -36,7 +36,7 @@ Renderer::Renderer(const Scene& scene, SceneAssets assets, const gl::ShaderLibra
 void Renderer::loadEnvironment() {
     mEnvironmentSh = {};
     if (mScene.environment.empty()) return;
-    const io::ImageF& map = mAssets.environments.at(mScene.environment);
+    const ImageF& map = mAssets.environments.at(mScene.environment);
     std::vector<float> rgb(size_t(map.width) * map.height * 3);
     for (size_t i = 0; i < size_t(map.width) * map.height; ++i)
         for (int c = 0; c < 3; ++c) rgb[i * 3 + c] = map.pixels[i * map.channels + c];
@@ -420,7 +420,7 @@ void Renderer::render(PassTimer* timer) {
     for (size_t i = 0; i < mGpu.objects.size(); ++i)
         if (!uvView && !mUv[i].lods.empty()) lods[i] = chooseLod(i, mScene.camera);
 
-    // 0 Deforming meshes at the scene time, and their stretch chains (SPEC §1.2): the LOD in
+    // 0 Deforming meshes at the scene time, and their stretch chains (technique §1.2): the LOD in
     // use now; the others are redone when a later frame picks them.
     if (mTime != mDeformedTime &&
         std::any_of(mDeform.begin(), mDeform.end(), [](const auto& d) { return d.animated(); })) {
@@ -590,8 +590,8 @@ void Renderer::render(PassTimer* timer) {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
-io::Image8 Renderer::readOutput8() const {
-    io::Image8 img;
+Image8 Renderer::readOutput8() const {
+    Image8 img;
     img.width = mScreen.width;
     img.height = mScreen.height;
     img.channels = 4;
@@ -607,8 +607,8 @@ io::Image8 Renderer::readOutput8() const {
     return img;
 }
 
-io::ImageF Renderer::readRadiance() const {
-    io::ImageF img;
+ImageF Renderer::readRadiance() const {
+    ImageF img;
     img.width = mScreen.width;
     img.height = mScreen.height;
     img.channels = 4;

@@ -134,10 +134,10 @@ void writeGltf(const fs::path& file, const std::vector<GltfPart>& parts) {
 
 TEST(MikkTSpace, FlatQuadGridTangentIsExactlyPlusU) {
     // Power-of-two sizes keep every position and UV exact, so the frame is exact too.
-    Mesh plane = makePlane(2.0f, 4.0f, 4, 8);
+    Mesh plane = asset::makePlane(2.0f, 4.0f, 4, 8);
     const size_t count = plane.vertices.size();
     clearTangents(plane);
-    const std::vector<uint32_t> source = computeMikkTSpaceTangents(plane);
+    const std::vector<uint32_t> source = asset::computeMikkTSpaceTangents(plane);
     ASSERT_EQ(plane.vertices.size(), count) << "nothing to split on one chart";
     for (uint32_t i = 0; i < count; ++i) {
         EXPECT_EQ(source[i], i);
@@ -153,7 +153,7 @@ TEST(MikkTSpace, FlatQuadGridTangentIsExactlyPlusU) {
 
 TEST(MikkTSpace, MirroredUvsSplitTheSharedVertices) {
     Mesh mesh = mirroredQuads();
-    const std::vector<uint32_t> source = computeMikkTSpaceTangents(mesh);
+    const std::vector<uint32_t> source = asset::computeMikkTSpaceTangents(mesh);
     // Vertices 1 and 4 (the shared column) are split: one copy per side.
     ASSERT_EQ(mesh.vertices.size(), 8u);
     ASSERT_EQ(source.size(), 8u);
@@ -225,10 +225,10 @@ TEST(MikkTSpace, GltfCopiesKeepGivenTangentsAndGeneratedOnesSplit) {
 }
 
 TEST(MikkTSpace, SphereTangentsAreUnitPerpendicularAndFollowU) {
-    const Mesh analytic = makeSphere(1.5f, 24, 12);
+    const Mesh analytic = asset::makeSphere(1.5f, 24, 12);
     Mesh sphere = analytic;
     clearTangents(sphere);
-    computeMikkTSpaceTangents(sphere);
+    asset::computeMikkTSpaceTangents(sphere);
     ASSERT_EQ(sphere.vertices.size(), analytic.vertices.size()) << "one chart: no splits";
     expectUnitAndPerpendicular(sphere);
     for (size_t i = 0; i < sphere.vertices.size(); ++i) {
@@ -248,10 +248,10 @@ TEST(MikkTSpace, CornerAngleWeightingMatchesAHandComputation) {
     // A coarse sphere with one UV nudged, so the six triangles around vertex `centre`
     // have different tangents and unequal corner angles.
     const int segments = 8, rings = 6, stride = segments + 1;
-    Mesh sphere = makeSphere(1.0f, segments, rings);
+    Mesh sphere = asset::makeSphere(1.0f, segments, rings);
     const uint32_t centre = uint32_t(2 * stride + 3);
     sphere.vertices[centre + 1].uv += glm::vec2(0.02f, 0.05f);
-    computeMikkTSpaceTangents(sphere);
+    asset::computeMikkTSpaceTangents(sphere);
 
     // By hand, in double: each triangle at `centre` gives dP/du, projected onto the
     // tangent plane and normalised, weighted by its corner angle in that plane.
@@ -293,13 +293,13 @@ TEST(MikkTSpace, CornerAngleWeightingMatchesAHandComputation) {
 TEST(MikkTSpace, DegenerateTrianglesTakeTheirNeighboursFrame) {
     // makePlane(2 × 1): triangles (0 3 4) (0 4 1) (1 4 5) (1 5 2). Moving vertex 1's UV
     // onto the segment from vertex 0's to vertex 4's leaves (0 4 1) with zero UV area.
-    Mesh plane = makePlane(2.0f, 1.0f, 2, 1);
+    Mesh plane = asset::makePlane(2.0f, 1.0f, 2, 1);
     plane.vertices[1].uv = (plane.vertices[0].uv + plane.vertices[4].uv) * 0.5f;
     // And a triangle with two corners at one position.
     plane.indices.insert(plane.indices.end(), {5, 2, 2});
     const size_t count = plane.vertices.size();
     clearTangents(plane);
-    computeMikkTSpaceTangents(plane);
+    asset::computeMikkTSpaceTangents(plane);
     ASSERT_EQ(plane.vertices.size(), count) << "degenerate triangles join, they do not split";
     expectUnitAndPerpendicular(plane);
     // Vertex 0's only proper triangle is (0 3 4): u along +X there.
@@ -311,11 +311,11 @@ TEST(MikkTSpace, DegenerateTrianglesTakeTheirNeighboursFrame) {
 TEST(MikkTSpace, TriangleSoupGetsTheFramesOfItsIndexedMesh) {
     // Corners are one vertex by value (position, normal, UV), not by index: an exporter
     // that writes every corner separately must get the same tangents.
-    Mesh indexed = makeSphere(1.0f, 12, 7);
+    Mesh indexed = asset::makeSphere(1.0f, 12, 7);
     indexed.vertices[20].uv += glm::vec2(0.01f, -0.02f);
     Mesh soup = unwelded(indexed);
-    computeMikkTSpaceTangents(indexed);
-    computeMikkTSpaceTangents(soup);
+    asset::computeMikkTSpaceTangents(indexed);
+    asset::computeMikkTSpaceTangents(soup);
     ASSERT_EQ(soup.indices.size(), indexed.indices.size());
     for (size_t k = 0; k < soup.indices.size(); ++k)
         ASSERT_EQ(soup.vertices[soup.indices[k]].tangentObject,
@@ -332,7 +332,7 @@ TEST(MikkTSpace, SuzanneShipsPerTriangleTangentsNotMikkTSpace) {
     if (!assets) GTEST_SKIP() << "demo assets not found (set DERMIS_ASSET_PATH)";
     const Mesh given = loadMesh(*assets / "suzanne/Suzanne.gltf");
     Mesh generated = given;
-    computeMikkTSpaceTangents(generated);
+    asset::computeMikkTSpaceTangents(generated);
     ASSERT_EQ(generated.vertices.size(), given.vertices.size());
 
     // Corners within 1° of the first corner of their vertex, in the file and here.

@@ -116,7 +116,7 @@ TEST(AoBaker, OpenTopBoxMatchesAnalyticFormFactor) {
 }
 
 TEST(AoBaker, UnoccludedPlaneIsExactlyOne) {
-    Mesh plane = io::makePlane(1.0f, 1.0f, 3, 2);
+    Mesh plane = asset::makePlane(1.0f, 1.0f, 3, 2);
     AoBakeOptions o;
     o.sizeTexels = 16;
     o.raysPerTexel = 64;
@@ -124,7 +124,7 @@ TEST(AoBaker, UnoccludedPlaneIsExactlyOne) {
     const AoBakeResult r = computeAmbientOcclusion(plane, o);
     EXPECT_EQ(r.coveredTexels, 256);
     for (float v : r.visibility.pixels) ASSERT_EQ(v, 1.0f);
-    const io::Image8 ao8 = toAo8(r.visibility);
+    const Image8 ao8 = toAo8(r.visibility);
     EXPECT_EQ(ao8.channels, 1);
     for (uint8_t v : ao8.pixels) ASSERT_EQ(v, 255);
 }
@@ -273,7 +273,7 @@ TEST(AoBaker, BadInputThrowsErrorNamingTheMesh) {
 
 TEST(AoBaker, ZeroNormalsFallBackToTheFaceNormal) {
     // Vertex normals that are zero (a hand-made mesh) must not give NaN directions.
-    Mesh plane = io::makePlane(1.0f, 1.0f, 1, 1);
+    Mesh plane = asset::makePlane(1.0f, 1.0f, 1, 1);
     for (auto& v : plane.vertices) v.normalObject = glm::vec3(0.0f);
     AoBakeOptions o;
     o.sizeTexels = 4;

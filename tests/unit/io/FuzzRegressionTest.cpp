@@ -94,16 +94,16 @@ TEST(FuzzRegression, Image8InputsLoadOrThrowError) {
         return fuzz::image8Name(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size());
     };
     expectLoadsOrError("image8", name, [](const fs::path& p, size_t size) {
-        const io::Image8 image = io::loadImage8(p, int(size % 5));
+        const Image8 image = io::loadImage8(p, int(size % 5));
         EXPECT_EQ(image.pixels.size(), image.expectedSize());
     });
 }
 
 TEST(FuzzRegression, ImageFInputsLoadOrThrowError) {
     expectLoadsOrError("imagef", "input.img", [](const fs::path& p, size_t) {
-        const io::ImageF image = io::loadImageF(p);
+        const ImageF image = io::loadImageF(p);
         EXPECT_EQ(image.pixels.size(), image.expectedSize());
-        EXPECT_FALSE(io::findNonFinite(image).has_value());
+        EXPECT_FALSE(asset::findNonFinite(image).has_value());
     });
 }
 

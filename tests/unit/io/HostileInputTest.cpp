@@ -101,7 +101,8 @@ double secondsOf(const std::function<void()>& f) {
 TEST(HostileFiles, DevicesAndFifosAreRefusedBeforeReading) {
     const fs::path dir = dermis::test::scratchDir("HostileDevices");
     std::string m;
-    const double s = secondsOf([&] { m = thrownMessage([] { readFileBytes("/dev/zero"); }); });
+    const double s =
+        secondsOf([&] { m = thrownMessage([] { base::readFileBytes("/dev/zero"); }); });
     EXPECT_NE(m.find("/dev/zero: is not a regular file"), std::string::npos) << m;
     EXPECT_LT(s, 1.0);
     ASSERT_EQ(::mkfifo((dir / "pipe.obj").c_str(), 0600), 0);
@@ -120,16 +121,16 @@ TEST(HostileFiles, SizeLimitIsCheckedBeforeReading) {
     // A sparse file: 257 MiB by its size, no blocks on disk.
     const fs::path big = dir / "big.json";
     writeText(big, "{}");
-    fs::resize_file(big, kMaxDocumentFileBytes + (uint64_t(1) << 20));
+    fs::resize_file(big, base::kMaxDocumentFileBytes + (uint64_t(1) << 20));
     std::string m;
-    const double s =
-        secondsOf([&] { m = thrownMessage([&] { readFileBytes(big, kMaxDocumentFileBytes); }); });
+    const double s = secondsOf(
+        [&] { m = thrownMessage([&] { base::readFileBytes(big, base::kMaxDocumentFileBytes); }); });
     EXPECT_NE(m.find("big.json: file is too large"), std::string::npos) << m;
     EXPECT_NE(m.find("256 MiB"), std::string::npos) << m;
     EXPECT_LT(s, 1.0);
     writeText(dir / "small.bin", std::string(100, 'x'));
-    EXPECT_EQ(readFileBytes(dir / "small.bin", 100).size(), 100u);
-    m = thrownMessage([&] { readFileBytes(dir / "small.bin", 99); });
+    EXPECT_EQ(base::readFileBytes(dir / "small.bin", 100).size(), 100u);
+    m = thrownMessage([&] { base::readFileBytes(dir / "small.bin", 99); });
     EXPECT_NE(m.find("small.bin: file is too large (100 bytes; the limit is 99 bytes)"),
               std::string::npos)
         << m;
@@ -143,19 +144,19 @@ TEST(HostileWrites, LongNamesSymlinksAndFullDevices) {
     // A legal 244-byte name: the temporary must not add a suffix past NAME_MAX (255).
     const fs::path longName = dir / (std::string(240, 'a') + ".png");
     ASSERT_EQ(longName.filename().string().size(), 244u);
-    EXPECT_EQ(thrownMessage([&] { writeFileAtomic(longName, bytes); }), "");
-    EXPECT_EQ(readFileBytes(longName), bytes);
+    EXPECT_EQ(thrownMessage([&] { base::writeFileAtomic(longName, bytes); }), "");
+    EXPECT_EQ(base::readFileBytes(longName), bytes);
 
     // A link to a regular file: the file is replaced, the link kept.
     writeText(dir / "target.json", "old");
     fs::create_symlink("target.json", dir / "link.json");
-    EXPECT_EQ(thrownMessage([&] { writeFileAtomic(dir / "link.json", bytes); }), "");
+    EXPECT_EQ(thrownMessage([&] { base::writeFileAtomic(dir / "link.json", bytes); }), "");
     EXPECT_TRUE(fs::is_symlink(dir / "link.json"));
-    EXPECT_EQ(readFileBytes(dir / "target.json"), bytes);
+    EXPECT_EQ(base::readFileBytes(dir / "target.json"), bytes);
 
     // A link to /dev/full: ENOSPC is an error, the link stays a link.
     fs::create_symlink("/dev/full", dir / "full.png");
-    const std::string m = thrownMessage([&] { writeFileAtomic(dir / "full.png", bytes); });
+    const std::string m = thrownMessage([&] { base::writeFileAtomic(dir / "full.png", bytes); });
     EXPECT_NE(m.find("full.png: cannot write (No space left on device)"), std::string::npos) << m;
     EXPECT_TRUE(fs::is_symlink(dir / "full.png"));
 
@@ -171,7 +172,7 @@ TEST(HostileWrites, LongNamesSymlinksAndFullDevices) {
 TEST(HostileWrites, NewFilesGetTheUsualMode) {
     const fs::path dir = dermis::test::scratchDir("HostileWriteMode");
     const mode_t mask = ::umask(022);
-    writeFileAtomic(dir / "out.bin", std::vector<uint8_t>{7});
+    base::writeFileAtomic(dir / "out.bin", std::vector<uint8_t>{7});
     ::umask(mask);
     struct stat st {};
     ASSERT_EQ(::stat((dir / "out.bin").c_str(), &st), 0);

@@ -17,6 +17,7 @@
 #include "dermis/io/image/ImageFile.h"
 #include "support/TestSupport.h"
 
+using namespace dermis;
 using namespace dermis::io;
 namespace fs = std::filesystem;
 
@@ -302,9 +303,9 @@ TEST(Image, TruncatedExrThrows) {
 TEST(Image, NonFiniteFloatImagesThrowOnLoad) {
     const fs::path dir = dermis::test::scratchDir("ImageNonFinite");
     ImageF image = rampImageF(4, 3, 3);
-    EXPECT_FALSE(findNonFinite(image).has_value());
+    EXPECT_FALSE(asset::findNonFinite(image).has_value());
     image.pixels[3 * (2 * 4 + 1) + 2] = std::numeric_limits<float>::quiet_NaN();  // (1, 2) blue
-    EXPECT_EQ(findNonFinite(image), std::optional<size_t>(3 * (2 * 4 + 1) + 2));
+    EXPECT_EQ(asset::findNonFinite(image), std::optional<size_t>(3 * (2 * 4 + 1) + 2));
     writeExr(dir / "nan.exr", image);  // writing non-finite data is allowed
     std::string m = thrownMessage([&] { loadImageF(dir / "nan.exr"); });
     EXPECT_NE(m.find("nan.exr: image has a NaN or Inf value at pixel (1, 2)"), std::string::npos)

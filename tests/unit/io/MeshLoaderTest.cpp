@@ -170,7 +170,7 @@ double millisecondsSince(std::chrono::steady_clock::time_point start) {
 // ---- procedural meshes and tangents -----------------------------------------------
 
 TEST(MakePlane, LayoutUvsWindingAndTangents) {
-    const Mesh plane = makePlane(4.0f, 2.0f, 4, 2);
+    const Mesh plane = asset::makePlane(4.0f, 2.0f, 4, 2);
     EXPECT_EQ(plane.vertices.size(), 15u);
     EXPECT_EQ(plane.indices.size(), 4u * 2u * 6u);
     EXPECT_EQ(plane.boundsMin, glm::vec3(-2.0f, -1.0f, 0.0f));
@@ -184,14 +184,14 @@ TEST(MakePlane, LayoutUvsWindingAndTangents) {
     }
     for (size_t t = 0; t < plane.indices.size() / 3; ++t)
         EXPECT_GT(windingAgreement(plane, t), 0.0f) << "triangle " << t << " faces +Z";
-    EXPECT_NE(thrownMessage([] { makePlane(0.0f, 1.0f, 1, 1); }), "");
-    EXPECT_NE(thrownMessage([] { makePlane(1.0f, 1.0f, 0, 1); }), "");
+    EXPECT_NE(thrownMessage([] { asset::makePlane(0.0f, 1.0f, 1, 1); }), "");
+    EXPECT_NE(thrownMessage([] { asset::makePlane(1.0f, 1.0f, 0, 1); }), "");
 }
 
 TEST(Tangents, PlaneTangentIsPlusUWithPositiveSign) {
-    Mesh plane = makePlane(3.0f, 1.0f, 3, 2);
+    Mesh plane = asset::makePlane(3.0f, 1.0f, 3, 2);
     for (Vertex& v : plane.vertices) v.tangentObject = glm::vec4(0.0f);
-    computeTangents(plane);
+    asset::computeTangents(plane);
     for (const Vertex& v : plane.vertices) {
         EXPECT_NEAR(v.tangentObject.x, 1.0f, 1e-5f);
         EXPECT_NEAR(v.tangentObject.y, 0.0f, 1e-5f);
@@ -204,17 +204,17 @@ TEST(Tangents, PlaneTangentIsPlusUWithPositiveSign) {
 TEST(Tangents, MirroredUvsFlipTheSign) {
     // u mirrored: +u now runs along −X; the bitangent (toward v = 0) is still +Y, and
     // cross(Z, −X) = −Y, so w = −1.
-    Mesh plane = makePlane(2.0f, 2.0f, 2, 2);
+    Mesh plane = asset::makePlane(2.0f, 2.0f, 2, 2);
     for (Vertex& v : plane.vertices) v.uv.x = 1.0f - v.uv.x;
-    computeTangents(plane);
+    asset::computeTangents(plane);
     for (const Vertex& v : plane.vertices) {
         EXPECT_NEAR(v.tangentObject.x, -1.0f, 1e-5f);
         EXPECT_EQ(v.tangentObject.w, -1.0f);
     }
     // v mirrored (OBJ's convention, unflipped): the tangent stays +X, w = −1.
-    Mesh flippedV = makePlane(2.0f, 2.0f, 2, 2);
+    Mesh flippedV = asset::makePlane(2.0f, 2.0f, 2, 2);
     for (Vertex& v : flippedV.vertices) v.uv.y = 1.0f - v.uv.y;
-    computeTangents(flippedV);
+    asset::computeTangents(flippedV);
     for (const Vertex& v : flippedV.vertices) {
         EXPECT_NEAR(v.tangentObject.x, 1.0f, 1e-5f);
         EXPECT_EQ(v.tangentObject.w, -1.0f);
@@ -222,16 +222,16 @@ TEST(Tangents, MirroredUvsFlipTheSign) {
 }
 
 TEST(Tangents, DegenerateUvsGiveAPerpendicularUnitTangent) {
-    Mesh plane = makePlane(2.0f, 2.0f, 2, 2);
+    Mesh plane = asset::makePlane(2.0f, 2.0f, 2, 2);
     for (Vertex& v : plane.vertices) v.uv = glm::vec2(0.25f);  // every UV triangle has zero area
     plane.vertices[0].normalObject = glm::normalize(glm::vec3(1, 0, 1));
-    computeTangents(plane);
+    asset::computeTangents(plane);
     expectValidTangentFrames(plane);
 }
 
 TEST(MakeSphere, NormalsWindingAndTangents) {
     const float radius = 2.5f;
-    Mesh sphere = makeSphere(radius, 16, 8);
+    Mesh sphere = asset::makeSphere(radius, 16, 8);
     EXPECT_EQ(sphere.vertices.size(), 17u * 9u);
     EXPECT_EQ(sphere.indices.size(), (16u * 8u * 2u - 2u * 16u) * 3u);
     EXPECT_NEAR(sphere.boundsMax.y, radius, 1e-5f);
@@ -251,7 +251,7 @@ TEST(MakeSphere, NormalsWindingAndTangents) {
 
     // The generated tangents agree with the analytic ones away from the poles.
     Mesh generated = sphere;
-    computeTangents(generated);
+    asset::computeTangents(generated);
     for (size_t i = 0; i < sphere.vertices.size(); ++i) {
         if (std::abs(sphere.vertices[i].normalObject.y) > 0.99f) continue;
         EXPECT_GT(glm::dot(glm::vec3(generated.vertices[i].tangentObject),
@@ -260,8 +260,8 @@ TEST(MakeSphere, NormalsWindingAndTangents) {
             << "vertex " << i;
         EXPECT_EQ(generated.vertices[i].tangentObject.w, 1.0f) << "vertex " << i;
     }
-    EXPECT_NE(thrownMessage([] { makeSphere(1.0f, 2, 8); }), "");
-    EXPECT_NE(thrownMessage([] { makeSphere(-1.0f, 8, 8); }), "");
+    EXPECT_NE(thrownMessage([] { asset::makeSphere(1.0f, 2, 8); }), "");
+    EXPECT_NE(thrownMessage([] { asset::makeSphere(-1.0f, 8, 8); }), "");
 }
 
 // ---- glTF -------------------------------------------------------------------------
@@ -334,7 +334,7 @@ TEST(GltfLoader, MirroringTransformFlipsWindingAndHandedness) {
     EXPECT_EQ(mesh.vertices[0].tangentObject.w, -1.0f);
     // Generated tangents on the mirrored triangle agree with the transformed given ones.
     Mesh generated = mesh;
-    computeTangents(generated);
+    asset::computeTangents(generated);
     EXPECT_NEAR(generated.vertices[0].tangentObject.x, -1.0f, 1e-5f);
     EXPECT_EQ(generated.vertices[0].tangentObject.w, -1.0f);
 }
@@ -582,7 +582,7 @@ TEST(DemoAssets, SuzanneTangentsAgreeInDirection) {
     EXPECT_EQ(given.vertices.size(), 11808u);
     EXPECT_EQ(given.indices.size(), 3936u * 3u);
     Mesh generated = given;
-    computeTangents(generated);
+    asset::computeTangents(generated);
     size_t sameDirection = 0, givenPositive = 0, generatedNegative = 0, mirroredUv = 0;
     for (size_t i = 0; i < given.vertices.size(); ++i) {
         sameDirection += glm::dot(glm::vec3(given.vertices[i].tangentObject),

@@ -79,7 +79,7 @@ TEST(SceneHostile, SceneFileMustBeARegularFileOfBoundedSize) {
     const auto dir = dermis::test::scratchDir("SceneHostile.Size");
     const auto big = dir / "big.json";
     std::ofstream(big) << "{}";
-    std::filesystem::resize_file(big, io::kMaxDocumentFileBytes + 1);  // sparse
+    std::filesystem::resize_file(big, base::kMaxDocumentFileBytes + 1);  // sparse
     msg = errorOf([&] { loadScene(big); });
     EXPECT_EQ(msg, big.string() + ": file is too large (268435457 bytes; the limit is 256 MiB)");
 }

@@ -12,8 +12,8 @@
 namespace dermis::app::gallery {
 namespace {
 
-io::Image8 solid(int w, int h, uint8_t r, uint8_t g, uint8_t b, int channels = 3) {
-    io::Image8 img{w, h, channels, {}};
+Image8 solid(int w, int h, uint8_t r, uint8_t g, uint8_t b, int channels = 3) {
+    Image8 img{w, h, channels, {}};
     for (int i = 0; i < w * h; ++i) {
         img.pixels.push_back(r);
         if (channels > 1) img.pixels.push_back(g);
@@ -23,7 +23,7 @@ io::Image8 solid(int w, int h, uint8_t r, uint8_t g, uint8_t b, int channels = 3
     return img;
 }
 
-void setPixel(io::Image8& img, int x, int y, uint8_t r, uint8_t g, uint8_t b) {
+void setPixel(Image8& img, int x, int y, uint8_t r, uint8_t g, uint8_t b) {
     uint8_t* p = &img.pixels[(size_t(y) * img.width + x) * size_t(img.channels)];
     p[0] = r, p[1] = g, p[2] = b;
 }
@@ -134,7 +134,7 @@ TEST(GalleryRows, RowListsParseAndBadOnesAreRefused) {
 }
 
 TEST(GalleryMeasures, DifferenceCountsLevelsAndChoosesAPowerOfTwoGain) {
-    io::Image8 a = solid(10, 10, 100, 100, 100, 4), b = a;
+    Image8 a = solid(10, 10, 100, 100, 100, 4), b = a;
     setPixel(b, 0, 0, 110, 100, 100);  // 10 levels in one channel of one pixel
     setPixel(b, 1, 0, 102, 102, 102);  // 2 levels: not "changed"
     const Difference d = difference(a, b);
@@ -142,7 +142,7 @@ TEST(GalleryMeasures, DifferenceCountsLevelsAndChoosesAPowerOfTwoGain) {
     EXPECT_NEAR(d.changedPercent, 1.0, 1e-12);
     EXPECT_EQ(d.maxAbs, 10.0);
     EXPECT_EQ(d.scale, 16);  // 10 × 16 = 160 ≤ 255 < 10 × 32
-    const io::Image8 img = differenceImage(a, b, d.scale);
+    const Image8 img = differenceImage(a, b, d.scale);
     EXPECT_EQ(img.channels, 3);
     EXPECT_EQ(img.pixels[0], 160);
     EXPECT_EQ(img.pixels[3], 32);
@@ -153,23 +153,23 @@ TEST(GalleryMeasures, DifferenceCountsLevelsAndChoosesAPowerOfTwoGain) {
 }
 
 TEST(GalleryMeasures, DetailIsZeroOnFlatSkinAndFindsACheckerboard) {
-    io::Image8 flat = solid(8, 8, 120, 80, 60);
+    Image8 flat = solid(8, 8, 120, 80, 60);
     EXPECT_NEAR(detail(flat), 0.0, 1e-9);
-    io::Image8 checker = solid(8, 8, 100, 100, 100);
+    Image8 checker = solid(8, 8, 100, 100, 100);
     for (int y = 0; y < 8; ++y)
         for (int x = 0; x < 8; ++x)
             if ((x + y) % 2) setPixel(checker, x, y, 110, 110, 110);
     // Every interior pixel: |4c − 4 neighbours| = 40 levels of luma.
     EXPECT_NEAR(detail(checker), 40.0, 1e-9);
     // Pixels next to the black background are left out.
-    io::Image8 edged = flat;
+    Image8 edged = flat;
     setPixel(edged, 0, 3, 0, 0, 0);
     EXPECT_NEAR(detail(edged), 0.0, 1e-9);
 }
 
 TEST(GalleryMeasures, SilhouetteBandSeparatesTheRimFromTheInterior) {
     // A 20×20 object on black; B darker by 10 levels on the outer 2 pixels of the object.
-    io::Image8 a = solid(24, 24, 0, 0, 0), b = a;
+    Image8 a = solid(24, 24, 0, 0, 0), b = a;
     for (int y = 2; y < 22; ++y)
         for (int x = 2; x < 22; ++x) {
             setPixel(a, x, y, 100, 100, 100);
@@ -182,23 +182,23 @@ TEST(GalleryMeasures, SilhouetteBandSeparatesTheRimFromTheInterior) {
 }
 
 TEST(GalleryMeasures, TransmittedAndDarkerMeasureOnlyThePixelsThatChanged) {
-    io::Image8 a = solid(10, 10, 50, 50, 50), b = a;
+    Image8 a = solid(10, 10, 50, 50, 50), b = a;
     setPixel(b, 5, 5, 90, 52, 50);  // red glow in one pixel
     const Transmitted t = transmitted(a, b);
     EXPECT_NEAR(t.percent, 1.0, 1e-12);
     EXPECT_NEAR(t.red, 40.0, 1e-12);
     EXPECT_NEAR(t.green, 2.0, 1e-12);
     EXPECT_NEAR(t.blue, 0.0, 1e-12);
-    io::Image8 seam = a;
+    Image8 seam = a;
     setPixel(seam, 1, 1, 20, 20, 20);
     setPixel(seam, 2, 1, 47, 47, 47);  // 3 levels darker: not a seam pixel
     EXPECT_NEAR(darkerPercent(seam, a), 1.0, 1e-12);
 }
 
 TEST(GalleryMeasures, ThumbnailBoxFiltersToTheRequestedSide) {
-    io::Image8 img = solid(8, 4, 0, 0, 0, 4);
+    Image8 img = solid(8, 4, 0, 0, 0, 4);
     setPixel(img, 0, 0, 255, 255, 255);
-    const io::Image8 t = thumbnail(img, 4);
+    const Image8 t = thumbnail(img, 4);
     EXPECT_EQ(t.width, 4);
     EXPECT_EQ(t.height, 2);
     EXPECT_EQ(t.channels, 3);
@@ -224,7 +224,7 @@ TEST(GalleryPage, ReferencesEveryImageAndListsPendingRows) {
          {"src=\"row01-a.png\"", "src=\"row01-b.png\"", "src=\"row01-diff.png\"", "dermis render a",
           "&times; 8", "mean &lt;x&gt;", "1 &amp; 2", "id=\"pending\"", "bloom pass"})
         EXPECT_NE(html.find(needle), std::string::npos) << needle;
-    const io::Image8 sheet = contactSheet({r}, {&all[16]}, 32);
+    const Image8 sheet = contactSheet({r}, {&all[16]}, 32);
     EXPECT_EQ(sheet.channels, 3);
     EXPECT_GT(sheet.width, 3 * 32);
     // Panel B's colour reaches the sheet (its 4×4 thumbnail sits centred in its cell).

@@ -28,12 +28,12 @@ struct GlErrorLog {
 };
 GlErrorLog gGlErrors;
 
-void GLAPIENTRY debugCallback(GLenum, GLenum type, GLuint, GLenum severity, GLsizei,
-                              const GLchar* message, const void*) {
-    if (type != GL_DEBUG_TYPE_ERROR && severity != GL_DEBUG_SEVERITY_HIGH) return;
+void countGlError(const gl::DebugMessage& m) {
+    if (m.type != GL_DEBUG_TYPE_ERROR && m.severity != GL_DEBUG_SEVERITY_HIGH) return;
     ++gGlErrors.errors;
-    if (gGlErrors.first.size() < 8) gGlErrors.first.emplace_back(message);
-    std::fprintf(stderr, "dermis: GL error: %s\n", message);
+    const std::string text(m.text);
+    if (gGlErrors.first.size() < 8) gGlErrors.first.push_back(text);
+    std::fprintf(stderr, "dermis: GL error: %s\n", text.c_str());
 }
 
 // Names 1..kSweepNames that the driver says are live objects of each kind: a check on the
@@ -63,8 +63,8 @@ json sweepGlObjects() {
 
 }  // namespace
 
-void installGlDebugCallback() {
-    glDebugMessageCallback(debugCallback, nullptr);
+std::unique_ptr<gl::DebugSink> installGlDebugCallback() {
+    return std::make_unique<gl::DebugSink>(countGlError);
 }
 
 int glErrorCount() {
@@ -113,8 +113,8 @@ void writeStats(const std::filesystem::path& file, const FrameStats& frameStats,
                         {"render_width", renderer.scene().render.width},
                         {"render_height", renderer.scene().render.height}};
     const std::string text = stats.dump(1) + "\n";
-    io::writeFileAtomic(file,
-                        std::span(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
+    base::writeFileAtomic(file,
+                          std::span(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
 }
 
 }  // namespace dermis::viewer::detail

@@ -3,8 +3,11 @@
 // record of each frame, the GL debug-output error counter and the stats file itself.
 #include <deque>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
+
+#include "dermis/gl/DebugSink.h"
 
 namespace dermis {
 class PassTimer;
@@ -31,8 +34,8 @@ struct FrameStats {
 };
 
 // Routes the current context's GL debug messages to the error counter (one counter for the
-// process: errors are counted and printed on stderr).
-void installGlDebugCallback();
+// process: errors are counted and printed on stderr) while the returned sink lives.
+std::unique_ptr<gl::DebugSink> installGlDebugCallback();
 // GL debug messages of type error (or high severity) counted so far.
 int glErrorCount();
 

@@ -38,7 +38,7 @@ void windowScreenshot(GLFWwindow* window, const fs::path& file) {
     glReadBuffer(GL_BACK);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, gl.data());
-    io::Image8 img;
+    Image8 img;
     img.width = w;
     img.height = h;
     img.channels = 4;

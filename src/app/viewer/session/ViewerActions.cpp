@@ -89,7 +89,7 @@ void loadSceneFile(ViewerState& state, const fs::path& file,
 // A dropped or opened file, by what it is: a scene (or a `dermis fit --json` profile) for
 // .json, the first object's mesh for .glb/.gltf/.obj, the environment for .hdr.
 void openFile(ViewerState& state, const std::string& path) {
-    const std::string ext = io::lowerExtension(fs::path(path));
+    const std::string ext = base::lowerExtension(fs::path(path));
     const json before = state.doc;
     if (ext == ".json") {
         std::ifstream in(path, std::ios::binary);
@@ -128,8 +128,8 @@ void saveScene(ViewerState& state, const fs::path& file) {
         const fs::path abs = fs::absolute(file);
         const std::string text =
             sceneToJson(state.renderer->scene(), abs.parent_path()).dump(2) + "\n";
-        io::writeFileAtomic(abs,
-                            std::span(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
+        base::writeFileAtomic(
+            abs, std::span(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
         std::fprintf(stderr, "dermis view: saved %s\n", file.string().c_str());
     } catch (const Error& e) {
         reportError(state, e.what());

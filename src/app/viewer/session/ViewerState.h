@@ -34,6 +34,7 @@ struct ViewerState {
 
     ViewerOptions options;
     std::unique_ptr<platform::GlfwWindow> window;
+    std::unique_ptr<gl::DebugSink> glErrorSink;  // the GL error counter (Diagnostics)
     gl::ShaderLibrary library;
     std::unique_ptr<Renderer> renderer;
     std::unique_ptr<PassTimer> timer;

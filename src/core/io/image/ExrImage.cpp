@@ -266,7 +266,7 @@ void writeExr(const fs::path& path, const ImageF& image, ExrPixelType pixelType)
     if (size == 0 || !memory)
         throw Error("{}: cannot write (EXR encoding failed: {})", path.string(),
                     oneLine(err.text(0)));
-    writeFileAtomic(path, std::span<const uint8_t>(memory, size));
+    base::writeFileAtomic(path, std::span<const uint8_t>(memory, size));
 }
 
 }  // namespace dermis::io

@@ -60,7 +60,7 @@ using detail::loadRadiance;
 // ---- loading -------------------------------------------------------------------
 
 ImageF loadImageF(const fs::path& path) {
-    const std::vector<uint8_t> bytes = readFileBytes(path);
+    const std::vector<uint8_t> bytes = base::readFileBytes(path);
     if (bytes.empty()) throw Error("{}: cannot decode image (the file is empty)", path.string());
     if (bytes.size() > size_t(INT_MAX)) throw Error("{}: image file is too large", path.string());
 
@@ -75,7 +75,7 @@ ImageF loadImageF(const fs::path& path) {
             "8-bit images load with loadImage8)",
             path.string());
     }
-    if (const auto bad = findNonFinite(image)) {
+    if (const auto bad = asset::findNonFinite(image)) {
         const size_t pixel = *bad / size_t(image.channels);
         throw Error("{}: image has a NaN or Inf value at pixel ({}, {}) channel {}", path.string(),
                     pixel % size_t(image.width), pixel / size_t(image.width),
@@ -87,7 +87,7 @@ ImageF loadImageF(const fs::path& path) {
 // ---- writing -------------------------------------------------------------------
 
 void writeImage(const fs::path& path, const Image8& image) {
-    const std::string ext = lowerExtension(path);
+    const std::string ext = base::lowerExtension(path);
     if (ext == ".png") return writePng(path, image);
     if (ext == ".exr")
         throw Error("{}: an 8-bit image cannot be written as EXR (EXR holds linear floats)",
@@ -96,11 +96,11 @@ void writeImage(const fs::path& path, const Image8& image) {
 }
 
 void writeImage(const fs::path& path, const ImageF& linear) {
-    const std::string ext = lowerExtension(path);
+    const std::string ext = base::lowerExtension(path);
     if (ext == ".exr") return writeExr(path, linear);
     if (ext == ".png") {
         checkImage(path, linear.width, linear.height, linear.channels, linear.pixels.size());
-        return writePng(path, toSrgb8(linear));
+        return writePng(path, asset::toSrgb8(linear));
     }
     throw Error("{}: unsupported image format '{}' (expected .png or .exr)", path.string(), ext);
 }

@@ -195,7 +195,7 @@ Image8 loadImage8(const fs::path& path, int desiredChannels) {
     if (desiredChannels < 0 || desiredChannels > 4)
         throw Error("{}: cannot load an image as {} channels (0 to 4)", path.string(),
                     desiredChannels);
-    const std::vector<uint8_t> bytes = readFileBytes(path);
+    const std::vector<uint8_t> bytes = base::readFileBytes(path);
     if (bytes.empty()) throw Error("{}: cannot decode image (the file is empty)", path.string());
     if (bytes.size() > size_t(INT_MAX)) throw Error("{}: image file is too large", path.string());
 
@@ -213,7 +213,7 @@ Image8 loadImage8(const fs::path& path, int desiredChannels) {
         format = Format8::Jpeg;
     else if (startsWith({'B', 'M'}))
         format = Format8::Bmp;
-    else if (lowerExtension(path) == ".tga")
+    else if (base::lowerExtension(path) == ".tga")
         format = Format8::Tga;
     if (!format) {
         if (isExr(bytes) || isRadiance(bytes))
@@ -259,7 +259,7 @@ void writePng(const fs::path& path, const Image8& image) {
     if (!stbi_write_png_to_func(append, &encoded, image.width, image.height, image.channels,
                                 image.pixels.data(), image.width * image.channels))
         throw Error("{}: cannot write (PNG encoding failed)", path.string());
-    writeFileAtomic(path, encoded);
+    base::writeFileAtomic(path, encoded);
 }
 
 }  // namespace dermis::io

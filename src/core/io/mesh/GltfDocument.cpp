@@ -48,7 +48,7 @@ void checkRequiredExtensions(const std::vector<std::string>& required, const std
                                  ext == "EXT_meshopt_compression" ||
                                  ext == "KHR_meshopt_compression";
         throw Error("{}: glTF requires extension {}, which dermis does not support{}", file,
-                    quotedInput(ext),
+                    base::quotedInput(ext),
                     compression ? " (re-export without geometry compression)" : "");
     }
 }
@@ -82,7 +82,7 @@ void checkGltfUri(const std::string& uri, const std::string& where, const std::s
         }
     }
     auto refuse = [&](const char* why) {
-        throw Error("{}: {} {} {}", file, where, quotedInput(uri), why);
+        throw Error("{}: {} {} {}", file, where, base::quotedInput(uri), why);
     };
     if (decoded.empty()) refuse("is empty");
     if (decoded.find('\0') != std::string::npos) refuse("contains a NUL byte");
@@ -109,7 +109,7 @@ void checkGltfDocument(std::string_view text, const std::string& file) {
         doc = nlohmann::json::parse(
             text.begin(), text.end(),
             [&file](int depth, nlohmann::json::parse_event_t e, nlohmann::json& parsed) {
-                checkJsonDepth(depth, e, file);
+                base::checkJsonDepth(depth, e, file);
                 // Only these top-level members are kept; tinygltf reads the rest.
                 if (e == nlohmann::json::parse_event_t::key && depth == 1) {
                     const auto& key = parsed.get_ref<const std::string&>();
@@ -172,8 +172,8 @@ bool gltfReadWholeFile(std::vector<unsigned char>* out, std::string* err, const 
     auto* files = static_cast<GltfFiles*>(user);
     try {
         if (!insideFolder(files->folder, name))
-            throw Error("{}: outside the glTF file's folder", displayPath(name));
-        *out = readFileBytes(name);
+            throw Error("{}: outside the glTF file's folder", base::displayPath(name));
+        *out = base::readFileBytes(name);
         return true;
     } catch (const Error& e) {
         if (files->error.empty()) files->error = e.what();
@@ -190,7 +190,7 @@ bool gltfWriteWholeFile(std::string*, const std::string&, const std::vector<unsi
 }  // namespace
 
 tinygltf::Model loadGltfModel(const fs::path& path, const std::string& file) {
-    const std::vector<uint8_t> bytes = readFileBytes(path);
+    const std::vector<uint8_t> bytes = base::readFileBytes(path);
     if (bytes.empty()) throw Error("{}: cannot parse glTF (the file is empty)", file);
     if (bytes.size() > std::numeric_limits<unsigned int>::max())
         throw Error("{}: glTF file is too large", file);

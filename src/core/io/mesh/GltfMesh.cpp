@@ -147,7 +147,7 @@ void appendPrimitive(const GltfReader& reader, const tinygltf::Primitive& prim,
 }  // namespace
 
 Mesh loadGltf(const fs::path& path) {
-    const std::string file = displayPath(path);
+    const std::string file = base::displayPath(path);
     const tinygltf::Model model = loadGltfModel(path, file);
 
     GltfReader reader(model, file);
@@ -218,7 +218,7 @@ Mesh loadGltf(const fs::path& path) {
     // Generate tangents where the file gave none (splitting only those vertices), keep
     // the ones it gave.
     if (std::find(hasTangent.begin(), hasTangent.end(), false) != hasTangent.end()) {
-        const std::vector<uint32_t> origin = computeMikkTSpaceTangents(mesh, hasTangent);
+        const std::vector<uint32_t> origin = asset::computeMikkTSpaceTangents(mesh, hasTangent);
         if (rig) remapRigVertices(*rig, origin);
     }
     mesh.rig = rig;

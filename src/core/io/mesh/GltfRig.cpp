@@ -309,7 +309,7 @@ Rig buildRig(const tinygltf::Model& model, const GltfReader& reader,
                 out.interpolation = Interpolation::CubicSpline;
             else
                 throw Error("{}: animation {} sampler {} has interpolation {}", file, a, s,
-                            quotedInput(smp.interpolation));
+                            base::quotedInput(smp.interpolation));
             out.input = reader.readFloats(smp.input, TINYGLTF_TYPE_SCALAR, "animation input");
             if (out.input.empty())
                 throw Error("{}: animation {} sampler {} has no keys", file, a, s);
@@ -354,7 +354,7 @@ Rig buildRig(const tinygltf::Model& model, const GltfReader& reader,
                         file, a, c, out.node);
             } else {
                 throw Error("{}: animation {} channel {} has target path {}", file, a, c,
-                            quotedInput(ch.target_path));
+                            base::quotedInput(ch.target_path));
             }
             if (rig.nodes[size_t(out.node)].hasMatrix && out.path != AnimPath::Weights)
                 throw Error(

@@ -12,11 +12,11 @@ namespace dermis::io {
 namespace fs = std::filesystem;
 
 Mesh loadMesh(const fs::path& path) {
-    const std::string ext = lowerExtension(path);
+    const std::string ext = base::lowerExtension(path);
     if (ext == ".gltf" || ext == ".glb") return detail::loadGltf(path);
     if (ext == ".obj") return detail::loadObj(path);
-    throw Error("{}: unsupported mesh format {} (expected .gltf, .glb or .obj)", displayPath(path),
-                quotedInput(ext));
+    throw Error("{}: unsupported mesh format {} (expected .gltf, .glb or .obj)",
+                base::displayPath(path), base::quotedInput(ext));
 }
 
 }  // namespace dermis::io

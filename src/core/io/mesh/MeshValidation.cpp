@@ -60,7 +60,7 @@ void validateMesh(Mesh& mesh, const std::string& file) {
                 length > 1e-30f && std::isfinite(length) ? faceSum[i] / length : glm::vec3(0, 0, 1);
         }
     }
-    computeBounds(mesh);
+    asset::computeBounds(mesh);
 }
 
 }  // namespace dermis::io::detail

@@ -85,7 +85,7 @@ void checkObjNumbers(const std::string& text, const std::string& file) {
                 const double value = std::strtod(number.c_str(), &parsedEnd);
                 if (parsedEnd != number.c_str() && !std::isfinite(value))
                     throw Error("{}: line {}: {} is a NaN or Inf number (or overflows)", file,
-                                lineNo, quotedInput(token));
+                                lineNo, base::quotedInput(token));
                 continue;
             }
             // f v, f v/vt, f v//vn, f v/vt/vn: each index an int, negative = relative.
@@ -104,7 +104,7 @@ void checkObjNumbers(const std::string& text, const std::string& file) {
                      std::stoll(std::string(number.substr(significant))) >
                          std::numeric_limits<int>::max()))
                     throw Error("{}: line {}: face index {} is out of range", file, lineNo,
-                                quotedInput(token));
+                                base::quotedInput(token));
             }
         }
     }
@@ -113,8 +113,8 @@ void checkObjNumbers(const std::string& text, const std::string& file) {
 }  // namespace
 
 Mesh loadObj(const fs::path& path) {
-    const std::string file = displayPath(path);
-    const std::vector<uint8_t> bytes = readFileBytes(path);
+    const std::string file = base::displayPath(path);
+    const std::vector<uint8_t> bytes = base::readFileBytes(path);
     if (bytes.empty()) throw Error("{}: mesh has no triangles (the file is empty)", file);
 
     tinyobj::ObjReaderConfig config;
@@ -190,7 +190,7 @@ Mesh loadObj(const fs::path& path) {
         }
     }
     validateMesh(mesh, file);
-    computeTangents(mesh);
+    asset::computeTangents(mesh);
     return mesh;
 }
 

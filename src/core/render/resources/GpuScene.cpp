@@ -100,9 +100,8 @@ gl::Texture solidTexture(GLenum format, const uint8_t rgba[4], const std::string
 
 // Colour maps with one or two channels are grey (+ alpha): expanded to RGBA so the
 // texture's green and blue are the grey too.
-io::Image8 greyToRgba(const io::Image8& img) {
-    io::Image8 out{img.width, img.height, 4,
-                   std::vector<uint8_t>(size_t(img.width) * img.height * 4)};
+Image8 greyToRgba(const Image8& img) {
+    Image8 out{img.width, img.height, 4, std::vector<uint8_t>(size_t(img.width) * img.height * 4)};
     for (size_t i = 0; i < size_t(img.width) * img.height; ++i) {
         const uint8_t g = img.pixels[i * img.channels];
         out.pixels[i * 4 + 0] = out.pixels[i * 4 + 1] = out.pixels[i * 4 + 2] = g;
@@ -112,8 +111,8 @@ io::Image8 greyToRgba(const io::Image8& img) {
 }
 
 // Grey maps stored as colour: luma as stb_image computes it for 1-channel loads.
-io::Image8 colourToLuma(const io::Image8& img) {
-    io::Image8 out{img.width, img.height, 1, std::vector<uint8_t>(size_t(img.width) * img.height)};
+Image8 colourToLuma(const Image8& img) {
+    Image8 out{img.width, img.height, 1, std::vector<uint8_t>(size_t(img.width) * img.height)};
     for (size_t i = 0; i < out.pixels.size(); ++i) {
         const uint8_t* p = &img.pixels[i * img.channels];
         out.pixels[i] = static_cast<uint8_t>((p[0] * 77 + p[1] * 150 + p[2] * 29) >> 8);
@@ -121,7 +120,7 @@ io::Image8 colourToLuma(const io::Image8& img) {
     return out;
 }
 
-gl::Texture imageTexture(const io::Image8& img, GLenum format, const std::string& label) {
+gl::Texture imageTexture(const Image8& img, GLenum format, const std::string& label) {
     if (img.channels < 1 || img.channels > 4 || img.width < 1 || img.height < 1 ||
         img.pixels.size() != size_t(img.width) * img.height * img.channels)
         throw Error("{}: image of {}x{}x{} with {} bytes is not a valid 8-bit image", label,
@@ -204,7 +203,7 @@ GpuScene GpuScene::upload(const Scene& scene, const SceneAssets& assets) {
     const GLenum colourFormat = scene.render.gamma ? GL_SRGB8_ALPHA8 : GL_RGBA8;
     static const uint8_t kWhite[4] = {255, 255, 255, 255};
     static const uint8_t kFlatNormal[4] = {128, 128, 255, 255};
-    auto image = [&assets](const std::string& path) -> const io::Image8& {
+    auto image = [&assets](const std::string& path) -> const Image8& {
         auto it = assets.images.find(path);
         if (it == assets.images.end())
             throw Error("{}: image not among the scene's loaded assets", path);
@@ -213,14 +212,14 @@ GpuScene GpuScene::upload(const Scene& scene, const SceneAssets& assets) {
     for (const auto& [name, desc] : scene.materials) {
         GpuMaterial m;
         if (!desc.albedoMap.empty()) {
-            const io::Image8& img = image(desc.albedoMap);
+            const Image8& img = image(desc.albedoMap);
             m.albedo = imageTexture(img, colourFormat, name + " albedo");
             glm::dvec3 sum(0.0);
             const size_t n = size_t(img.width) * img.height;
             for (size_t i = 0; i < n; i += 7)
                 for (int c = 0; c < 3; ++c)
-                    sum[c] +=
-                        io::decodeSrgb8(img.pixels[i * img.channels + (img.channels >= 3 ? c : 0)]);
+                    sum[c] += physics::decodeSrgb8(
+                        img.pixels[i * img.channels + (img.channels >= 3 ? c : 0)]);
             m.meanAlbedo = glm::vec3(sum / double((n + 6) / 7));
         } else {
             m.albedo = solidTexture(GL_RGBA8, kWhite, name + " albedo");

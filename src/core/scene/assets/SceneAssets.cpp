@@ -10,9 +10,9 @@ namespace dermis {
 Mesh loadSceneMesh(const std::string& nameOrPath) {
     // Unit-sized so that an object's transform.scale sets its size in scene units.
     if (nameOrPath == "builtin:plane")
-        return io::makePlane(1.0f, 1.0f, 1, 1);  // 1 × 1 in XY, facing +Z
-    if (nameOrPath == "builtin:sphere") return io::makeSphere(1.0f, 128, 64);  // radius 1
-    if (nameOrPath == "builtin:cube") return io::makeCube();                   // side 1
+        return asset::makePlane(1.0f, 1.0f, 1, 1);  // 1 × 1 in XY, facing +Z
+    if (nameOrPath == "builtin:sphere") return asset::makeSphere(1.0f, 128, 64);  // radius 1
+    if (nameOrPath == "builtin:cube") return asset::makeCube();                   // side 1
     if (nameOrPath.starts_with("builtin:"))
         throw Error(
             "{}: unknown built-in mesh (built-ins: builtin:plane, builtin:sphere, builtin:cube)",
@@ -37,7 +37,7 @@ void completeSceneAssets(const Scene& scene, SceneAssets& assets) {
             if (!map->empty() && !assets.images.contains(*map))
                 assets.images.emplace(*map, io::loadImage8(*map));
     if (!scene.environment.empty() && !assets.environments.contains(scene.environment)) {
-        io::ImageF env = io::loadImageF(scene.environment);
+        ImageF env = io::loadImageF(scene.environment);
         if (env.channels < 3)
             throw Error("{}: an environment map needs RGB channels, it has {}", scene.environment,
                         env.channels);

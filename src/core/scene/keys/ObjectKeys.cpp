@@ -102,18 +102,19 @@ const Schema<JointPoseDesc>& jointPoseSchema() {
 
 const Schema<ObjectDesc>& objectSchema() {
     static const Schema<ObjectDesc> s = [] {
-        Schema<ObjectDesc> o{{
-                                 asset("mesh", &ObjectDesc::mesh, AssetRule{false, true, nullptr},
-                                       "file or builtin:NAME", "dermis",
-                                       "Mesh with UVs (.glb, .gltf, .obj), or a procedural mesh "
-                                       "such as builtin:plane."),
-                                 object("transform", &ObjectDesc::transform, &transformSchema,
-                                        "dermis", "Object to scene transform."),
-                                 boolean("flip_v", &ObjectDesc::flipV, "src/core/scene/Mesh.h",
-                                         "The mesh's UVs have v = 0 at the bottom of its images "
-                                         "(OpenGL convention); flip v on load."),
-                             },
-                             {}};
+        Schema<ObjectDesc> o{
+            {
+                asset("mesh", &ObjectDesc::mesh, AssetRule{false, true, nullptr},
+                      "file or builtin:NAME", "dermis",
+                      "Mesh with UVs (.glb, .gltf, .obj), or a procedural mesh "
+                      "such as builtin:plane."),
+                object("transform", &ObjectDesc::transform, &transformSchema, "dermis",
+                       "Object to scene transform."),
+                boolean("flip_v", &ObjectDesc::flipV, "src/core/asset/include/dermis/asset/Mesh.h",
+                        "The mesh's UVs have v = 0 at the bottom of its images "
+                        "(OpenGL convention); flip v on load."),
+            },
+            {}};
         o.fields[0].required = true;
         auto m = field<ObjectDesc>("material", "string", "—", "a key of materials", "dermis",
                                    "Name of the material the object uses.");

@@ -108,13 +108,13 @@ std::string applyOverrideTracked(json& doc, const std::string& assignment,
     const auto segments = splitKeyPath(key, what, assignment);
 
     // JSON if it parses, else the text itself: `profile=none` needs no shell quoting.
-    // Nesting beyond io::kMaxJsonDepth is an error, not a string; so is a number that
+    // Nesting beyond base::kMaxJsonDepth is an error, not a string; so is a number that
     // overflows a double (1e999), reported once the key path is known.
     json value;
     std::string overflow;
     const std::string label = fmt::format("{}: {}", what, quoted(assignment));
     try {
-        value = io::parseJsonBounded(text, label);
+        value = base::parseJsonBounded(text, label);
     } catch (const json::out_of_range&) {
         // "[json.exception.out_of_range.406] number overflow parsing '1e999'": JSON with a
         // number too large for a double, if the text parses once each such number is
@@ -122,7 +122,7 @@ std::string applyOverrideTracked(json& doc, const std::string& assignment,
         std::string probe = text;
         for (;;) {
             try {
-                io::parseJsonBounded(probe, label);
+                base::parseJsonBounded(probe, label);
                 break;
             } catch (const json::out_of_range& e) {
                 std::string token = e.what();

@@ -104,7 +104,7 @@ Scene parseSceneText(const std::string& text, const fs::path& sourceFile,
         doc = json::parse(
             text,
             [&dup, &label](int depth, json::parse_event_t e, json& parsed) {
-                io::checkJsonDepth(depth, e, label);  // before the level is built
+                base::checkJsonDepth(depth, e, label);  // before the level is built
                 return dup.event(e, parsed);
             },
             /*allow_exceptions=*/true, /*ignore_comments=*/true);
@@ -117,23 +117,23 @@ Scene parseSceneText(const std::string& text, const fs::path& sourceFile,
         for (char& c : msg)
             if (c == '\n' || c == '\r') c = ' ';
         // The parser quotes the token it stopped at whole: clip a 1 MB number.
-        throw Error("{}: not valid JSON: {}", label, io::oneLineText(msg, 300));
+        throw Error("{}: not valid JSON: {}", label, base::oneLineText(msg, 300));
     }
     if (!dup.duplicate.empty()) throw Error("{}: {}: duplicate key", label, dup.duplicate);
     return parseScene(doc, sourceFile, overrides);
 }
 
 Scene loadScene(const fs::path& file, const std::vector<std::string>& overrides) {
-    // A regular file of at most io::kMaxDocumentFileBytes: /dev/zero or a FIFO is refused
+    // A regular file of at most base::kMaxDocumentFileBytes: /dev/zero or a FIFO is refused
     // before it is read, not read until memory runs out.
     std::vector<uint8_t> bytes;
     try {
-        bytes = io::readFileBytes(file, io::kMaxDocumentFileBytes);
+        bytes = base::readFileBytes(file, base::kMaxDocumentFileBytes);
     } catch (const Error&) {
         std::error_code ec;
         const fs::file_status st = fs::status(file, ec);
         if (!fs::exists(st) || fs::is_directory(st))
-            throw Error("{}: cannot open scene file", io::displayPath(file));
+            throw Error("{}: cannot open scene file", base::displayPath(file));
         throw;
     }
     return parseSceneText(std::string(bytes.begin(), bytes.end()), file, overrides);

@@ -48,7 +48,7 @@ std::string describeJson(const json& j) {
 }
 
 std::string oneLine(const std::string& text, size_t maxChars) {
-    return io::oneLineText(text, maxChars);
+    return base::oneLineText(text, maxChars);
 }
 
 std::string quoted(const std::string& text) {

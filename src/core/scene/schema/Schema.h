@@ -33,7 +33,7 @@ using json = nlohmann::json;
 // Messages
 
 // Escapes what would break the one-line rule; clips what would drown the message
-// (io::oneLineText, shared with the mesh and image loaders).
+// (base::oneLineText, shared with the mesh and image loaders).
 std::string oneLine(const std::string& text, size_t maxChars);
 
 std::string num(double v);

@@ -5,15 +5,30 @@
 #include <memory>
 #include <string>
 
+namespace dermis::gl {
+class DebugSink;
+}
+
 namespace dermis::platform {
 
 class GlContext {
 public:
-    virtual ~GlContext() = default;
+    GlContext();
+    virtual ~GlContext();
     virtual void makeCurrent() = 0;
     // GL_RENDERER / GL_VERSION of the current context, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)".
     std::string rendererName() const;
     std::string versionString() const;
+
+protected:
+    // KHR_debug messages but notifications to stderr (gl::printDebugMessage) while the
+    // context lives; a derived context calls releaseDebugOutput() before it destroys the
+    // GL context, while that is still current.
+    void enableDebugOutput();
+    void releaseDebugOutput();
+
+private:
+    std::unique_ptr<gl::DebugSink> mDebugSink;
 };
 
 // KHR_debug output to stderr: on in debug builds, and wherever DERMIS_GL_DEBUG=1.
@@ -26,9 +41,5 @@ struct ContextOptions {
 // A surfaceless OpenGL 4.5 core context; throws dermis::Error saying what to install
 // when none can be had.
 std::unique_ptr<GlContext> createHeadlessContext(const ContextOptions& options = {});
-
-// Installs a KHR_debug message callback on the current context that prints
-// errors and warnings to stderr (used in debug builds and with DERMIS_GL_DEBUG=1).
-void enableDebugOutput();
 
 }  // namespace dermis::platform

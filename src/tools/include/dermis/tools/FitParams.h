@@ -25,12 +25,12 @@ struct ModelParams {
 // "dipole", "multipole" or "layers"; anything else throws Error "<what>: model must be ...".
 physics::ProfileModel parseModel(const std::string& text, const std::string& what);
 
-// Reads and parses a parameters file: a regular file of at most io::kMaxDocumentFileBytes.
-// Every message starts with the file's name (io::displayPath).
+// Reads and parses a parameters file: a regular file of at most base::kMaxDocumentFileBytes.
+// Every message starts with the file's name (base::displayPath).
 ModelParams readParamsFile(const std::string& fileName);
 
 // As readParamsFile, for the file's text; `path` is the name messages start with.
-// Throws dermis::Error for invalid JSON, nesting deeper than io::kMaxJsonDepth, unknown
+// Throws dermis::Error for invalid JSON, nesting deeper than base::kMaxJsonDepth, unknown
 // keys, wrong types and inconsistent models.
 ModelParams parseParamsText(const std::string& text, const std::string& path);
 

@@ -22,7 +22,7 @@ struct FitPlotData {
 // SVG document text.
 std::string fitPlotSvg(const FitPlotData& data);
 // 8-bit RGB image, row 0 at the top.
-io::Image8 fitPlotImage(const FitPlotData& data);
+Image8 fitPlotImage(const FitPlotData& data);
 // Chooses by extension (.svg or .png, case-insensitive) and writes atomically; throws
 // dermis::Error for another extension or a failed write.
 void writeFitPlot(const std::filesystem::path& path, const FitPlotData& data);

@@ -1,5 +1,5 @@
 #pragma once
-// `dermis gallery`: the talk's and the chapter's comparisons (SPEC §9 / technique §9),
+// `dermis gallery`: the talk's and the chapter's comparisons (technique §9),
 // each rendered as panels A, B (and C) that differ from one common baseline in one knob
 // only, with the difference image and a measured figure per row. This header holds what
 // is not GL: the rows as data, the image measures, the page and the contact sheet.
@@ -37,11 +37,11 @@ struct Panel {
 };
 
 struct Row {
-    int number = 0;  // SPEC §9 row
+    int number = 0;  // technique §9 row
     std::string title;
     std::string source;   // where the comparison comes from
     std::string lookFor;  // what the reader should see
-    std::string note;     // how this configuration departs from SPEC §9, if it does
+    std::string note;     // how this configuration departs from technique §9, if it does
     std::vector<Panel> panels;
     Figure figure = Figure::Difference;
     std::string pending;  // non-empty: why the row cannot render yet
@@ -61,12 +61,12 @@ struct RowContext {
     std::string oneGaussianProfile, dipoleProfile, threeGaussianProfile;
 };
 
-// The SPEC §9 common baseline as --set assignments (6 Gaussians, stretch correction with
+// The technique §9 common baseline as --set assignments (6 Gaussians, stretch correction with
 // blurred stretch, KSK m = 0.3, mix 0.5, energy conservation, gamma, TSM, seam mask,
 // 1024² textures), plus the panel size.
 std::vector<std::string> baselineKnobs(const std::string& material, int sizePx);
 
-// Every row of SPEC §9, in order, renderable or with its pending reason.
+// Every row of technique §9, in order, renderable or with its pending reason.
 std::vector<Row> rows(const RowContext& context);
 
 // Parses "--only 3,7,12-14" into row numbers (sorted, unique); throws dermis::Error naming
@@ -82,40 +82,40 @@ struct Difference {
     int scale = 1;                // the difference image's gain (power of two, 1..64)
 };
 // Throws dermis::Error when the sizes differ.
-Difference difference(const io::Image8& a, const io::Image8& b);
+Difference difference(const Image8& a, const Image8& b);
 // |A − B| × scale per channel, RGB.
-io::Image8 differenceImage(const io::Image8& a, const io::Image8& b, int scale);
+Image8 differenceImage(const Image8& a, const Image8& b, int scale);
 
 // Object mask: pixels whose luma exceeds 0 in the image (the head's background is black).
-std::vector<uint8_t> objectMask(const io::Image8& image);
+std::vector<uint8_t> objectMask(const Image8& image);
 // Mean |4-neighbour Laplacian of the luma| over pixels whose 3×3 neighbourhood is object,
 // 8-bit levels.
-double detail(const io::Image8& image);
-double meanLuma(const io::Image8& image);
+double detail(const Image8& image);
+double meanLuma(const Image8& image);
 struct Silhouette {
     double bandMeanAbs = 0.0;      // mean |luma A − luma B| within `bandPx` of the background
     double interiorMeanAbs = 0.0;  // the same farther inside
 };
-Silhouette silhouette(const io::Image8& a, const io::Image8& b, int bandPx);
+Silhouette silhouette(const Image8& a, const Image8& b, int bandPx);
 // Mean of B − A per channel over the pixels where B's luma exceeds A's by more than 2.
 struct Transmitted {
     double red = 0.0, green = 0.0, blue = 0.0;
     double percent = 0.0;  // of the image
 };
-Transmitted transmitted(const io::Image8& a, const io::Image8& b);
+Transmitted transmitted(const Image8& a, const Image8& b);
 // Percent of object pixels whose luma is lower in `a` than in `b` by more than 4 levels.
-double darkerPercent(const io::Image8& a, const io::Image8& b);
+double darkerPercent(const Image8& a, const Image8& b);
 
 // Box-filtered thumbnail no larger than maxSide on its longer side: any channel count in
 // (RGBA panels, RGB difference images), RGB out.
-io::Image8 thumbnail(const io::Image8& image, int maxSide);
+Image8 thumbnail(const Image8& image, int maxSide);
 
 // ---- output --------------------------------------------------------------------------
 
 struct PanelResult {
     std::string file;     // within the gallery folder
     std::string command;  // the exact command that renders it alone (or the fit command)
-    io::Image8 image;
+    Image8 image;
 };
 struct FigureValue {
     std::string name, value;
@@ -125,7 +125,7 @@ struct RowResult {
     std::vector<PanelResult> panels;
     std::string differenceFile;  // empty without one
     int differenceScale = 1;
-    io::Image8 differenceImage;
+    Image8 differenceImage;
     std::vector<FigureValue> figures;
 };
 struct PageInfo {
@@ -142,7 +142,7 @@ struct PageInfo {
 
 std::string indexHtml(const PageInfo& info, const std::vector<RowResult>& results,
                       const std::vector<const Row*>& pending);
-io::Image8 contactSheet(const std::vector<RowResult>& results,
-                        const std::vector<const Row*>& pending, int thumbSide);
+Image8 contactSheet(const std::vector<RowResult>& results, const std::vector<const Row*>& pending,
+                    int thumbSide);
 
 }  // namespace dermis::app::gallery

@@ -52,7 +52,7 @@ std::string tickText(double v);
 // SVG document text.
 std::string figureSvg(const Figure& f);
 // 8-bit RGB image, row 0 at the top; antialiased lines, pixel-font labels.
-io::Image8 figureImage(const Figure& f);
+Image8 figureImage(const Figure& f);
 // By extension (.svg or .png, case-insensitive), atomically; throws dermis::Error naming
 // `option` for another extension (e.g. "--plot must end in .png or .svg").
 void writeFigure(const std::filesystem::path& path, const Figure& f, const std::string& option);

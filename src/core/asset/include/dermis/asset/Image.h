@@ -10,7 +10,9 @@
 #include <optional>
 #include <vector>
 
-namespace dermis::io {
+// Image8 and ImageF are vocabulary types of the whole API (loaders return them, the
+// renderer uploads and reads back them), so they live in namespace dermis, as Mesh does.
+namespace dermis {
 
 // 8 bits per channel. 1 = grey, 2 = grey + alpha, 3 = RGB, 4 = RGBA. Colour maps are
 // sRGB-encoded as stored; normal, AO and mask maps are plain [0, 255] values.
@@ -36,6 +38,10 @@ struct ImageF {
     }
 };
 
+}  // namespace dermis
+
+namespace dermis::asset {
+
 // Index (into pixels) of the first NaN or ±Inf value, or nullopt when all are finite.
 std::optional<size_t> findNonFinite(const ImageF& image);
 
@@ -44,4 +50,4 @@ std::optional<size_t> findNonFinite(const ImageF& image);
 // linearly, rounded and clamped, as PNG expects.
 Image8 toSrgb8(const ImageF& linear);
 
-}  // namespace dermis::io
+}  // namespace dermis::asset

@@ -29,7 +29,7 @@
 
 #include "dermis/asset/Mesh.h"
 
-namespace dermis::io {
+namespace dermis::asset {
 
 // Sets tangentObject on every vertex of `mesh` from its positions, unit normals, UVs and
 // triangles. Where the corners of one vertex end up with different frames (mirrored UVs
@@ -42,4 +42,4 @@ namespace dermis::io {
 std::vector<uint32_t> computeMikkTSpaceTangents(Mesh& mesh,
                                                 const std::vector<bool>& keepTangent = {});
 
-}  // namespace dermis::io
+}  // namespace dermis::asset

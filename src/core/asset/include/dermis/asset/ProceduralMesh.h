@@ -3,7 +3,7 @@
 // as Tangents.h describes them), bounds computed.
 #include "dermis/asset/Mesh.h"
 
-namespace dermis::io {
+namespace dermis::asset {
 
 // A rectangle in the XY plane, centred on the origin, facing +Z (counter-clockwise seen
 // from +Z): x in [−sizeX/2, sizeX/2], y in [−sizeY/2, sizeY/2] (scene units), split into
@@ -26,4 +26,4 @@ Mesh makeSphere(float radius, int segments, int rings);
 // along +u (w = +1).
 Mesh makeCube();
 
-}  // namespace dermis::io
+}  // namespace dermis::asset

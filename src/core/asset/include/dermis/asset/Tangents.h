@@ -12,7 +12,7 @@
 // A flat plane in XY facing +Z with u along +X therefore gets tangent (1, 0, 0, +1).
 #include "dermis/asset/Mesh.h"
 
-namespace dermis::io {
+namespace dermis::asset {
 
 // (Re)computes tangentObject for every vertex from positions, normals and UVs: MikkTSpace
 // (MikkTSpace.h, computeMikkTSpaceTangents), in the convention above, so normal maps
@@ -26,4 +26,4 @@ void computeTangents(Mesh& mesh);
 // Recomputes boundsMin / boundsMax from the vertex positions (zero for an empty mesh).
 void computeBounds(Mesh& mesh);
 
-}  // namespace dermis::io
+}  // namespace dermis::asset

@@ -10,7 +10,7 @@
 // This is the factor by which a uniform environment ("ambient" in the scene file)
 // lights a Lambertian point, so the renderer multiplies ambient by it (linear, not sRGB).
 //
-// How (issue 4 item 7):
+// How:
 //  1. Rasterise every triangle in UV space (pixel x = u·W, y = v·H; glTF's v, so v = 0 is
 //     row 0, the top row): a texel belongs to a triangle when its centre lies inside it.
 //     Where UV triangles overlap (mirrored charts), the later triangle in index order wins,
@@ -77,7 +77,7 @@ struct AoBakeOptions {
 };
 
 struct AoBakeResult {
-    io::ImageF visibility;      // sizeTexels², 1 channel, linear ambient visibility in [0, 1]
+    ImageF visibility;          // sizeTexels², 1 channel, linear ambient visibility in [0, 1]
     int64_t coveredTexels = 0;  // texels whose centre lies in a UV triangle (rays cast from each)
     int64_t dilatedTexels = 0;  // texels filled by dilation
     double maxDistance = 0.0;   // the value used (after resolving 0), scene units
@@ -88,9 +88,9 @@ struct AoBakeResult {
 AoBakeResult computeAmbientOcclusion(const Mesh& mesh, const AoBakeOptions& options);
 
 // Visibility → 8-bit grey (round(255·V), clamped), linear as the renderer expects AO maps.
-io::Image8 toAo8(const io::ImageF& visibility);
+Image8 toAo8(const ImageF& visibility);
 
 // computeAmbientOcclusion, then toAo8: the R8 map `dermis bake ao` writes.
-io::Image8 bakeAmbientOcclusion(const Mesh& mesh, const AoBakeOptions& options);
+Image8 bakeAmbientOcclusion(const Mesh& mesh, const AoBakeOptions& options);
 
 }  // namespace dermis::bake

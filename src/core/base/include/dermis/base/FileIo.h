@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace dermis::io {
+namespace dermis::base {
 
 // Size limits on input files (docs/scene-format.md, "Limits"): scene files and `dermis
 // fit` parameter files are text; meshes, glTF buffers and images are data.
@@ -41,4 +41,4 @@ void writeFileAtomic(const std::filesystem::path& path, std::span<const uint8_t>
 // "a.tar.GZ" → ".gz"; "" when the name has no extension (or is a dot file, ".hdr").
 std::string lowerExtension(const std::filesystem::path& path);
 
-}  // namespace dermis::io
+}  // namespace dermis::base

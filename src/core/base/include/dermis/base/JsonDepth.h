@@ -10,7 +10,7 @@
 
 #include "dermis/base/Error.h"
 
-namespace dermis::io {
+namespace dermis::base {
 
 inline constexpr int kMaxJsonDepth = 256;  // arrays and objects, the outermost one is level 1
 
@@ -39,4 +39,4 @@ inline nlohmann::json parseJsonBounded(const std::string& text, const std::strin
         /*allow_exceptions=*/true, ignoreComments);
 }
 
-}  // namespace dermis::io
+}  // namespace dermis::base

@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-namespace dermis::io {
+namespace dermis::base {
 
 // `text` with '\n', '\r' and '\t' written as \n, \r, \t and other control bytes as \xNN;
 // longer than `maxChars`: the first `maxChars` characters and "...".
@@ -20,4 +20,4 @@ std::string quotedInput(std::string_view text, size_t maxChars = 80);
 // control characters escaped as oneLineText does.
 std::string displayPath(const std::filesystem::path& path);
 
-}  // namespace dermis::io
+}  // namespace dermis::base

@@ -2,7 +2,7 @@
 // The sRGB transfer curves, and the 8-bit codes an SRGB8 texture or a PNG stores.
 #include <cstdint>
 
-namespace dermis::io {
+namespace dermis::physics {
 
 // The exact IEC 61966-2-1 sRGB curves on [0, 1] (values outside follow the same
 // formulas: the linear segment below the knee, the power segment above it).
@@ -16,4 +16,4 @@ uint8_t encodeSrgb8(float linear);
 // sRGB 8-bit code → linear value (exact curve; what an SRGB8 texture fetch returns).
 float decodeSrgb8(uint8_t encoded);
 
-}  // namespace dermis::io
+}  // namespace dermis::physics

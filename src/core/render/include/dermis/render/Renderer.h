@@ -7,7 +7,7 @@
 //                       (coverage, stretch levels)
 //   0 DeformPass        animated meshes only, when the scene time changed: skinned and
 //     + stretch chain   morphed vertices for every later pass, then the stretch chain again
-//                       (SPEC §1.2: a deforming mesh's stretch is recomputed each frame)
+//                       (technique §1.2: a deforming mesh's stretch is recomputed each frame)
 //   1 ShadowPass        light-space depth per shadowed light; with transmission,
 //     TranslucencyPass  the translucent shadow map in the same draw (light-facing point's
 //                       distance, uv, normal) and the nearest exits
@@ -99,8 +99,8 @@ public:
 
     // The last frame: sRGB-encoded 8-bit (what PNG stores) and linear radiance before
     // exposure and tone mapping (what EXR stores). Row 0 = top.
-    io::Image8 readOutput8() const;
-    io::ImageF readRadiance() const;
+    Image8 readOutput8() const;
+    ImageF readRadiance() const;
     const gl::Texture& outputTexture() const { return mScreen.output; }
     const ScreenTargets& screen() const { return mScreen; }
     // UV-space targets of object i at the LOD of the last frame (null when its profile is

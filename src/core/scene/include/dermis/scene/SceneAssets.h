@@ -21,9 +21,9 @@ struct SceneAssets {
     // top, as in the file. Colour maps are sRGB-encoded; normal, specular, AO and roughness
     // maps linear. A grey map used for colour is replicated to RGB; a colour map used for
     // a grey role is reduced to luma as stb_image does, (77 R + 150 G + 29 B) / 256.
-    std::map<std::string, io::Image8> images;
+    std::map<std::string, Image8> images;
     // By Scene::environment: linear RGB(A) equirectangular radiance.
-    std::map<std::string, io::ImageF> environments;
+    std::map<std::string, ImageF> environments;
 };
 
 // Loads every asset `scene` names that `assets` does not hold yet (each file once).
@@ -37,7 +37,7 @@ inline SceneAssets loadSceneAssets(const Scene& scene) {
 
 // Loads a mesh file or a "builtin:NAME" procedural mesh: builtin:plane (1 × 1 scene units
 // in XY, facing +Z, UVs spanning it), builtin:sphere (radius 1) or builtin:cube (side 1,
-// one UV island per face: io::makeCube).
+// one UV island per face: asset::makeCube).
 Mesh loadSceneMesh(const std::string& nameOrPath);
 // v → 1 − v for meshes authored with v = 0 at the image bottom; mirroring the UVs
 // reverses the tangent frame's handedness, so the bitangent sign flips too.

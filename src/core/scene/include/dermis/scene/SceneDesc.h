@@ -121,7 +121,7 @@ struct RimDesc {
 
 // Tileable detail bumps (technique §7, the talk): heights of several small tiling height maps
 // are summed and one normal is derived from the sum (averaging per-tile normals instead
-// is only there for the talk's comparison, SPEC §9 row 16), then combined with the base
+// is only there for the talk's comparison, technique §9 row 16), then combined with the base
 // normal map. The tiles are procedural pore fields
 // (physics/DetailBumps.h), one per entry, each with its own seed. Off without tiles.
 struct DetailTileDesc {
