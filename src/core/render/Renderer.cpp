@@ -30,7 +30,7 @@ Renderer::Renderer(const Scene& scene, SceneAssets assets, const gl::ShaderLibra
       mOutputPass(library),
       mDeformPass(library),
       mVisibility(library) {
-    apply(Scene{}, true);
+    apply(scene::ChangeSet::everything());
 }
 
 void Renderer::loadEnvironment() {
@@ -177,15 +177,16 @@ void Renderer::setScene(const Scene& scene, SceneAssets extraAssets) {
     for (auto& [k, v] : extraAssets.images) mAssets.images.insert_or_assign(k, std::move(v));
     for (auto& [k, v] : extraAssets.environments)
         mAssets.environments.insert_or_assign(k, std::move(v));
+    const scene::ChangeSet changes = scene::changesBetween(mScene, scene);
     Scene old = std::move(mScene);
     mScene = scene;
     try {
-        apply(old, false);
+        apply(changes);
     } catch (...) {
         // Back to the previous scene, so the renderer keeps rendering what it rendered.
         mScene = std::move(old);
         try {
-            apply(Scene{}, true);
+            apply(scene::ChangeSet::everything());
         } catch (...) {
         }
         throw;
@@ -193,22 +194,15 @@ void Renderer::setScene(const Scene& scene, SceneAssets extraAssets) {
 }
 
 bool Renderer::isViewOnlyChange(const Scene& a, const Scene& b) {
-    // The scene file's writer is the one complete list of what a scene holds, so comparing
-    // its documents cannot miss a field added later.
-    auto strip = [](const Scene& s) {
-        nlohmann::json j = sceneToJson(s);
-        j.erase("camera");
-        for (const char* key : {"width", "height", "view", "exposure", "tonemap", "background"})
-            j["render"].erase(key);
-        return j;
-    };
-    return strip(a) == strip(b);
+    return scene::changesBetween(a, b).viewOnly();
 }
 
-void Renderer::apply(const Scene& old, bool first) {
-    // Conservative: anything but a view-only change (or an error below, which restores the
-    // previous scene with a full apply) re-runs the view-independent passes.
-    const bool viewOnly = !first && isViewOnlyChange(old, mScene);
+void Renderer::apply(const scene::ChangeSet& changes) {
+    // What each key invalidates comes from the key table (dermis/scene/ChangeSet.h).
+    // Anything but a view-only change (or an error below, which restores the previous
+    // scene with a full apply) re-runs the view-independent passes.
+    using scene::Invalidates;
+    const bool viewOnly = changes.viewOnly();
     mUvDirty = mUvDirty || !viewOnly;
     std::string why;
     const auto view = parseView(mScene.render.view, &why);
@@ -229,28 +223,7 @@ void Renderer::apply(const Scene& old, bool first) {
             mScene.render.transmission ? " and translucent shadow" : "",
             kMaxShadowTargetBytes >> 30);
     const Scene& scene = mScene;
-    bool reupload = first || old.render.gamma != scene.render.gamma ||
-                    old.objects.size() != scene.objects.size();
-    for (size_t i = 0; !reupload && i < scene.objects.size(); ++i) {
-        const auto& a = old.objects[i];
-        const auto& b = scene.objects[i];
-        reupload = a.mesh != b.mesh || a.flipV != b.flipV || a.material != b.material ||
-                   a.transform.translate != b.transform.translate ||
-                   a.transform.rotateDeg != b.transform.rotateDeg ||
-                   a.transform.scale != b.transform.scale;
-    }
-    for (const auto& [name, m] : scene.materials) {
-        if (reupload) break;
-        auto it = old.materials.find(name);
-        reupload = it == old.materials.end() || it->second.albedoMap != m.albedoMap ||
-                   it->second.albedo != m.albedo || it->second.normalMap != m.normalMap ||
-                   it->second.specularMap != m.specularMap || it->second.aoMap != m.aoMap ||
-                   it->second.roughnessMap != m.roughnessMap ||
-                   it->second.detail.tiles.size() != m.detail.tiles.size() ||
-                   it->second.detail.tileSizeTexels != m.detail.tileSizeTexels ||
-                   it->second.detail.seed != m.detail.seed;
-    }
-    if (reupload) {
+    if (changes.has(Invalidates::Upload)) {
         uploadScene();
         return;
     }
@@ -262,24 +235,13 @@ void Renderer::apply(const Scene& old, bool first) {
         resolveDeformations();
         deformChanged = oldDeform != mDeform;
     }
-    if (old.environment != scene.environment ||
-        old.environmentIntensity != scene.environmentIntensity ||
-        old.environmentRotationDeg != scene.environmentRotationDeg)
-        loadEnvironment();
-    if (old.render.width != scene.render.width || old.render.height != scene.render.height)
+    if (changes.has(Invalidates::Environment)) loadEnvironment();
+    if (changes.has(Invalidates::Screen))
         mScreen.allocate(scene.render.width, scene.render.height, scene.render.gamma);
-    bool uvChanged = old.render.irradianceSize != scene.render.irradianceSize ||
-                     old.render.seams != scene.render.seams || old.unitsMm != scene.unitsMm ||
-                     old.render.lod != scene.render.lod;
-    for (const auto& obj : mGpu.objects) {
-        if (uvChanged) break;
-        const auto ga = old.materials.at(obj.material).profile.gaussians();
-        const auto gb = scene.materials.at(obj.material).profile.gaussians();
-        uvChanged = ga.terms.size() != gb.terms.size();
-        for (size_t i = 0; !uvChanged && i < ga.terms.size(); ++i)
-            uvChanged = ga.terms[i].varianceMm2 != gb.terms[i].varianceMm2 ||
-                        ga.terms[i].weightsRgb != gb.terms[i].weightsRgb;
-    }
+    // A profile's terms change the layout of the objects that use it only.
+    bool uvChanged = any(changes.scene & Invalidates::Layout);
+    for (const auto& obj : mGpu.objects)
+        uvChanged = uvChanged || any(changes.material(obj.material) & Invalidates::Layout);
     if (uvChanged) {
         allocateUvTargets();
     } else {

@@ -15,18 +15,24 @@ const EnumTable<Projection> kProjections{{"perspective", Projection::Perspective
 const Schema<CameraDesc>& cameraSchema() {
     static const Schema<CameraDesc> s{
         {
-            enumeration("projection", &CameraDesc::projection, kProjections, "dermis",
-                        "Perspective (uses fov_y_deg) or orthographic (uses ortho_height)."),
-            vec3("eye", &CameraDesc::eye, VecKind::Point, "scene units", "dermis",
-                 "Camera position."),
-            vec3("target", &CameraDesc::target, VecKind::Point, "scene units", "dermis",
-                 "The point the camera looks at; must differ from eye."),
-            vec3("up", &CameraDesc::up, VecKind::NonZero, "—", "dermis",
-                 "Up direction of the image; must not be parallel to eye - target."),
-            number("fov_y_deg", &CameraDesc::fovYDeg, open(0, 180), "degrees", "dermis",
-                   "Full vertical field of view of the perspective camera."),
-            number("ortho_height", &CameraDesc::orthoHeight, above(0), "scene units", "dermis",
-                   "Full visible height of the orthographic camera."),
+            tagged(
+                Invalidates::View,
+                enumeration("projection", &CameraDesc::projection, kProjections, "dermis",
+                            "Perspective (uses fov_y_deg) or orthographic (uses ortho_height).")),
+            tagged(Invalidates::View, vec3("eye", &CameraDesc::eye, VecKind::Point, "scene units",
+                                           "dermis", "Camera position.")),
+            tagged(Invalidates::View,
+                   vec3("target", &CameraDesc::target, VecKind::Point, "scene units", "dermis",
+                        "The point the camera looks at; must differ from eye.")),
+            tagged(Invalidates::View,
+                   vec3("up", &CameraDesc::up, VecKind::NonZero, "—", "dermis",
+                        "Up direction of the image; must not be parallel to eye - target.")),
+            tagged(Invalidates::View,
+                   number("fov_y_deg", &CameraDesc::fovYDeg, open(0, 180), "degrees", "dermis",
+                          "Full vertical field of view of the perspective camera.")),
+            tagged(Invalidates::View,
+                   number("ortho_height", &CameraDesc::orthoHeight, above(0), "scene units",
+                          "dermis", "Full visible height of the orthographic camera.")),
         },
         [](const ParseContext& c, const json&, const std::string& p, CameraDesc& cam) {
             const glm::dvec3 view = glm::dvec3(cam.eye) - glm::dvec3(cam.target);

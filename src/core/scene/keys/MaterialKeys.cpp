@@ -100,18 +100,24 @@ const Schema<DetailTileDesc>& detailTileSchema() {
 const Schema<DetailDesc>& detailSchema() {
     static const Schema<DetailDesc> s{
         {
-            array("tiles", &DetailDesc::tiles, &detailTileSchema, 0,
-                  static_cast<size_t>(kMaxDetailTiles), "technique §7",
-                  "Procedural pore tiles whose heights are summed before one normal is derived; "
-                  "empty: no detail bumps. The talk used four."),
+            tagged(
+                Invalidates::Upload,
+                array(
+                    "tiles", &DetailDesc::tiles, &detailTileSchema, 0,
+                    static_cast<size_t>(kMaxDetailTiles), "technique §7",
+                    "Procedural pore tiles whose heights are summed before one normal is derived; "
+                    "empty: no detail bumps. The talk used four.")),
             number("strength", &DetailDesc::strength, above(0), "heights per UV unit",
                    "technique §7",
                    "K of the talk's normal (h_c − h_o, s·(h_c − h_u), |ddx uv|·K): larger is "
                    "flatter."),
-            integer("seed", &DetailDesc::seed, closed(0, 1000000), "—", "physics/DetailBumps.h",
-                    "Pattern of the first tile; tile i uses seed + i."),
-            integer("tile_size", &DetailDesc::tileSizeTexels, closed(16, 2048), "texels",
-                    "physics/DetailBumps.h", "Side of each generated tile."),
+            tagged(
+                Invalidates::Upload,
+                integer("seed", &DetailDesc::seed, closed(0, 1000000), "—", "physics/DetailBumps.h",
+                        "Pattern of the first tile; tile i uses seed + i.")),
+            tagged(Invalidates::Upload,
+                   integer("tile_size", &DetailDesc::tileSizeTexels, closed(16, 2048), "texels",
+                           "physics/DetailBumps.h", "Side of each generated tile.")),
             enumeration("combine", &DetailDesc::combine, kDetailCombines, "technique §7",
                         "heights: sum the tiles' heights, then derive one normal (the talk's "
                         "method); normals: average each tile's own normal, which flattens the "
@@ -143,20 +149,29 @@ const Schema<MaterialDesc>& materialSchema() {
             if (!d.albedoMap.empty()) return writeAsset(d.albedoMap, w);
             return vecJson(d.albedo);
         };
+        albedo.invalidates = Invalidates::Upload;
+        albedo.changes = [](const MaterialDesc& a, const MaterialDesc& b, Invalidates tag) {
+            return a.albedoMap == b.albedoMap && a.albedo == b.albedo ? Invalidates::None : tag;
+        };
         m.fields.push_back(std::move(albedo));
-        m.fields.push_back(asset("normal_map", &MaterialDesc::normalMap, AssetRule{}, "\"\": none",
-                                 "technique §7",
-                                 "Tangent-space normal map (linear); needs tangents."));
-        m.fields.push_back(asset("specular_map", &MaterialDesc::specularMap, AssetRule{},
-                                 "\"\": none", "technique §5.3",
-                                 "Grey rho_s multiplier map (linear)."));
         m.fields.push_back(
+            tagged(Invalidates::Upload,
+                   asset("normal_map", &MaterialDesc::normalMap, AssetRule{}, "\"\": none",
+                         "technique §7", "Tangent-space normal map (linear); needs tangents.")));
+        m.fields.push_back(
+            tagged(Invalidates::Upload,
+                   asset("specular_map", &MaterialDesc::specularMap, AssetRule{}, "\"\": none",
+                         "technique §5.3", "Grey rho_s multiplier map (linear).")));
+        m.fields.push_back(tagged(
+            Invalidates::Upload,
             asset("ao_map", &MaterialDesc::aoMap, AssetRule{}, "\"\": none", "technique §7",
-                  "Ambient occlusion (linear); scales ambient and environment light only."));
-        m.fields.push_back(asset("roughness_map", &MaterialDesc::roughnessMap, AssetRule{},
-                                 "\"\": none", "technique §5.3",
-                                 "Grey map (linear) multiplying every lobe's roughness m, e.g. "
-                                 "painted per facial region (Weyrich et al. 2006)."));
+                  "Ambient occlusion (linear); scales ambient and environment light only.")));
+        m.fields.push_back(
+            tagged(Invalidates::Upload,
+                   asset("roughness_map", &MaterialDesc::roughnessMap, AssetRule{}, "\"\": none",
+                         "technique §5.3",
+                         "Grey map (linear) multiplying every lobe's roughness m, e.g. "
+                         "painted per facial region (Weyrich et al. 2006).")));
         m.fields.push_back(number("mix", &MaterialDesc::mix, closed(0, 1), "—", "technique §4.3",
                                   "Pre-scatter exponent: albedo^mix before the blurs, "
                                   "albedo^(1-mix) after (0 post-scatter, 1 pre-scatter)."));
@@ -196,6 +211,23 @@ const Schema<MaterialDesc>& materialSchema() {
         profile.describeChildren = [](const MaterialDesc&, const std::string& p,
                                       std::vector<SceneKeyDoc>& out) {
             describeSchema(profileObjectSchema(), ProfileDesc{ProfileKind::Custom, {}}, p, out);
+        };
+        // Any change of the written profile reruns the UV work; one of its Gaussian terms
+        // (a preset and the same terms written out are one profile) changes the layout too.
+        profile.invalidates = Invalidates::Layout;
+        profile.changes = [](const MaterialDesc& a, const MaterialDesc& b, Invalidates tag) {
+            Invalidates out = Invalidates::None;
+            if (a.profile.kind != b.profile.kind ||
+                (a.profile.kind == ProfileKind::Custom &&
+                 any(changesOf(profileObjectSchema(), a.profile, b.profile))))
+                out |= Invalidates::UvWork;
+            const physics::GaussianSum ga = a.profile.gaussians(), gb = b.profile.gaussians();
+            bool same = ga.terms.size() == gb.terms.size();
+            for (size_t i = 0; same && i < ga.terms.size(); ++i)
+                same = ga.terms[i].varianceMm2 == gb.terms[i].varianceMm2 &&
+                       ga.terms[i].weightsRgb == gb.terms[i].weightsRgb;
+            if (!same) out |= tag;
+            return out;
         };
         m.fields.push_back(std::move(profile));
         m.fields.push_back(

@@ -8,10 +8,12 @@ const Schema<TransformDesc>& transformSchema() {
     static const Schema<TransformDesc> s = [] {
         Schema<TransformDesc> t{
             {
-                vec3("translate", &TransformDesc::translate, VecKind::Point, "scene units",
-                     "dermis", "Translation, applied after rotation and scale."),
-                vec3("rotate_deg", &TransformDesc::rotateDeg, VecKind::Point, "degrees", "dermis",
-                     "Euler angles, applied X, then Y, then Z."),
+                tagged(Invalidates::Upload,
+                       vec3("translate", &TransformDesc::translate, VecKind::Point, "scene units",
+                            "dermis", "Translation, applied after rotation and scale.")),
+                tagged(Invalidates::Upload,
+                       vec3("rotate_deg", &TransformDesc::rotateDeg, VecKind::Point, "degrees",
+                            "dermis", "Euler angles, applied X, then Y, then Z.")),
             },
             {}};
         // A number scales uniformly. Zero and negative scales are refused: a mirrored mesh
@@ -31,6 +33,7 @@ const Schema<TransformDesc>& transformSchema() {
             if (o.scale.x == o.scale.y && o.scale.y == o.scale.z) return jsonNumber(o.scale.x);
             return vecJson(o.scale);
         };
+        f.invalidates = Invalidates::Upload;
         t.fields.push_back(std::move(f));
         return t;
     }();
@@ -102,18 +105,21 @@ const Schema<JointPoseDesc>& jointPoseSchema() {
 
 const Schema<ObjectDesc>& objectSchema() {
     static const Schema<ObjectDesc> s = [] {
-        Schema<ObjectDesc> o{{
-                                 asset("mesh", &ObjectDesc::mesh, AssetRule{false, true, nullptr},
-                                       "file or builtin:NAME", "dermis",
-                                       "Mesh with UVs (.glb, .gltf, .obj), or a procedural mesh "
-                                       "such as builtin:plane."),
-                                 object("transform", &ObjectDesc::transform, &transformSchema,
-                                        "dermis", "Object to scene transform."),
-                                 boolean("flip_v", &ObjectDesc::flipV, "src/core/scene/Mesh.h",
-                                         "The mesh's UVs have v = 0 at the bottom of its images "
-                                         "(OpenGL convention); flip v on load."),
-                             },
-                             {}};
+        Schema<ObjectDesc> o{
+            {
+                tagged(Invalidates::Upload,
+                       asset("mesh", &ObjectDesc::mesh, AssetRule{false, true, nullptr},
+                             "file or builtin:NAME", "dermis",
+                             "Mesh with UVs (.glb, .gltf, .obj), or a procedural mesh "
+                             "such as builtin:plane.")),
+                object("transform", &ObjectDesc::transform, &transformSchema, "dermis",
+                       "Object to scene transform."),
+                tagged(Invalidates::Upload,
+                       boolean("flip_v", &ObjectDesc::flipV, "src/core/scene/Mesh.h",
+                               "The mesh's UVs have v = 0 at the bottom of its images "
+                               "(OpenGL convention); flip v on load.")),
+            },
+            {}};
         o.fields[0].required = true;
         auto m = field<ObjectDesc>("material", "string", "—", "a key of materials", "dermis",
                                    "Name of the material the object uses.");
@@ -124,6 +130,7 @@ const Schema<ObjectDesc>& objectSchema() {
         m.write = [](const ObjectDesc& d, const WriteOptions&) -> std::optional<json> {
             return d.material;
         };
+        m.invalidates = Invalidates::Upload;
         o.fields.push_back(std::move(m));
         o.fields.push_back(object("animation", &ObjectDesc::animation, &animationSchema,
                                   "glTF 2.0 §3.11", "The glTF animation the mesh plays."));

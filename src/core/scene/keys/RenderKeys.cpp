@@ -21,13 +21,17 @@ const Schema<RenderDesc>& renderSchema() {
     static const Schema<RenderDesc> s = [] {
         Schema<RenderDesc> r{
             {
-                integer("width", &RenderDesc::width, kTextureSize, "pixels", "dermis",
-                        "Output image width (--width overrides it)."),
-                integer("height", &RenderDesc::height, kTextureSize, "pixels", "dermis",
-                        "Output image height (--height overrides it)."),
-                integer("irradiance_size", &RenderDesc::irradianceSize, kTextureSize, "texels",
-                        "technique §1.3",
-                        "Side of the square UV-space irradiance, stretch and blur targets."),
+                tagged(Invalidates::Screen,
+                       integer("width", &RenderDesc::width, kTextureSize, "pixels", "dermis",
+                               "Output image width (--width overrides it).")),
+                tagged(Invalidates::Screen,
+                       integer("height", &RenderDesc::height, kTextureSize, "pixels", "dermis",
+                               "Output image height (--height overrides it).")),
+                tagged(
+                    Invalidates::Layout,
+                    integer("irradiance_size", &RenderDesc::irradianceSize, kTextureSize, "texels",
+                            "technique §1.3",
+                            "Side of the square UV-space irradiance, stretch and blur targets.")),
                 integer("shadow_size", &RenderDesc::shadowSize, kTextureSize, "texels",
                         "technique §7", "Side of each light's shadow map."),
                 boolean(
@@ -39,30 +43,35 @@ const Schema<RenderDesc>& renderSchema() {
                         "comparisons)."),
                 boolean("energy_conservation", &RenderDesc::energyConservation, "technique §4.4",
                         "Weight diffuse light by rho_dt, the energy the specular did not reflect."),
-                boolean(
-                    "gamma", &RenderDesc::gamma, "technique §7",
-                    "Linearise sRGB maps and encode the output; false: neither (for comparisons)."),
+                tagged(Invalidates::Upload, boolean("gamma", &RenderDesc::gamma, "technique §7",
+                                                    "Linearise sRGB maps and encode the output; "
+                                                    "false: neither (for comparisons).")),
                 boolean("transmission", &RenderDesc::transmission, "technique §6",
                         "Light through thin parts from every shadowed light (translucent "
                         "shadow maps); false: no TSM pass and no thickness."),
-                enumeration("seams", &RenderDesc::seams, kSeamModes, "technique §3.5",
-                            "How UV seams are kept out of the blurs."),
+                tagged(Invalidates::Layout,
+                       enumeration("seams", &RenderDesc::seams, kSeamModes, "technique §3.5",
+                                   "How UV seams are kept out of the blurs.")),
                 boolean("culling", &RenderDesc::culling, "Jimenez & Gutierrez 2008",
                         "Shade and blur only the UV texels this view reads (and those within "
                         "the blur chain's reach of them); false: every texel."),
-                boolean("lod", &RenderDesc::lod, "Jimenez & Gutierrez 2008",
-                        "Irradiance resolution follows the object's size on screen (up to three "
-                        "halvings of irradiance_size, none below 128); false: always "
-                        "irradiance_size."),
+                tagged(Invalidates::Layout,
+                       boolean(
+                           "lod", &RenderDesc::lod, "Jimenez & Gutierrez 2008",
+                           "Irradiance resolution follows the object's size on screen (up to three "
+                           "halvings of irradiance_size, none below 128); false: always "
+                           "irradiance_size.")),
                 number("lod_texels_per_pixel", &RenderDesc::lodTexelsPerPixel, closed(0.25, 16.0),
                        "texels per pixel", "dermis",
                        "With lod: the least irradiance texels per output pixel across, at the mean "
                        "UV density and the depth of the object's centre."),
-                number(
-                    "exposure", &RenderDesc::exposure, anyValue(), "EV stops", "dermis",
-                    "Scales radiance by 2^exposure before tone mapping (PNG only; EXR is linear)."),
-                enumeration("tonemap", &RenderDesc::tonemap, kTonemaps, "dermis",
-                            "Tone curve after exposure (PNG only)."),
+                tagged(Invalidates::View,
+                       number("exposure", &RenderDesc::exposure, anyValue(), "EV stops", "dermis",
+                              "Scales radiance by 2^exposure before tone mapping (PNG only; EXR is "
+                              "linear).")),
+                tagged(Invalidates::View,
+                       enumeration("tonemap", &RenderDesc::tonemap, kTonemaps, "dermis",
+                                   "Tone curve after exposure (PNG only).")),
             },
             {}};
         static const std::string views = "one of: " + viewGrammar();
@@ -78,9 +87,11 @@ const Schema<RenderDesc>& renderSchema() {
         view.write = [](const RenderDesc& d, const WriteOptions&) -> std::optional<json> {
             return d.view;
         };
+        view.invalidates = Invalidates::View;
         r.fields.push_back(std::move(view));
-        r.fields.push_back(vec3("background", &RenderDesc::background, VecKind::Color, "linear RGB",
-                                "dermis", "Radiance behind the objects."));
+        r.fields.push_back(tagged(Invalidates::View,
+                                  vec3("background", &RenderDesc::background, VecKind::Color,
+                                       "linear RGB", "dermis", "Radiance behind the objects.")));
         return r;
     }();
     return s;

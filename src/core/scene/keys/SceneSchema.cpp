@@ -9,26 +9,35 @@ const Schema<Scene>& sceneSchema() {
     static const Schema<Scene> s = [] {
         Schema<Scene> sc{
             {
-                number("units_mm", &Scene::unitsMm, above(0), "mm per scene unit", "dermis",
-                       "Millimetres per scene unit: converts mesh lengths for the profile's mm² "
-                       "variances."),
+                tagged(
+                    Invalidates::Layout,
+                    number(
+                        "units_mm", &Scene::unitsMm, above(0), "mm per scene unit", "dermis",
+                        "Millimetres per scene unit: converts mesh lengths for the profile's mm² "
+                        "variances.")),
                 object("camera", &Scene::camera, &cameraSchema, "dermis", "The view."),
                 array("lights", &Scene::lights, &lightSchema, 0,
                       static_cast<size_t>(kMaxSceneLights), "dermis",
                       "Direct lights; their irradiance is summed in one irradiance pass."),
                 vec3("ambient", &Scene::ambient, VecKind::Color, "linear RGB irradiance",
                      "technique §7", "Constant irradiance from all directions, times the AO map."),
-                asset("environment", &Scene::environment, AssetRule{true, false, ".hdr"},
-                      "an .hdr file; \"\": none", "technique §7",
-                      "Equirectangular HDR environment for diffuse light, times the AO map."),
-                number("environment_intensity", &Scene::environmentIntensity, atLeast(0), "—",
-                       "technique §7", "Scale of the environment's radiance."),
-                number("environment_rotation_deg", &Scene::environmentRotationDeg,
-                       closed(-360, 360), "degrees", "docs/environment.md",
-                       "Turns the environment about +Y (counter-clockwise seen from above); at 0 "
-                       "the image centre faces -Z."),
-                array("objects", &Scene::objects, &objectSchema, 0, SIZE_MAX, "dermis",
-                      "The meshes to render."),
+                tagged(
+                    Invalidates::Environment,
+                    asset("environment", &Scene::environment, AssetRule{true, false, ".hdr"},
+                          "an .hdr file; \"\": none", "technique §7",
+                          "Equirectangular HDR environment for diffuse light, times the AO map.")),
+                tagged(Invalidates::Environment,
+                       number("environment_intensity", &Scene::environmentIntensity, atLeast(0),
+                              "—", "technique §7", "Scale of the environment's radiance.")),
+                tagged(
+                    Invalidates::Environment,
+                    number(
+                        "environment_rotation_deg", &Scene::environmentRotationDeg,
+                        closed(-360, 360), "degrees", "docs/environment.md",
+                        "Turns the environment about +Y (counter-clockwise seen from above); at 0 "
+                        "the image centre faces -Z.")),
+                tagged(Invalidates::Upload, array("objects", &Scene::objects, &objectSchema, 0,
+                                                  SIZE_MAX, "dermis", "The meshes to render.")),
             },
             {}};
         sc.fields[1].defaultText = "see keys below";
@@ -59,6 +68,13 @@ const Schema<Scene>& sceneSchema() {
                                         std::vector<SceneKeyDoc>& out) {
             describeSchema(materialSchema(), MaterialDesc{}, p + ".NAME", out);
         };
+        // Matched by name (materialChanges); a material added counts as Upload.
+        materials.invalidates = Invalidates::Upload;
+        materials.changes = [](const Scene& a, const Scene& b, Invalidates) {
+            Invalidates out = Invalidates::None;
+            for (const auto& [name, what] : materialChanges(a, b)) out |= what;
+            return out;
+        };
         sc.fields.push_back(std::move(materials));
         sc.fields.push_back(object("render", &Scene::render, &renderSchema, "dermis",
                                    "Output and technique switches."));
@@ -83,6 +99,22 @@ const Schema<Scene>& sceneSchema() {
         return sc;
     }();
     return s;
+}
+
+std::map<std::string, Invalidates> materialChanges(const Scene& a, const Scene& b) {
+    std::map<std::string, Invalidates> out;
+    for (const auto& [name, m] : b.materials) {
+        const auto it = a.materials.find(name);
+        const Invalidates what = it == a.materials.end()
+                                     ? Invalidates::Upload
+                                     : changesOf(materialSchema(), it->second, m);
+        if (any(what)) out[name] = what;
+    }
+    // A material dropped changes what the scene holds, not what its objects upload (they
+    // all name materials that are still there).
+    for (const auto& [name, m] : a.materials)
+        if (!b.materials.count(name)) out[name] = Invalidates::UvWork;
+    return out;
 }
 
 // ---------------------------------------------------------------------------------------

@@ -3,6 +3,9 @@
 // returns a function-local static built on first use (never a global object, so no table
 // depends on another file's static initialisation order). Defined one file per section in
 // this folder; sceneSchema() is the document's top level.
+#include <map>
+#include <string>
+
 #include "dermis/scene/SceneDesc.h"
 #include "schema/Schema.h"
 
@@ -25,5 +28,8 @@ const Schema<DetailDesc>& detailSchema();          // MaterialKeys.cpp
 const Schema<MaterialDesc>& materialSchema();      // MaterialKeys.cpp
 const Schema<RenderDesc>& renderSchema();          // RenderKeys.cpp
 const Schema<Scene>& sceneSchema();                // SceneSchema.cpp
+
+// The materials that differ from a to b, by name, with what their keys invalidate.
+std::map<std::string, Invalidates> materialChanges(const Scene& a, const Scene& b);
 
 }  // namespace dermis::scene_detail

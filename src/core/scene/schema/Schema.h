@@ -2,10 +2,10 @@
 // Internal to dermis_scene: the key-table machinery. The scene file's keys are one table
 // (parsing, validation and docs cannot drift apart). Each key is a Field: its name, its
 // documentation (type, unit, range, source, meaning) and how it is read, validated and
-// written. Parsing, the unknown-key check with its suggestions, sceneToJson(),
-// describeSceneKeys() and the table in docs/scene-format.md all come from these tables (one
-// file per section in core/scene/keys/); a test keeps the document equal to
-// describeSceneKeys(KeyListFormat::Markdown).
+// written, and what a change to it invalidates. Parsing, the unknown-key check with its
+// suggestions, sceneToJson(), describeSceneKeys(), scene::changesBetween() and the table in
+// docs/scene-format.md all come from these tables (one file per section in core/scene/keys/);
+// a test keeps the document equal to describeSceneKeys(KeyListFormat::Markdown).
 #include <fmt/format.h>
 
 #include <cstddef>
@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "dermis/base/Error.h"
+#include "dermis/scene/ChangeSet.h"
 #include "dermis/scene/SceneLoader.h"
 #include "dermis/scene/Suggest.h"
 #include "schema/ParseContext.h"
@@ -28,6 +29,7 @@
 namespace dermis::scene_detail {
 
 using json = nlohmann::json;
+using scene::Invalidates;
 
 // ---------------------------------------------------------------------------------------
 // Messages
@@ -164,6 +166,12 @@ struct Field {
     // For keys that hold objects: documents their keys under this one's path.
     std::function<void(const T& defaults, const std::string& path, std::vector<SceneKeyDoc>&)>
         describeChildren;
+    // What a change to this key invalidates (dermis/scene/ChangeSet.h). Conservative by
+    // default: anything not tagged otherwise reruns the view-independent passes.
+    Invalidates invalidates = Invalidates::UvWork;
+    // What differs from a to b under this key, given its tag: set by the factories (the
+    // member compared; objects and arrays recurse). Without it the written values compare.
+    std::function<Invalidates(const T& a, const T& b, Invalidates tag)> changes;
 };
 
 template <class T>
@@ -183,6 +191,13 @@ struct Schema {
         return names;
     }
 };
+
+// A field with its invalidation tag: tagged(Invalidates::View, vec3("eye", ...)).
+template <class T>
+Field<T> tagged(Invalidates what, Field<T> f) {
+    f.invalidates = what;
+    return f;
+}
 
 template <class T>
 Field<T> field(std::string key, std::string type, std::string unit, std::string range,
@@ -235,6 +250,32 @@ json writeObject(const Schema<T>& schema, const T& value, const WriteOptions& op
     return out;
 }
 
+// What differs from a to b under one key.
+template <class T>
+Invalidates fieldChanges(const Field<T>& f, const T& a, const T& b) {
+    if (f.changes) return f.changes(a, b, f.invalidates);
+    if (!f.write) return Invalidates::None;
+    // A hand-written key without a comparison: its written values (an alias that is not
+    // written back, such as specular.ior, holds nothing of its own).
+    return f.write(a, {}) == f.write(b, {}) ? Invalidates::None : f.invalidates;
+}
+
+// What differs from a to b, key by key (scene::changesBetween walks the document with it).
+template <class T>
+Invalidates changesOf(const Schema<T>& schema, const T& a, const T& b) {
+    Invalidates out = Invalidates::None;
+    for (const auto& f : schema.fields) out |= fieldChanges(f, a, b);
+    return out;
+}
+
+// The comparison of a key held in one member.
+template <class T, class M>
+std::function<Invalidates(const T&, const T&, Invalidates)> memberChanges(M T::*member) {
+    return [member](const T& a, const T& b, Invalidates tag) {
+        return a.*member == b.*member ? Invalidates::None : tag;
+    };
+}
+
 template <class T>
 void describeSchema(const Schema<T>& schema, const T& defaults, const std::string& prefix,
                     std::vector<SceneKeyDoc>& out) {
@@ -269,6 +310,7 @@ Field<T> number(std::string key, M T::*member, Range r, std::string unit, std::s
     f.write = [member](const T& o, const WriteOptions&) -> std::optional<json> {
         return jsonNumber(o.*member);
     };
+    f.changes = memberChanges<T>(member);
     return f;
 }
 
@@ -283,6 +325,7 @@ Field<T> integer(std::string key, int T::*member, Range r, std::string unit, std
     f.write = [member](const T& o, const WriteOptions&) -> std::optional<json> {
         return o.*member;
     };
+    f.changes = memberChanges<T>(member);
     return f;
 }
 
@@ -296,6 +339,7 @@ Field<T> boolean(std::string key, bool T::*member, std::string source, std::stri
     f.write = [member](const T& o, const WriteOptions&) -> std::optional<json> {
         return o.*member;
     };
+    f.changes = memberChanges<T>(member);
     return f;
 }
 
@@ -311,6 +355,7 @@ Field<T> vec3(std::string key, V T::*member, VecKind kind, std::string unit, std
     f.write = [member](const T& o, const WriteOptions&) -> std::optional<json> {
         return vecJson(o.*member);
     };
+    f.changes = memberChanges<T>(member);
     return f;
 }
 
@@ -325,6 +370,7 @@ Field<T> enumeration(std::string key, E T::*member, EnumTable<E> table, std::str
     f.write = [member, table](const T& o, const WriteOptions&) -> std::optional<json> {
         return enumName(table, o.*member);
     };
+    f.changes = memberChanges<T>(member);
     return f;
 }
 
@@ -339,6 +385,7 @@ Field<T> asset(std::string key, std::string T::*member, AssetRule rule, std::str
     f.write = [member](const T& o, const WriteOptions& w) -> std::optional<json> {
         return writeAsset(o.*member, w);
     };
+    f.changes = memberChanges<T>(member);
     return f;
 }
 
@@ -358,6 +405,9 @@ Field<T> object(std::string key, U T::*member, const Schema<U>& (*schema)(), std
     f.describeChildren = [member, schema](const T& d, const std::string& p,
                                           std::vector<SceneKeyDoc>& out) {
         describeSchema(schema(), d.*member, p, out);
+    };
+    f.changes = [member, schema](const T& a, const T& b, Invalidates) {
+        return changesOf(schema(), a.*member, b.*member);
     };
     return f;
 }
@@ -389,6 +439,14 @@ Field<T> array(std::string key, std::vector<U> T::*member, const Schema<U>& (*sc
     };
     f.describeChildren = [schema](const T&, const std::string& p, std::vector<SceneKeyDoc>& out) {
         describeSchema(schema(), U{}, p + "[]", out);
+    };
+    f.changes = [member, schema](const T& a, const T& b, Invalidates tag) {
+        const std::vector<U>& va = a.*member;
+        const std::vector<U>& vb = b.*member;
+        if (va.size() != vb.size()) return tag;
+        Invalidates out = Invalidates::None;
+        for (size_t i = 0; i < va.size(); ++i) out |= changesOf(schema(), va[i], vb[i]);
+        return out;
     };
     return f;
 }

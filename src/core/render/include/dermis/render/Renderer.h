@@ -44,6 +44,7 @@
 #include "dermis/render/resources/GpuScene.h"
 #include "dermis/render/resources/ShaderUniforms.h"
 #include "dermis/render/resources/Targets.h"
+#include "dermis/scene/ChangeSet.h"
 #include "dermis/scene/SceneAssets.h"
 #include "dermis/scene/SceneDesc.h"
 #include "dermis/scene/View.h"
@@ -125,13 +126,15 @@ public:
     uint64_t uvTargetBytes() const { return mUvTargetBytes; }
 
     // True when `a` and `b` differ at most in what only the composite and output passes
-    // read: the camera, render.width/height/view/exposure/tonemap/background. Shadow maps,
-    // irradiance and its blurs are view-independent (technique §1: the irradiance is
+    // read: the keys the key table tags View or Screen (the camera,
+    // render.width/height/view/exposure/tonemap/background; scene::changesBetween). Shadow
+    // maps, irradiance and its blurs are view-independent (technique §1: the irradiance is
     // gathered in texture space), so such a change needs none of them again.
     static bool isViewOnlyChange(const Scene& a, const Scene& b);
 
 private:
-    void apply(const Scene& old, bool first);
+    // Brings the GPU state up to mScene, redoing what `changes` invalidates.
+    void apply(const scene::ChangeSet& changes);
     void uploadScene();
     void allocateUvTargets();
     void checkView() const;
