@@ -44,6 +44,8 @@ dermis_test_suite(unit/asset unit dermis_asset dermis_io)
 # the fitparams fuzz target's inputs, beside the other readers' fuzz regressions.
 dermis_test_suite(unit/io unit dermis_io dermis_tools)
 dermis_test_suite(unit/scene unit dermis_scene)
+# The renderer's CPU side (the frame plan): pure functions, no GL context.
+dermis_test_suite(unit/render unit dermis_render)
 dermis_test_suite(unit/bake unit dermis_bake dermis_io)
 # The subcommands' CPU side: the gallery's rows, measures and page, the viewer's camera
 # moves and script parsing.

@@ -162,7 +162,8 @@ void Renderer::allocateUvTargets() {
     // the borders with seams = "dilate") and the blurred stretch chain (technique §3.4).
     deformObjects(false);
     for (size_t i = 0; i < mGpu.objects.size(); ++i)
-        for (size_t k = 0; k < mUv[i].lods.size(); ++k) runStretchChain(i, int(k));
+        for (size_t k = 0; k < mUv[i].lods.size(); ++k)
+            runStretchChain(i, int(k), StretchChain::Layout);
     glFinish();
     mLayoutMs =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -250,7 +251,8 @@ void Renderer::apply(const scene::ChangeSet& changes) {
             deformObjects(false);
             for (size_t i = 0; i < mGpu.objects.size(); ++i)
                 if (mDeform[i].rig && !mStretchFrozen)
-                    for (size_t k = 0; k < mUv[i].lods.size(); ++k) runStretchChain(i, int(k));
+                    for (size_t k = 0; k < mUv[i].lods.size(); ++k)
+                        runStretchChain(i, int(k), StretchChain::Layout);
         }
     }
 }
@@ -295,7 +297,8 @@ void Renderer::deformObjects(bool animatedOnly) {
     mDeformedTime = mTime;
 }
 
-void Renderer::runStretchChain(size_t i, int lod, bool layout) {
+void Renderer::runStretchChain(size_t i, int lod, StretchChain kind) {
+    const bool layout = kind == StretchChain::Layout;
     if (mUv[i].lods.empty()) return;
     UvTargets* uv = mUv[i].lods.at(lod).get();
     uv->stretchStale = false;
@@ -332,31 +335,24 @@ CameraMatrices Renderer::frameCamera() const {
     return cameraMatrices(mScene.camera, aspect, mGpu.boundsMinWorld, mGpu.boundsMaxWorld);
 }
 
-int Renderer::chooseLod(size_t i, const CameraDesc& camera) const {
-    const auto& lods = mUv.at(i).lods;
-    if (lods.size() <= 1) return 0;
-    // The pixel at the object's typical depth: the centre of its bounding sphere (inside
-    // the sphere, the full resolution).
-    const GpuObject& g = mGpu.objects[i];
-    const glm::vec3 centre = 0.5f * (g.boundsMinWorld + g.boundsMaxWorld);
-    const double radius = 0.5 * glm::length(g.boundsMaxWorld - g.boundsMinWorld);
-    const RenderDesc& r = mScene.render;
-    double worldPerPixel = 0.0;
-    if (camera.projection == Projection::Orthographic) {
-        worldPerPixel = double(camera.orthoHeight) / r.height;
-    } else {
-        const double distance = glm::length(camera.eye - centre);
-        if (!(distance > radius)) return 0;
-        worldPerPixel =
-            2.0 * distance * std::tan(0.5 * glm::radians(double(camera.fovYDeg))) / r.height;
+FrameObject Renderer::frameObject(size_t i) const {
+    const ObjectUv& o = mUv.at(i);
+    const GpuObject& g = mGpu.objects.at(i);
+    FrameObject f;
+    for (const auto& t : o.lods) {
+        f.lodSizes.push_back(t->sizeTexels);
+        f.lodStretchStale.push_back(t->stretchStale);
     }
-    // Texels per side that put lod_texels_per_pixel texels across one pixel, at the mean
-    // UV density (GpuObject::uvTexelsPerUnit: texels per scene unit of a 1-texel texture).
-    const double neededTexels = r.lodTexelsPerPixel / (worldPerPixel * g.uvTexelsPerUnit);
-    int best = 0;
-    for (size_t k = 1; k < lods.size(); ++k)
-        if (lods[k]->sizeTexels >= neededTexels * (1.0 - 1e-6)) best = int(k);
-    return best;
+    f.activeLod = o.active;
+    f.animated = mDeform.at(i).animated();
+    f.boundsMinWorld = g.boundsMinWorld;
+    f.boundsMaxWorld = g.boundsMaxWorld;
+    f.uvTexelsPerUnit = g.uvTexelsPerUnit;
+    return f;
+}
+
+int Renderer::chooseLod(size_t i, const CameraDesc& camera) const {
+    return dermis::chooseLod(frameObject(i), camera, mScene.render);
 }
 
 Renderer::CullStats Renderer::cullStats(size_t object) const {
@@ -375,31 +371,33 @@ void Renderer::render(PassTimer* timer) {
     if (timer) timer->newFrame();
     const RenderDesc& render = mScene.render;
     const CameraMatrices camera = frameCamera();
-    // UV-space views show whole textures: every texel, at full resolution.
     const bool uvView = mView.isUvSpace();
-    // Each diffusing object's LOD this frame (UV-space views: the full resolution).
-    std::vector<int> lods(mGpu.objects.size(), 0);
-    for (size_t i = 0; i < mGpu.objects.size(); ++i)
-        if (!uvView && !mUv[i].lods.empty()) lods[i] = chooseLod(i, mScene.camera);
+    std::vector<FrameObject> objects;
+    for (size_t i = 0; i < mGpu.objects.size(); ++i) objects.push_back(frameObject(i));
+    const FramePlan plan = planFrame(objects, {.camera = &mScene.camera,
+                                               .render = &render,
+                                               .uvView = uvView,
+                                               .uvDirty = mUvDirty,
+                                               .timeChanged = mTime != mDeformedTime,
+                                               .stretchFrozen = mStretchFrozen});
 
     // 0 Deforming meshes at the scene time, and their stretch chains (SPEC §1.2): the LOD in
     // use now; the others are redone when a later frame picks them.
-    if (mTime != mDeformedTime &&
-        std::any_of(mDeform.begin(), mDeform.end(), [](const auto& d) { return d.animated(); })) {
+    if (plan.deform) {
         {
             ScopedPassTime t(timer, "deform");
             deformObjects(true);
         }
-        if (!mStretchFrozen) {
+        if (plan.deformStretch) {
             ScopedPassTime t(timer, "stretch");
             for (size_t i = 0; i < mGpu.objects.size(); ++i) {
-                if (!mDeform[i].animated() || mUv[i].lods.empty()) continue;
-                for (auto& t : mUv[i].lods) t->stretchStale = true;
-                runStretchChain(i, lods[i], false);
+                if (!plan.objects[i].deformStretch) continue;
+                for (auto& set : mUv[i].lods) set->stretchStale = true;
+                runStretchChain(i, plan.objects[i].lod, StretchChain::PerFrame);
             }
         }
-        mUvDirty = true;  // the surface moved: shadows, irradiance and blurs are stale
     }
+    mUvDirty = plan.uvDirty;
 
     // 1 Shadows.
     FrameLighting lighting;
@@ -407,9 +405,8 @@ void Renderer::render(PassTimer* timer) {
     lighting.environmentSh = &mEnvironmentSh;
     const int shadowed = static_cast<int>(std::count_if(
         mScene.lights.begin(), mScene.lights.end(), [](const LightDesc& l) { return l.shadow; }));
-    const bool runUv = mUvDirty;
     if (shadowed > 0) {
-        if (runUv) {
+        if (plan.uvDirty) {
             ScopedPassTime t(timer, "shadow");  // with the translucent shadow maps when on
             mShadows.ensure(render.shadowSize, shadowed, render.transmission);
             mShadowViews = mShadowPass.run(mScene, mGpu, mShadows);
@@ -422,19 +419,17 @@ void Renderer::render(PassTimer* timer) {
         }
     }
 
-    // LOD: a new resolution for an object means its levels must be computed again there.
-    std::vector<char> runObject(mGpu.objects.size(), runUv ? 1 : 0);
+    // LOD: the plan's resolution per object (a new one reruns its levels), and a stretch
+    // chain a deforming mesh left stale there.
+    std::vector<char> runObject(mGpu.objects.size(), 0);
     for (size_t i = 0; i < mGpu.objects.size(); ++i) {
-        ObjectUv& o = mUv[i];
-        if (o.lods.empty()) continue;
-        const int lod = lods[i];
-        if (lod != o.active) {
-            o.active = lod;
-            runObject[i] = 1;
-        }
-        if (o.lods[size_t(lod)]->stretchStale) {
+        const ObjectPlan& p = plan.objects[i];
+        runObject[i] = p.runUv ? 1 : 0;
+        if (mUv[i].lods.empty()) continue;
+        mUv[i].active = p.lod;
+        if (p.staleStretch) {
             ScopedPassTime t(timer, "stretch");
-            runStretchChain(i, lod, false);
+            runStretchChain(i, p.lod, StretchChain::PerFrame);
         }
     }
 
@@ -446,22 +441,19 @@ void Renderer::render(PassTimer* timer) {
         return lighting.translucent && m.transmission > 0.0f &&
                !mUv[i].current()->plan.transmitTerms.empty();
     };
-    const bool cull = render.culling && !uvView;
-    bool anyDiffusing = false;
-    for (const auto& o : mUv) anyDiffusing = anyDiffusing || !o.lods.empty();
-    if (cull && anyDiffusing) {
+    if (plan.cull) {
         ScopedPassTime t(timer, "visibility");
         mVisibility.depthPrepass(mGpu, camera, mScreen);
         for (size_t i = 0; i < mGpu.objects.size(); ++i) {
             UvTargets* uv = mUv[i].current();
-            if (!uv) continue;
+            if (!uv || !plan.objects[i].cull) continue;
             mVisibility.mark(mGpu.objects[i], int(i + 1), lighting, camera, transmits(i), *uv,
                              mScreen);
             mVisibility.dilate(*uv, false);
         }
         for (size_t i = 0; i < mGpu.objects.size(); ++i) {
             UvTargets* uv = mUv[i].current();
-            if (!uv || runObject[i] || uv->computedAll) continue;
+            if (!uv || !plan.objects[i].cull || runObject[i] || uv->computedAll) continue;
             if (mVisibility.missingTiles(*uv) == 0) continue;
             runObject[i] = 1;
             // With a guard band of 1/16 of the texture, so the next few frames of a camera
@@ -490,7 +482,7 @@ void Renderer::render(PassTimer* timer) {
                 if (l.type == LightType::Directional) typical += 0.5f * l.color * l.intensity;
             const glm::vec3 clear =
                 typical * glm::pow(gpuMaterial.meanAlbedo, glm::vec3(material.mix));
-            if (cull)
+            if (plan.objects[i].cull)
                 mVisibility.writeStencil(*uv);
             else
                 mVisibility.writeStencilAll(*uv);
@@ -516,7 +508,7 @@ void Renderer::render(PassTimer* timer) {
     // it exists).
     {
         ScopedPassTime t(timer, "composite");
-        if (uvView) {
+        if (plan.uvView) {
             const UvTargets& uv = *mUv[0].lods[0];
             if (mView.kind == View::Kind::Stretch) {
                 // Raw texels/mm in the EXR; scaled so the mean shows mid-grey in the PNG.

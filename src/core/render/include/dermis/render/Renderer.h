@@ -5,13 +5,17 @@
 //                       deforming meshes posed (DeformPass), and, once per layout:
 //                       StretchPass → [SeamDilatePass] → BlurChainPass::runStretchChain
 //                       (coverage, stretch levels)
+//   plan (planFrame)    CPU only, before any pass: per object its LOD, whether its stretch
+//                       chain and UV-space passes rerun, whether culling applies
+//                       (FramePlan.h); the passes below read it
 //   0 DeformPass        animated meshes only, when the scene time changed: skinned and
 //     + stretch chain   morphed vertices for every later pass, then the stretch chain again
 //                       (SPEC §1.2: a deforming mesh's stretch is recomputed each frame)
 //   1 ShadowPass        light-space depth per shadowed light; with transmission,
 //     TranslucencyPass  the translucent shadow map in the same draw (light-facing point's
 //                       distance, uv, normal) and the nearest exits
-//     LOD               per object the UV targets' resolution from its size on screen
+//     LOD               per object the UV targets' resolution from its size on screen (the
+//                       plan's), and a stretch chain a deforming mesh left stale there
 //     VisibilityPass    (render.culling) the UV tiles this view reads, dilated by the blur
 //                       chain's reach → a stencil the irradiance and blur draws test
 //   2 IrradiancePass    mesh rasterised at its UVs → irradiance level 0 (alpha: thickness)
@@ -31,6 +35,7 @@
 #include "dermis/asset/Image.h"
 #include "dermis/gl/ShaderLibrary.h"
 #include "dermis/render/Deformation.h"
+#include "dermis/render/FramePlan.h"
 #include "dermis/render/PassTimer.h"
 #include "dermis/render/passes/BlurChainPass.h"
 #include "dermis/render/passes/CompositePass.h"
@@ -142,11 +147,17 @@ private:
     UvPlan planFor(const GpuObject& object, int sizeTexels) const;
     // Deformation (Deformation.h): resolve the scene's keys against the rigs, deform to
     // mTime (all rigged objects, or only the animated ones), recompute one stretch chain
-    // (with `layout`, also its coverage, nearest-covered map and mean: StretchPass::run,
-    // then the culling's tile reach and the blur chain's interior split).
+    // (StretchChain::Layout: also its coverage, nearest-covered map and mean:
+    // StretchPass::run, then the culling's tile reach and the blur chain's interior split).
     void resolveDeformations();
     void deformObjects(bool animatedOnly);
-    void runStretchChain(size_t object, int lod, bool layout = true);
+    enum class StretchChain {
+        Layout,    // once per layout: also the coverage, readbacks, cull reach, interior split
+        PerFrame,  // a deforming mesh's chain: the masked kernel everywhere, no readback
+    };
+    void runStretchChain(size_t object, int lod, StretchChain kind);
+    // What planFrame needs of object i (its UV target sets, bounds, animation).
+    FrameObject frameObject(size_t object) const;
     CameraMatrices frameCamera() const;
 
     Scene mScene;
