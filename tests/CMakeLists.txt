@@ -5,18 +5,23 @@ include(GoogleTest)
 #   unit   no GL context         gpu   EGL on llvmpipe vs CPU references
 #   golden scene → image → diff  cli   the dermis executable's exit codes and messages
 set(DERMIS_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
-# A suite is tests/<label>/<area>/*.cpp (or tests/<label>/*.cpp); `libs` are the
+# A suite is tests/<folder>/**/*.cpp (tests/unit/<area>, tests/gpu/{gl,passes,frame}, ...),
+# one executable, dermis_<folder>_tests (dermis_<EXECUTABLE>_tests if given); `libs` are the
 # libraries it needs, so a unit suite for physics builds without GL.
 function(dermis_test_suite name label)
-    set(libs ${ARGN})
+    cmake_parse_arguments(PARSE_ARGV 2 suite "" "EXECUTABLE" "")
+    set(libs ${suite_UNPARSED_ARGUMENTS})
     if(NOT libs)
         set(libs dermis_core dermis_platform)
     endif()
-    file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp")
+    file(GLOB_RECURSE sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp")
     if(NOT sources)
         return()
     endif()
     string(REPLACE "/" "_" name "${name}")
+    if(suite_EXECUTABLE)
+        set(name "${suite_EXECUTABLE}")
+    endif()
     add_executable(dermis_${name}_tests ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/TestSupport.cpp)
     target_include_directories(dermis_${name}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_link_libraries(dermis_${name}_tests PRIVATE ${libs} GTest::gtest_main
@@ -40,14 +45,19 @@ endfunction()
 dermis_test_suite(unit/physics unit dermis_physics)
 # MikkTSpace and the rig are checked on meshes the glTF reader loads (dermis_io).
 dermis_test_suite(unit/asset unit dermis_asset dermis_io)
-# FuzzRegression.FitParamsInputsParseOrThrowError runs the `fit --params` parser (tools) on
-# the fitparams fuzz target's inputs, beside the other readers' fuzz regressions.
-dermis_test_suite(unit/io unit dermis_io dermis_tools)
+dermis_test_suite(unit/io unit dermis_io)
 dermis_test_suite(unit/scene unit dermis_scene)
 dermis_test_suite(unit/bake unit dermis_bake dermis_io)
 # The subcommands' CPU side: the gallery's rows, measures and page, the viewer's camera
 # moves and script parsing.
 dermis_test_suite(unit/tools unit dermis_tools)
+# Hostile input, one file per reader of outside data (files, meshes, images, scenes, the
+# `fit` parameters): the hand-made inputs with the message each must give, and the fuzz
+# targets' corpus and regression inputs. Label unit (no GL); named dermis_unit_hostile_tests
+# so scripts/test-sanitize, which builds the dermis_unit_*_tests targets, runs it.
+dermis_test_suite(hostile unit EXECUTABLE unit_hostile dermis_io dermis_scene dermis_tools)
+# gl/ the GL layer; passes/ one file per pass against its CPU reference; frame/ whole
+# frames: invalidation, culling, deformation, setScene, the colour contract, GL hygiene.
 dermis_test_suite(gpu gpu)
 dermis_test_suite(golden golden)
 dermis_test_suite(cli cli)

@@ -59,7 +59,7 @@ inline std::filesystem::path writeInput(const char* name, const uint8_t* data, s
 
 // The name the image8 target gives an input: input.img when it starts with a PNG, JPEG or
 // BMP signature, else input.tga (loadImage8 knows TGA by its extension alone).
-// tests/unit/io/FuzzRegressionTest.cpp names its inputs the same way.
+// tests/hostile/ImageReaderTest.cpp names its inputs the same way.
 inline const char* image8Name(const uint8_t* data, size_t size) {
     auto startsWith = [&](std::initializer_list<uint8_t> magic) {
         return size >= magic.size() && std::equal(magic.begin(), magic.end(), data);

@@ -1,22 +1,18 @@
-// Hostile files at the loader level: every one must end in a dermis::Error whose message is
-// one line that names the file and the problem, fast and without allocating what the file
-// merely claims. The inputs are made here, small; a claim of 2^28 vertices is a 600-byte
-// glTF whose accessor says so.
+// Hostile meshes (io::loadMesh: glTF, GLB, OBJ): every one must end in a dermis::Error
+// whose message is one line that names the file and the problem, fast and without
+// allocating what the file merely claims. The inputs are made here, small; a claim of 2^28
+// vertices is a 600-byte glTF whose accessor says so. Then the gltf, glb and obj fuzz
+// targets' inputs: each loads or ends in a dermis::Error.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
-#include <chrono>
-#include <cstring>
 #include <fstream>
 #include <string>
 #include <vector>
 
 #include "dermis/base/Error.h"
-#include "dermis/base/FileIo.h"
-#include "dermis/io/image/ImageFile.h"
 #include "dermis/io/mesh/MeshLoader.h"
+#include "hostile/HostileSupport.h"
 #include "support/TestSupport.h"
 
 using namespace dermis;
@@ -26,6 +22,9 @@ namespace fs = std::filesystem;
 using dermis::test::base64;
 using dermis::test::thrownMessage;
 using dermis::test::writeText;
+using dermis::test::hostile::expectLoadsOrError;
+using dermis::test::hostile::expectOneLine;
+using dermis::test::hostile::secondsOf;
 
 namespace {
 
@@ -81,102 +80,7 @@ struct Triangle {
             data.size(), uri);
     }
 };
-
-void expectOneLine(const std::string& message) {
-    EXPECT_FALSE(message.empty()) << "expected an Error";
-    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
-    EXPECT_EQ(message.find('\r'), std::string::npos) << message;
-}
-
-double secondsOf(const std::function<void()>& f) {
-    const auto start = std::chrono::steady_clock::now();
-    f();
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
 }  // namespace
-
-// ---- files that are not regular, or too large ----------------------------------------
-
-TEST(HostileFiles, DevicesAndFifosAreRefusedBeforeReading) {
-    const fs::path dir = dermis::test::scratchDir("HostileDevices");
-    std::string m;
-    const double s = secondsOf([&] { m = thrownMessage([] { readFileBytes("/dev/zero"); }); });
-    EXPECT_NE(m.find("/dev/zero: is not a regular file"), std::string::npos) << m;
-    EXPECT_LT(s, 1.0);
-    ASSERT_EQ(::mkfifo((dir / "pipe.obj").c_str(), 0600), 0);
-    m = thrownMessage([&] { loadMesh(dir / "pipe.obj"); });  // must not block on the open
-    EXPECT_NE(m.find("pipe.obj: is not a regular file"), std::string::npos) << m;
-    fs::create_symlink("/dev/zero", dir / "zero.obj");
-    m = thrownMessage([&] { loadMesh(dir / "zero.obj"); });
-    EXPECT_NE(m.find("zero.obj: is not a regular file"), std::string::npos) << m;
-    fs::create_directory(dir / "folder.png");
-    m = thrownMessage([&] { loadImage8(dir / "folder.png"); });
-    EXPECT_NE(m.find("folder.png: is a folder"), std::string::npos) << m;
-}
-
-TEST(HostileFiles, SizeLimitIsCheckedBeforeReading) {
-    const fs::path dir = dermis::test::scratchDir("HostileSize");
-    // A sparse file: 257 MiB by its size, no blocks on disk.
-    const fs::path big = dir / "big.json";
-    writeText(big, "{}");
-    fs::resize_file(big, kMaxDocumentFileBytes + (uint64_t(1) << 20));
-    std::string m;
-    const double s =
-        secondsOf([&] { m = thrownMessage([&] { readFileBytes(big, kMaxDocumentFileBytes); }); });
-    EXPECT_NE(m.find("big.json: file is too large"), std::string::npos) << m;
-    EXPECT_NE(m.find("256 MiB"), std::string::npos) << m;
-    EXPECT_LT(s, 1.0);
-    writeText(dir / "small.bin", std::string(100, 'x'));
-    EXPECT_EQ(readFileBytes(dir / "small.bin", 100).size(), 100u);
-    m = thrownMessage([&] { readFileBytes(dir / "small.bin", 99); });
-    EXPECT_NE(m.find("small.bin: file is too large (100 bytes; the limit is 99 bytes)"),
-              std::string::npos)
-        << m;
-}
-
-// ---- atomic writes -------------------------------------------------------------------
-
-TEST(HostileWrites, LongNamesSymlinksAndFullDevices) {
-    const fs::path dir = dermis::test::scratchDir("HostileWrites");
-    const std::vector<uint8_t> bytes{1, 2, 3};
-    // A legal 244-byte name: the temporary must not add a suffix past NAME_MAX (255).
-    const fs::path longName = dir / (std::string(240, 'a') + ".png");
-    ASSERT_EQ(longName.filename().string().size(), 244u);
-    EXPECT_EQ(thrownMessage([&] { writeFileAtomic(longName, bytes); }), "");
-    EXPECT_EQ(readFileBytes(longName), bytes);
-
-    // A link to a regular file: the file is replaced, the link kept.
-    writeText(dir / "target.json", "old");
-    fs::create_symlink("target.json", dir / "link.json");
-    EXPECT_EQ(thrownMessage([&] { writeFileAtomic(dir / "link.json", bytes); }), "");
-    EXPECT_TRUE(fs::is_symlink(dir / "link.json"));
-    EXPECT_EQ(readFileBytes(dir / "target.json"), bytes);
-
-    // A link to /dev/full: ENOSPC is an error, the link stays a link.
-    fs::create_symlink("/dev/full", dir / "full.png");
-    const std::string m = thrownMessage([&] { writeFileAtomic(dir / "full.png", bytes); });
-    EXPECT_NE(m.find("full.png: cannot write (No space left on device)"), std::string::npos) << m;
-    EXPECT_TRUE(fs::is_symlink(dir / "full.png"));
-
-    // No temporaries left behind.
-    size_t entries = 0;
-    for (const auto& e : fs::directory_iterator(dir)) {
-        ++entries;
-        EXPECT_NE(e.path().filename().string().rfind(".dermis-", 0), 0u) << e.path();
-    }
-    EXPECT_EQ(entries, 4u);
-}
-
-TEST(HostileWrites, NewFilesGetTheUsualMode) {
-    const fs::path dir = dermis::test::scratchDir("HostileWriteMode");
-    const mode_t mask = ::umask(022);
-    writeFileAtomic(dir / "out.bin", std::vector<uint8_t>{7});
-    ::umask(mask);
-    struct stat st {};
-    ASSERT_EQ(::stat((dir / "out.bin").c_str(), &st), 0);
-    EXPECT_EQ(st.st_mode & 0777, 0644u);  // not mkstemp's 0600
-}
 
 // ---- glTF ----------------------------------------------------------------------------
 
@@ -364,4 +268,18 @@ TEST(HostileObj, FileNameWithANewlineStaysOneLine) {
     const std::string m = thrownMessage([&] { loadMesh(file); });
     expectOneLine(m);
     EXPECT_NE(m.find("two\\nlines.obj: mesh has no TEXCOORD_0"), std::string::npos) << m;
+}
+
+// ---- the fuzz targets' inputs ----------------------------------------------------------
+
+TEST(FuzzRegression, GltfInputsLoadOrThrowError) {
+    expectLoadsOrError("gltf", "input.gltf", [](const fs::path& p, size_t) { io::loadMesh(p); });
+}
+
+TEST(FuzzRegression, GlbInputsLoadOrThrowError) {
+    expectLoadsOrError("glb", "input.glb", [](const fs::path& p, size_t) { io::loadMesh(p); });
+}
+
+TEST(FuzzRegression, ObjInputsLoadOrThrowError) {
+    expectLoadsOrError("obj", "input.obj", [](const fs::path& p, size_t) { io::loadMesh(p); });
 }
