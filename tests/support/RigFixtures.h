@@ -1,6 +1,6 @@
 #pragma once
 // The deforming-mesh fixtures, written as small .gltf files by the tests that use them
-// (unit/scene/RigTest.cpp, gpu/DeformTest.cpp):
+// (unit/scene/RigTest.cpp, gpu/passes/DeformPassTest.cpp, gpu/frame/DeformationTest.cpp):
 //   bent cylinder  radius 0.25, y in [0, 2], skinned to joints j0 (origin) and j1 (y = 1,
 //                  child of j0); j1's weight rises smoothly from 0 at y = 0.8 to 1 at y = 1.2.
 //                  Animation "bend": j1 rotates 0 → 90° about +Z over 1 s (LINEAR).

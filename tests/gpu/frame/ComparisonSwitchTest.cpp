@@ -7,6 +7,7 @@
 
 namespace dermis::test {
 namespace {
+using ComparisonSwitch = GpuTest;
 
 // Standard deviation of the luma (linear radiance) of an image.
 double lumaDeviation(const io::ImageF& img) {
@@ -30,7 +31,7 @@ io::ImageF renderRadiance(const nlohmann::json& doc, gl::ShaderLibrary& lib) {
 
 // Averaging per-tile normals flattens the bumps (the talk's counter-example), summing the
 // heights keeps them: under a grazing light the shading varies less with "normals".
-TEST_F(GpuTest, AveragedDetailNormalsFlattenTheBumpsSummedHeightsKeep) {
+TEST_F(ComparisonSwitch, AveragedDetailNormalsFlattenTheBumpsSummedHeightsKeep) {
     nlohmann::json doc = flatPlaneScene(64, 128);
     doc["lights"][0]["to_light"] = {1.0, 0.0, 0.5};
     auto& detail = doc["materials"]["skin"]["detail"];
@@ -59,7 +60,7 @@ TEST_F(GpuTest, AveragedDetailNormalsFlattenTheBumpsSummedHeightsKeep) {
 
 // On a plane the stretch is the same everywhere, so its blurred levels equal the raw one
 // and the switch changes nothing; on a sphere (stretch varies with latitude) it does.
-TEST_F(GpuTest, RawStretchPerLevelMattersOnlyWhereTheStretchVaries) {
+TEST_F(ComparisonSwitch, RawStretchPerLevelMattersOnlyWhereTheStretchVaries) {
     nlohmann::json doc = flatPlaneScene(48, 128);
     doc["materials"]["skin"]["profile"] = "gpu-gems-3";
     doc["materials"]["skin"]["albedo"] = {0.8, 0.5, 0.4};

@@ -1,16 +1,21 @@
-// Surface reflection on llvmpipe against the CPU formulas (issue 4 §9): KSK specular of a
-// flat plane at several light/view angles, the Beckmann LUT path against the analytic
-// one, and energy conservation darkening the diffuse at grazing angles.
+// Surface reflection (CompositePass) on llvmpipe against the CPU formulas: KSK specular of
+// a flat plane at several light/view angles, the Beckmann LUT path against the analytic
+// one, energy conservation darkening the diffuse at grazing angles, the environment's
+// irradiance against the CPU projection, the rim light, and every specular lobe the keys
+// accept contributing.
+
 #include <cmath>
 #include <numbers>
 
-#include "GpuFixture.h"
 #include "dermis/physics/Brdf.h"
 #include "dermis/physics/Luts.h"
 #include "dermis/physics/SphericalHarmonics.h"
+#include "dermis/shaders/limits.h"
+#include "gpu/GpuFixture.h"
 
 using namespace dermis;
 using dermis::test::GpuTest;
+using Composite = GpuTest;
 
 namespace {
 
@@ -41,7 +46,7 @@ glm::vec3 centreRadiance(gl::ShaderLibrary& lib, double lightDeg, double viewDeg
 
 }  // namespace
 
-TEST_F(GpuTest, KskSpecularMatchesTheFormula) {
+TEST_F(Composite, KskSpecularMatchesTheFormula) {
     const double rhoS = 0.18, m = 0.3, f0 = 0.02778;
     const nlohmann::json spec = {{"model", "ksk"},
                                  {"rho_s", rhoS},
@@ -66,7 +71,7 @@ TEST_F(GpuTest, KskSpecularMatchesTheFormula) {
     std::printf("[ measure  ] KSK on llvmpipe vs CPU: max relative error %.5f\n", worst);
 }
 
-TEST_F(GpuTest, BeckmannLutAgreesWithAnalyticAwayFromThePeak) {
+TEST_F(Composite, BeckmannLutAgreesWithAnalyticAwayFromThePeak) {
     // Off the peak (N·H < 1 − 1/512) the 512² table's bilinear error is ≤ 3 % (LutsTest).
     double worst = 0.0;
     for (double m : {0.15, 0.3}) {
@@ -88,7 +93,7 @@ TEST_F(GpuTest, BeckmannLutAgreesWithAnalyticAwayFromThePeak) {
                 worst);
 }
 
-TEST_F(GpuTest, EnergyConservationDarkensGrazingDiffuse) {
+TEST_F(Composite, EnergyConservationDarkensGrazingDiffuse) {
     const double rhoS = 0.3, m = 0.3, f0 = 0.02778;
     const nlohmann::json spec = {{"model", "ksk"},
                                  {"rho_s", rhoS},
@@ -114,7 +119,7 @@ TEST_F(GpuTest, EnergyConservationDarkensGrazingDiffuse) {
     }
 }
 
-TEST_F(GpuTest, EnvironmentIrradianceMatchesTheCpuProjection) {
+TEST_F(Composite, EnvironmentIrradianceMatchesTheCpuProjection) {
     const auto assets = test::findAssetDir("hdri/venice_sunset_1k.hdr");
     if (!assets) GTEST_SKIP() << "HDR environments not found on DERMIS_ASSET_PATH";
     const auto hdr = *assets / "hdri/venice_sunset_1k.hdr";
@@ -139,7 +144,7 @@ TEST_F(GpuTest, EnvironmentIrradianceMatchesTheCpuProjection) {
                 expected.z);
 }
 
-TEST_F(GpuTest, RimLightFollowsOneMinusNdotVToThePower) {
+TEST_F(Composite, RimLightFollowsOneMinusNdotVToThePower) {
     for (double viewDeg : {0.0, 45.0, 70.0}) {
         auto doc = test::flatPlaneScene(8, 32);
         doc["lights"] = nlohmann::json::array();
@@ -155,4 +160,30 @@ TEST_F(GpuTest, RimLightFollowsOneMinusNdotVToThePower) {
             2.0 * std::pow(1.0 - std::cos(viewDeg * std::numbers::pi / 180), 2.0);
         EXPECT_NEAR(img.pixels[i], expected, 2e-3 * expected + 1e-5) << viewDeg;
     }
+}
+
+// Lobes beyond the fourth used to be dropped: with all the weight in lobes
+// kMaxSpecularLobes − 3 … kMaxSpecularLobes, the specular equals that of the same lobes
+// listed first.
+TEST_F(Composite, AllSpecularLobesContribute) {
+    auto render = [&](bool weightInLastLobes) {
+        auto doc = test::flatPlaneScene(32, 64);
+        doc["lights"][0]["to_light"] = {0.3, 0.2, 1.0};
+        nlohmann::json lobes = nlohmann::json::array();
+        for (int j = 0; j < kMaxSpecularLobes; ++j) {
+            const bool carries = weightInLastLobes ? j >= kMaxSpecularLobes - 4 : j < 4;
+            const int k = weightInLastLobes ? j - (kMaxSpecularLobes - 4) : j;
+            lobes.push_back(
+                {{"weight", carries ? 0.25 : 0.0}, {"roughness", carries ? 0.2 + 0.1 * k : 0.5}});
+        }
+        doc["materials"]["skin"]["specular"] = {{"model", "ksk"}, {"lobes", lobes}};
+        doc["render"]["view"] = "specular";
+        Renderer r(parseScene(doc, {}), library());
+        r.render();
+        return r.readRadiance();
+    };
+    const io::ImageF last = render(true), first = render(false);
+    const size_t centre = (size_t(16) * last.width + 16) * 4;
+    EXPECT_GT(first.pixels[centre], 1e-3f);
+    EXPECT_NEAR(last.pixels[centre], first.pixels[centre], 1e-4f);
 }

@@ -1,6 +1,7 @@
-// Hardening (issue 14): a full render raises no GL error or high/medium debug message for
-// any shipped scene and view, and a renderer that re-renders and re-sets scenes keeps a
-// constant number of live GL objects and constant host memory.
+// GL hygiene over whole frames: a full render raises no GL error or high/medium debug
+// message for any shipped scene and view, and a renderer that re-renders and re-sets
+// scenes keeps a constant number of live GL objects and constant host memory.
+
 #include <fmt/format.h>
 #include <unistd.h>
 
@@ -8,12 +9,13 @@
 #include <fstream>
 #include <set>
 
-#include "GpuFixture.h"
 #include "dermis/base/Error.h"
 #include "dermis/gl/Object.h"
+#include "gpu/GpuFixture.h"
 
 using namespace dermis;
 using dermis::test::GpuTest;
+using GlHygiene = GpuTest;
 
 namespace {
 
@@ -71,7 +73,7 @@ long residentKiB() {
 
 }  // namespace
 
-TEST_F(GpuTest, DebugCounterSeesErrors) {
+TEST_F(GlHygiene, DebugCounterSeesErrors) {
     // The counter itself can fail: an invalid enum is reported as a high-severity error.
     DebugCounter counter;
     glEnable(GL_INVALID_ENUM);
@@ -79,7 +81,7 @@ TEST_F(GpuTest, DebugCounterSeesErrors) {
     glGetError();
 }
 
-TEST_F(GpuTest, EveryShippedSceneAndViewRendersWithoutGlErrors) {
+TEST_F(GlHygiene, EveryShippedSceneAndViewRendersWithoutGlErrors) {
     const std::vector<std::string> small = {"render.width=48", "render.height=48",
                                             "render.irradiance_size=128", "render.shadow_size=256"};
     std::set<std::string> rendered, skipped;
@@ -123,7 +125,7 @@ TEST_F(GpuTest, EveryShippedSceneAndViewRendersWithoutGlErrors) {
     EXPECT_FALSE(rendered.empty());
 }
 
-TEST_F(GpuTest, RepeatedRenderAndSetSceneLeakNothing) {
+TEST_F(GlHygiene, RepeatedRenderAndSetSceneLeakNothing) {
     auto doc = test::flatPlaneScene(16, 32);
     doc["materials"]["skin"]["profile"] = "gpu-gems-3";
     doc["lights"][0]["shadow"] = true;

@@ -10,6 +10,7 @@ namespace dermis {
 namespace {
 
 using test::GpuTest;
+using Invalidation = GpuTest;
 
 nlohmann::json shadowedScene() {
     auto doc = test::flatPlaneScene(16, 32);
@@ -76,7 +77,7 @@ INSTANTIATE_TEST_SUITE_P(
                       ViewEdit{"ambient", "/ambient", {0.1, 0.1, 0.1}, false}),
     [](const auto& param) { return std::string(param.param.name); });
 
-TEST_F(GpuTest, InvalidateForcesAFullFrame) {
+TEST_F(Invalidation, InvalidateForcesAFullFrame) {
     Renderer r(parseScene(shadowedScene(), {}), library());
     PassTimer timer;
     r.render(&timer);
@@ -96,7 +97,7 @@ namespace {
 
 // The viewer's ring mode: times come back a few frames later without a wait (or, where
 // timer queries read 0, from the CPU fallback), while ran() is always this frame's.
-TEST_F(GpuTest, RingTimerReportsEveryPassOfAnEarlierFrame) {
+TEST_F(Invalidation, RingTimerReportsEveryPassOfAnEarlierFrame) {
     Renderer r(parseScene(shadowedScene(), {}), library());
     PassTimer timer(PassTimer::Mode::Ring);
     for (int i = 0; i < 2 * PassTimer::kRingFrames; ++i) {

@@ -2,15 +2,16 @@
 #include <fstream>
 #include <type_traits>
 
-#include "GpuFixture.h"
 #include "dermis/base/Error.h"
 #include "dermis/gl/Buffer.h"
 #include "dermis/gl/Framebuffer.h"
 #include "dermis/gl/Program.h"
 #include "dermis/gl/Texture.h"
+#include "gpu/GpuFixture.h"
 
 using namespace dermis;
 using dermis::test::GpuTest;
+using GlLayer = GpuTest;
 
 static_assert(!std::is_copy_constructible_v<gl::Texture> &&
               !std::is_copy_assignable_v<gl::Texture>);
@@ -18,7 +19,7 @@ static_assert(std::is_nothrow_move_constructible_v<gl::Texture> &&
               std::is_nothrow_move_assignable_v<gl::Buffer>);
 static_assert(!std::is_copy_constructible_v<gl::Program>);
 
-TEST_F(GpuTest, MoveTransfersOwnershipAndDestructionDeletes) {
+TEST_F(GlLayer, MoveTransfersOwnershipAndDestructionDeletes) {
     GLuint id = 0;
     {
         gl::Texture a({.internalFormat = GL_RGBA8, .width = 4, .height = 4}, "move test");
@@ -49,7 +50,7 @@ TEST_F(GpuTest, MoveTransfersOwnershipAndDestructionDeletes) {
     glDeleteBuffers(1, &released);
 }
 
-TEST_F(GpuTest, ObjectsCarryDebugLabels) {
+TEST_F(GlLayer, ObjectsCarryDebugLabels) {
     gl::Texture t({.internalFormat = GL_R8, .width = 2, .height = 2}, "irradiance 0");
     char label[64] = {};
     GLsizei length = 0;
@@ -57,7 +58,7 @@ TEST_F(GpuTest, ObjectsCarryDebugLabels) {
     EXPECT_STREQ(label, "irradiance 0");
 }
 
-TEST_F(GpuTest, EveryEmbeddedProgramCompilesAndLinks) {
+TEST_F(GlLayer, EveryEmbeddedProgramCompilesAndLinks) {
     // Each pass builds its programs in its constructor; a Renderer builds them all.
     auto doc = test::flatPlaneScene(8, 32);
     doc["lights"][0]["shadow"] = true;
@@ -71,7 +72,7 @@ TEST_F(GpuTest, EveryEmbeddedProgramCompilesAndLinks) {
     for (const auto& s : gl::embeddedShaders()) EXPECT_NO_THROW(library().expand(s.path)) << s.path;
 }
 
-TEST_F(GpuTest, ShaderErrorsNameTheFileAndLine) {
+TEST_F(GlLayer, ShaderErrorsNameTheFileAndLine) {
     gl::ShaderLibrary lib;  // embedded only
     const auto expanded = lib.expand("composite/composite.frag");
     EXPECT_NE(expanded.text.find("#line 100001"), std::string::npos);  // the first include: file 1
@@ -82,7 +83,7 @@ TEST_F(GpuTest, ShaderErrorsNameTheFileAndLine) {
     EXPECT_NE(annotated.find(expanded.files[2] + "(3) : error z"), std::string::npos) << annotated;
 }
 
-TEST_F(GpuTest, CompileErrorThrowsWithFileNameAndDriverLog) {
+TEST_F(GlLayer, CompileErrorThrowsWithFileNameAndDriverLog) {
     const auto dir = test::scratchDir("BrokenShader");
     std::filesystem::create_directories(dir / "blur");
     std::ofstream(dir / "blur" / "separable.frag")
@@ -101,7 +102,7 @@ TEST_F(GpuTest, CompileErrorThrowsWithFileNameAndDriverLog) {
     }
 }
 
-TEST_F(GpuTest, CompileErrorInAnIncludeNamesTheIncludedFile) {
+TEST_F(GlLayer, CompileErrorInAnIncludeNamesTheIncludedFile) {
     const auto dir = test::scratchDir("BrokenInclude");
     std::filesystem::create_directories(dir / "common");
     {
@@ -122,7 +123,7 @@ TEST_F(GpuTest, CompileErrorInAnIncludeNamesTheIncludedFile) {
     }
 }
 
-TEST_F(GpuTest, FramebufferIsCheckedWhenBuiltAndRefusesFeedback) {
+TEST_F(GlLayer, FramebufferIsCheckedWhenBuiltAndRefusesFeedback) {
     gl::Texture colour({.internalFormat = GL_RGBA16F, .width = 8, .height = 8}, "colour");
     gl::Texture other({.internalFormat = GL_RGBA16F, .width = 8, .height = 8}, "other");
     gl::Framebuffer fb({{GL_COLOR_ATTACHMENT0, &colour}}, "test target");
@@ -140,7 +141,7 @@ TEST_F(GpuTest, FramebufferIsCheckedWhenBuiltAndRefusesFeedback) {
     glGetError();  // the incomplete attachment may leave an error behind
 }
 
-TEST_F(GpuTest, UnknownUniformNameIsAnErrorUnderStrictChecks) {
+TEST_F(GlLayer, UnknownUniformNameIsAnErrorUnderStrictChecks) {
     ASSERT_TRUE(gl::strictUniformChecks())
         << "the GPU tests run with strict uniform checks (GpuFixture.h)";
     gl::Program p(
@@ -154,70 +155,4 @@ TEST_F(GpuTest, UnknownUniformNameIsAnErrorUnderStrictChecks) {
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find("uExposureScael"), std::string::npos) << e.what();
     }
-}
-
-// Renderer::setScene re-uploads or reallocates only what changed; each path must render
-// what a renderer built from the edited scene renders, and must not rebuild more than it needs.
-struct SceneEdit {
-    const char* name;
-    const char* key;  // JSON pointer into the scene document
-    nlohmann::json value;
-    bool keepsUvTargets;  // the UV targets (and so the stretch chain) survive the edit
-    bool keepsScreenTargets;
-};
-
-class SetScenePath : public GpuTest, public ::testing::WithParamInterface<SceneEdit> {};
-
-TEST_P(SetScenePath, MatchesAFreshRenderer) {
-    const SceneEdit& e = GetParam();
-    auto doc = test::flatPlaneScene(16, 32);
-    doc["materials"]["skin"]["profile"] = "gpu-gems-3";
-    Renderer edited(parseScene(doc, {}), library());
-    edited.render();
-    const uint64_t uvBefore = edited.uvTargets(0)->generation;
-    const uint64_t screenBefore = edited.screen().generation;
-    doc[nlohmann::json::json_pointer(e.key)] = e.value;
-    const Scene scene = parseScene(doc, {});
-    edited.setScene(scene);
-    edited.render();
-    EXPECT_EQ(edited.uvTargets(0)->generation == uvBefore, e.keepsUvTargets);
-    EXPECT_EQ(edited.screen().generation == screenBefore, e.keepsScreenTargets);
-    Renderer fresh(scene, library());
-    fresh.render();
-    const io::ImageF a = edited.readRadiance(), b = fresh.readRadiance();
-    ASSERT_EQ(a.pixels.size(), b.pixels.size());
-    for (size_t i = 0; i < a.pixels.size(); ++i) ASSERT_FLOAT_EQ(a.pixels[i], b.pixels[i]) << i;
-}
-
-INSTANTIATE_TEST_SUITE_P(
-    Edits, SetScenePath,
-    ::testing::Values(
-        SceneEdit{"light_intensity", "/lights/0/intensity", 1.5, true, true},
-        SceneEdit{"mix", "/materials/skin/mix", 0.9, true, true},
-        // The shadow pass then allocates the shadow and translucent shadow maps per frame.
-        SceneEdit{"light_shadow", "/lights/0/shadow", true, true, true},
-        SceneEdit{"transmission_off", "/render/transmission", false, true, true},
-        SceneEdit{"material_transmission", "/materials/skin/transmission", 0.0, true, true},
-        SceneEdit{"output_width", "/render/width", 24, true, false},
-        SceneEdit{"irradiance_size", "/render/irradiance_size", 64, false, true},
-        SceneEdit{"profile", "/materials/skin/profile", "gdc-2007", false, true},
-        SceneEdit{"seams", "/render/seams", "dilate", false, true},
-        SceneEdit{"albedo_reupload", "/materials/skin/albedo", {0.2, 0.7, 0.4}, false, false}),
-    [](const auto& param) { return std::string(param.param.name); });
-
-TEST_F(GpuTest, FailedSetSceneKeepsThePreviousScene) {
-    auto doc = test::flatPlaneScene(16, 32);
-    doc["materials"]["skin"]["profile"] = {
-        {"gaussians", {{{"variance_mm2", 1.0}, {"weights", {1, 1, 1}}}}}};
-    Renderer r(parseScene(doc, {}), library());
-    r.render();
-    const io::ImageF before = r.readRadiance();
-    auto bad = doc;
-    bad["render"]["view"] = "blur:5";  // the profile has one blurred level
-    EXPECT_THROW(r.setScene(parseScene(bad, {})), Error);
-    EXPECT_EQ(r.scene().render.view, "final");
-    r.render();
-    const io::ImageF after = r.readRadiance();
-    for (size_t i = 0; i < before.pixels.size(); ++i)
-        ASSERT_FLOAT_EQ(before.pixels[i], after.pixels[i]) << i;
 }

@@ -6,7 +6,7 @@
 //    while shading a fraction of the texels at a fraction of the resolution;
 //  - a camera-only frame runs no UV-space pass while the levels hold what it reads, and
 //    computes the union when it does not.
-// The diffusion physics at every LOD is DiffusionPhysicsTest's EdgeResponse.
+// The diffusion physics at every LOD is EdgeResponse (gpu/passes/BlurChainPassTest.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -18,6 +18,7 @@ namespace dermis {
 namespace {
 
 using test::GpuTest;
+using Culling = GpuTest;
 
 // ---- the reach (CPU) ----------------------------------------------------------------
 
@@ -150,8 +151,8 @@ TEST_F(CullingHead, DefaultViewMatchesTheFullRender) {
     EXPECT_LE(a.diff.beyond6, 0.002) << "the golden tolerance (tests/golden/tolerances.json)";
 }
 
-// The case: the head from the side at a quarter of the screen height (bench/run's
-// side-far view).
+// The case culling and LOD are for: the head from the side at a quarter of the screen height
+// (bench/run's side-far view).
 TEST_F(CullingHead, SmallSideViewMatchesTheFullRender) {
     const Against a =
         againstFullRender({"camera.eye=[60.58, -0.15, -0.37]"}, "side view, quarter height");
@@ -204,7 +205,7 @@ INSTANTIATE_TEST_SUITE_P(Seams, CulledSphere,
 
 // The LOD's edges: a camera inside the bounds and an orthographic camera far out; an
 // irradiance size whose halving falls below 128 has one level only.
-TEST_F(GpuTest, LodChoiceAtItsEdges) {
+TEST_F(Culling, LodChoiceAtItsEdges) {
     const auto scenes = std::filesystem::path(DERMIS_SOURCE_DIR) / "scenes/procedural.json";
     Scene scene = loadScene(scenes, {"render.width=64", "render.height=64",
                                      "render.irradiance_size=1024", "render.culling=false"});
@@ -232,7 +233,7 @@ TEST_F(GpuTest, LodChoiceAtItsEdges) {
     EXPECT_EQ(one.cullStats(0).lodSizeTexels, 255);
 }
 
-TEST_F(GpuTest, CameraOnlyFramesRunUvPassesOnlyForTilesNotYetComputed) {
+TEST_F(Culling, CameraOnlyFramesRunUvPassesOnlyForTilesNotYetComputed) {
     Scene scene = loadScene(
         std::filesystem::path(DERMIS_SOURCE_DIR) / "scenes/procedural.json",
         {"render.width=64", "render.height=64", "render.irradiance_size=128", "render.lod=false"});

@@ -1,11 +1,15 @@
-// Stretch correction and seams (issue 3 §8), on meshes written as OBJ files.
+// The stretch chain (StretchPass): stretch correction on a mesh whose UVs stretch by a
+// known, varying factor keeps the blur's world width constant, and a step the schedule
+// splits never samples the texture it draws into.
+
 #include <cmath>
 #include <fstream>
 
-#include "GpuFixture.h"
+#include "gpu/GpuFixture.h"
 
 using namespace dermis;
 using dermis::test::GpuTest;
+using StretchChain = GpuTest;
 
 namespace {
 
@@ -105,7 +109,7 @@ double relativeSpread(const std::vector<double>& v) {
 
 }  // namespace
 
-TEST_F(GpuTest, StretchCorrectionKeepsWorldWidthConstant) {
+TEST_F(StretchChain, StretchCorrectionKeepsWorldWidthConstant) {
     const Spread on = measureSpread(library(), true, "StretchOn");
     const Spread off = measureSpread(library(), false, "StretchOff");
     std::printf("[ measure  ] world σ (mm) at u = 0.3 0.5 0.7 0.9: corrected");
@@ -119,51 +123,27 @@ TEST_F(GpuTest, StretchCorrectionKeepsWorldWidthConstant) {
     EXPECT_GE(relativeSpread(off.sigmaWorldMm), 0.5);  // the uniform blur is visibly wrong
 }
 
-namespace {
-// Two UV islands meeting at a seam: the plane x ∈ [−50, 50] is split at x = 0; the left
-// half maps to u ∈ [0.05, 0.45], the right half to u ∈ [0.55, 0.95] (v ∈ [0.1, 0.9]).
-std::filesystem::path writeTwoIslands(const std::filesystem::path& dir) {
-    auto p = dir / "islands.obj";
-    std::ofstream out(p);
-    out << "v -50 -50 0\nv 0 -50 0\nv 0 50 0\nv -50 50 0\n";
-    out << "v 0 -50 0\nv 50 -50 0\nv 50 50 0\nv 0 50 0\n";
-    out << "vt 0.05 0.1\nvt 0.45 0.1\nvt 0.45 0.9\nvt 0.05 0.9\n";
-    out << "vt 0.55 0.1\nvt 0.95 0.1\nvt 0.95 0.9\nvt 0.55 0.9\n";
-    out << "vn 0 0 1\n";
-    out << "f 1/1/1 2/2/1 3/3/1\nf 1/1/1 3/3/1 4/4/1\n";
-    out << "f 5/5/1 6/6/1 7/7/1\nf 5/5/1 7/7/1 8/8/1\n";
-    return p;
-}
+// ---- 4. no feedback loop in the stretch chain ---------------------------------------
 
-// Min over the row through the middle of the rendered plane, relative to its centre-of-island
-// value.
-double seamDip(gl::ShaderLibrary& lib, const char* seams) {
-    const auto dir = test::scratchDir(std::string("Seam_") + seams);
-    auto doc = test::flatPlaneScene(128, 256);
-    doc["objects"][0] = {{"mesh", writeTwoIslands(dir).string()}, {"material", "skin"}};
-    doc["materials"]["skin"]["profile"] = "gpu-gems-3";
-    doc["units_mm"] = 0.5;  // 50 mm plane: the widest term reaches several texels past the seam
-    doc["render"]["seams"] = seams;
-    Renderer r(parseScene(doc, {}), lib);
-    r.render();
-    const io::ImageF img = r.readRadiance();
-    const int y = img.height / 2;
-    const float plateau = img.pixels[(size_t(y) * img.width + img.width / 4) * 4];
-    float lo = plateau;
-    for (int x = 2; x < img.width - 2; ++x)
-        lo = std::min(lo, img.pixels[(size_t(y) * img.width + x) * 4]);
-    return 1.0 - lo / plateau;
-}
-}  // namespace
-
-TEST_F(GpuTest, SeamsDoNotDarkenWithMaskOrDilation) {
-    const double mask = seamDip(library(), "mask");
-    const double dilate = seamDip(library(), "dilate");
-    const double none = seamDip(library(), "none");
-    std::printf(
-        "[ measure  ] dip at the seam (1 − min/plateau): mask %.4f, dilate %.4f, none %.4f\n", mask,
-        dilate, none);
-    EXPECT_LE(mask, 0.01);
-    EXPECT_LE(dilate, 0.01);
-    EXPECT_GE(none, 0.05);  // black texels beyond the chart border do darken it
+// One wide Gaussian (σ = 4 mm on a 0.4 mm/texel plane) makes BlurSchedule split level 1
+// into several passes, each refining the level in place; with the coverage mask the
+// stretch chain does the same. No pass may sample the texture its framebuffer writes
+// (gl::Framebuffer checks every draw's inputs in debug and test builds), and the chain's
+// result matches the stretch the plane has: 1/0.390625 texels per mm everywhere.
+TEST_F(StretchChain, SplitStretchStepReadsNoTextureItWrites) {
+    auto doc = test::flatPlaneScene(16, 256);
+    doc["materials"]["skin"]["profile"] = {
+        {"gaussians", {{{"variance_mm2", 16.0}, {"weights", {1, 1, 1}}}}}};
+    doc["materials"]["skin"]["mix"] = 1.0;
+    Renderer r(parseScene(doc, {}), library());
+    const UvTargets* uv = r.uvTargets(0);
+    ASSERT_NE(uv, nullptr);
+    int passesOfLevel1 = 0;
+    for (const auto& p : uv->plan.passes) passesOfLevel1 += p.level == 1;
+    ASSERT_GE(passesOfLevel1, 2) << "the schedule no longer splits this step; widen the Gaussian";
+    EXPECT_NO_THROW(r.render());
+    const auto s = uv->stretch.back().readFloat(2);
+    const double expected = 256.0 / 100.0;
+    EXPECT_NEAR(s[(128 * 256 + 128) * 2], expected, expected * 2e-3);
+    EXPECT_NEAR(s[(128 * 256 + 128) * 2 + 1], expected, expected * 2e-3);
 }

@@ -1,11 +1,11 @@
-// The output colour contract (issue 2): a flat, fully lit surface of linear albedo a, lit
+// The output colour contract: a flat, fully lit surface of linear albedo a, lit
 // head-on by a directional light of intensity I, specular off: EXR pixel = a·I, PNG pixel
 // = sRGB(a·I). Checked for the dry baseline and through the whole diffusion chain (whose
 // weights are normalised to white, so a uniform field must come back unchanged).
 #include <algorithm>
 
-#include "GpuFixture.h"
 #include "dermis/physics/Srgb.h"
+#include "gpu/GpuFixture.h"
 
 using namespace dermis;
 using dermis::test::GpuTest;
@@ -57,21 +57,3 @@ INSTANTIATE_TEST_SUITE_P(Profiles, ColourContract,
                              std::replace(n.begin(), n.end(), '-', '_');
                              return n;
                          });
-
-TEST_F(GpuTest, SrgbEncodeOfKnownValues) {
-    // Linear 0.5 → 188, 0.2140 → 128, 0.0031308 → 0.04045·255 ≈ 10 (IEC 61966-2-1).
-    for (const auto& [linear, code] : std::vector<std::pair<float, int>>{
-             {0.5f, 188}, {0.214041f, 128}, {0.0031308f, 10}, {1.0f, 255}}) {
-        auto doc = test::flatPlaneScene(8, 64);
-        doc["materials"]["skin"]["albedo"] = {linear, linear, linear};
-        const Probe p = renderCentre(doc, library());
-        EXPECT_NEAR(p.png.x, code, 1) << "linear " << linear;
-    }
-}
-
-TEST_F(GpuTest, GammaOffWritesLinearValuesUnencoded) {
-    auto doc = test::flatPlaneScene(8, 64);
-    doc["render"]["gamma"] = false;
-    const Probe p = renderCentre(doc, library());
-    EXPECT_NEAR(p.png.x, 128, 1);  // 0.5 written as is (the talk's "no gamma" look)
-}

@@ -7,12 +7,13 @@
 #include <algorithm>
 #include <cmath>
 
-#include "GpuFixture.h"
 #include "dermis/physics/Transmission.h"
 #include "dermis/scene/Limits.h"
+#include "gpu/GpuFixture.h"
 
 using namespace dermis;
 using dermis::test::GpuTest;
+using Translucency = GpuTest;
 
 namespace {
 
@@ -122,7 +123,7 @@ INSTANTIATE_TEST_SUITE_P(Thickness, SlabTransmission, ::testing::Values(1.0, 2.0
 
 // Lit from the front, the front face faces the light: its thickness is infinite
 // (technique §6.3 step 6) and transmission adds nothing to what diffusion already carries.
-TEST_F(GpuTest, SlabLitFromTheFrontIsUnchangedByTransmission) {
+TEST_F(Translucency, SlabLitFromTheFrontIsUnchangedByTransmission) {
     auto doc = slabScene(2.0, false, 64);
     Renderer on(parseScene(doc, {}), library());
     on.render();
@@ -140,7 +141,7 @@ TEST_F(GpuTest, SlabLitFromTheFrontIsUnchangedByTransmission) {
 }
 
 // Through 40 mm even the widest term keeps exp(−40²/(2·7.41)) ≈ 1e−47 of its light.
-TEST_F(GpuTest, ThickBoxLitFromBehindStaysDark) {
+TEST_F(Translucency, ThickBoxLitFromBehindStaysDark) {
     auto doc = slabScene(40.0, true, 64);
     Renderer r(parseScene(doc, {}), library());
     r.render();
@@ -155,7 +156,7 @@ TEST_F(GpuTest, ThickBoxLitFromBehindStaysDark) {
 // intensity each: one path per point (the thinnest), whose light-facing irradiance already
 // holds all eight, so the front face shows what one light of the full intensity gives —
 // not eight times it (each light's TSM fetching the same, already summed, irradiance).
-TEST_F(GpuTest, EightShadowedLightsTransmitOnce) {
+TEST_F(Translucency, EightShadowedLightsTransmitOnce) {
     auto doc = slabScene(2.0, true, 32);
     doc["render"]["shadow_size"] = 512;  // eight layers of TSM and exits
     Renderer one(parseScene(doc, {}), library());
@@ -175,7 +176,7 @@ TEST_F(GpuTest, EightShadowedLightsTransmitOnce) {
 }
 
 // The transmission and thickness views exist only with transmission and a shadowed light.
-TEST_F(GpuTest, TransmissionViewsNeedTheirInputs) {
+TEST_F(Translucency, TransmissionViewsNeedTheirInputs) {
     auto doc = slabScene(2.0, true, 16);
     doc["render"]["view"] = "transmission";
     Renderer r(parseScene(doc, {}), library());
@@ -198,7 +199,7 @@ TEST_F(GpuTest, TransmissionViewsNeedTheirInputs) {
 }
 
 // A material's transmission scales its transmitted light; 0 switches it off.
-TEST_F(GpuTest, MaterialTransmissionScalesTheTransmittedLight) {
+TEST_F(Translucency, MaterialTransmissionScalesTheTransmittedLight) {
     auto doc = slabScene(2.0, true, 32);
     Renderer r(parseScene(doc, {}), library());
     r.render();
@@ -263,7 +264,7 @@ SpeckCount countSpecks(const std::vector<float>& rgba, const std::vector<float>&
     return c;
 }
 
-TEST_F(GpuTest, BacklitHeadThicknessHasNoSpeckleAndTransmitsRed) {
+TEST_F(Translucency, BacklitHeadThicknessHasNoSpeckleAndTransmitsRed) {
     if (!test::findAssetDir("lee-perry-smith/LeePerrySmith.glb"))
         GTEST_SKIP() << "needs the Lee Perry-Smith head (DERMIS_ASSET_PATH)";
     const auto file = std::filesystem::path(DERMIS_SOURCE_DIR) / "scenes/head-backlit.json";

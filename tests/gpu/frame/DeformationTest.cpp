@@ -1,123 +1,20 @@
-// Deforming skin on the GPU (issue 12): the deformation pre-pass against the CPU reference,
-// skinned normals against the analytic ones, and the stretch map following the deformation
-// every frame (SPEC §1.2) — with the stretch frozen it does not.
+// Deforming skin over frames: the stretch map follows the deformation every frame
+// (SPEC §1.2) — with the stretch frozen it does not —, the bent cylinder's lighting
+// matches its analytic normal, pose edits in setScene match a fresh renderer, and the
+// deformation keys fail in setScene with one-line errors.
+
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "GpuFixture.h"
 #include "dermis/render/PassTimer.h"
+#include "gpu/DeformSupport.h"
+#include "gpu/GpuFixture.h"
 #include "support/RigFixtures.h"
 
 using namespace dermis;
+using namespace dermis::test::deform;
 using dermis::test::GpuTest;
-
-namespace {
-
-std::vector<Vertex> readDeformed(const Renderer& r, size_t object) {
-    const GpuMesh& m = r.gpuScene().objects.at(object).mesh;
-    std::vector<Vertex> v(m.vertices.bytes() / sizeof(Vertex));
-    glGetNamedBufferSubData(m.vertices.id(), 0, GLsizeiptr(v.size() * sizeof(Vertex)), v.data());
-    return v;
-}
-
-Mesh cpuReference(const Renderer& r, size_t object) {
-    const GpuDeform& d = r.gpuScene().objects.at(object).mesh.deform;
-    return deformCpu(*d.rest, *d.rig, frameAt(r.deformation(object), r.time()));
-}
-
-struct Errors {
-    double position = 0, normal = 0, tangent = 0, diagonal = 0;
-};
-
-Errors compare(const std::vector<Vertex>& gpu, const Mesh& cpu) {
-    Errors e;
-    e.diagonal = glm::length(cpu.boundsMax - cpu.boundsMin);
-    EXPECT_EQ(gpu.size(), cpu.vertices.size());
-    for (size_t i = 0; i < std::min(gpu.size(), cpu.vertices.size()); ++i) {
-        const Vertex& a = gpu[i];
-        const Vertex& b = cpu.vertices[i];
-        e.position = std::max<double>(e.position, glm::length(a.posObject - b.posObject));
-        e.normal = std::max<double>(e.normal, glm::length(a.normalObject - b.normalObject));
-        e.tangent = std::max<double>(
-            e.tangent, glm::length(glm::vec3(a.tangentObject) - glm::vec3(b.tangentObject)));
-    }
-    return e;
-}
-
-nlohmann::json cylinderScene(const std::filesystem::path& mesh) {
-    auto doc = test::flatPlaneScene(32, 64);
-    doc["camera"] = {{"projection", "orthographic"},
-                     {"eye", {0, 1, 10}},
-                     {"target", {0, 1, 0}},
-                     {"ortho_height", 3}};
-    doc["objects"][0] = {{"mesh", mesh.string()}, {"material", "skin"}};
-    return doc;
-}
-
-}  // namespace
-
-TEST_F(GpuTest, SkinningOnTheGpuMatchesTheCpuReference) {
-    const auto dir = test::scratchDir("DeformGpuVsCpu");
-    const auto mesh = test::writeBentCylinder(dir / "cyl.gltf", {.secondSkin = true});
-    auto doc = cylinderScene(mesh);
-    // Two skins; the first animated (clip time 0.37 s), the second posed by a joint edit.
-    doc["objects"][0]["animation"] = {{"clip", "bend"}, {"time", 0.37}, {"speed", 0}};
-    doc["objects"][0]["pose"] = {{{"joint", "k1"}, {"rotate_deg", {30, 0, 20}}},
-                                 {{"joint", "j0"}, {"translate", {0.1, 0, 0}}}};
-    Renderer r(parseScene(doc, {}), library());
-    r.render();
-    Errors e = compare(readDeformed(r, 0), cpuReference(r, 0));
-    std::printf(
-        "[ measure  ] GPU vs CPU skinning: max |Δp| = %.2e (%.2e of the bbox), |Δn| = %.2e, "
-        "|Δt| = %.2e\n",
-        e.position, e.position / e.diagonal, e.normal, e.tangent);
-    EXPECT_LE(e.position, 1e-4 * e.diagonal);
-    EXPECT_LE(e.normal, 1e-4);
-    EXPECT_LE(e.tangent, 1e-4);
-
-    // The animated path: scene time drives the clip, each frame deforms again.
-    doc["objects"][0]["animation"] = {{"clip", 0}, {"time", 0}, {"speed", 0.5}};
-    r.setScene(parseScene(doc, {}));
-    for (double t : {0.3, 1.1, 1.9}) {
-        r.setTime(t);
-        r.render();
-        e = compare(readDeformed(r, 0), cpuReference(r, 0));
-        EXPECT_LE(e.position, 1e-4 * e.diagonal) << t;
-        EXPECT_LE(e.normal, 1e-4) << t;
-    }
-}
-
-TEST_F(GpuTest, BentCylinderNormalsMatchTheAnalyticNormal) {
-    const auto dir = test::scratchDir("DeformBentNormals");
-    auto doc = cylinderScene(test::writeBentCylinder(dir / "cyl.gltf"));
-    doc["objects"][0]["animation"] = {
-        {"clip", "bend"}, {"time", 1.0}, {"speed", 0}, {"loop", false}};
-    Renderer r(parseScene(doc, {}), library());
-    r.render();
-    const std::vector<Vertex> gpu = readDeformed(r, 0);
-    const Mesh& rest = *r.gpuScene().objects[0].mesh.deform.rest;
-    // Upper part rigidly rotated 90° about +Z at (0, 1, 0): its normals are R n; the lower part
-    // stays. Everywhere, normals are unit and tangents perpendicular to them.
-    const glm::mat3 R = glm::mat3(glm::rotate(glm::mat4(1.0f), glm::radians(90.0f), {0, 0, 1}));
-    double worstRigid = 0, worstUnit = 0, worstOrtho = 0;
-    for (size_t i = 0; i < gpu.size(); ++i) {
-        const Vertex& v = rest.vertices[i];
-        const glm::vec3 n = gpu[i].normalObject, t = glm::vec3(gpu[i].tangentObject);
-        worstUnit = std::max<double>(worstUnit, std::abs(glm::length(n) - 1.0f));
-        worstOrtho = std::max<double>(worstOrtho, std::abs(glm::dot(n, t)));
-        if (v.posObject.y >= 1.2f)
-            worstRigid = std::max<double>(worstRigid, glm::length(n - R * v.normalObject));
-        else if (v.posObject.y <= 0.8f)
-            worstRigid = std::max<double>(worstRigid, glm::length(n - v.normalObject));
-    }
-    std::printf(
-        "[ measure  ] bent cylinder: max |n - n_analytic| = %.2e, | |n| - 1 | = %.2e, "
-        "|n.t| = %.2e\n",
-        worstRigid, worstUnit, worstOrtho);
-    EXPECT_LE(worstRigid, 1e-4);
-    EXPECT_LE(worstUnit, 1e-4);
-    EXPECT_LE(worstOrtho, 1e-4);
-}
+using Deformation = GpuTest;
 
 namespace {
 
@@ -156,7 +53,7 @@ double stepSigmaMm(const Renderer& r, int size, double weight) {
 
 }  // namespace
 
-TEST_F(GpuTest, StretchFollowsDeformation) {
+TEST_F(Deformation, StretchFollowsDeformation) {
     const int size = 512;
     const auto dir = test::scratchDir("DeformStretchFollows");
     auto doc = test::flatPlaneScene(8, size);
@@ -203,7 +100,7 @@ TEST_F(GpuTest, StretchFollowsDeformation) {
     EXPECT_NEAR(frozen[2] / follows[0], 2.0, 0.15);
 }
 
-TEST_F(GpuTest, DeformationKeysFailInSetSceneWithOneLineErrors) {
+TEST_F(Deformation, DeformationKeysFailInSetSceneWithOneLineErrors) {
     const auto dir = test::scratchDir("DeformBadKeys");
     auto doc = cylinderScene(test::writeBentCylinder(dir / "cyl.gltf"));
     auto errorFor = [&](const nlohmann::json& object) {
@@ -232,7 +129,7 @@ TEST_F(GpuTest, DeformationKeysFailInSetSceneWithOneLineErrors) {
 // (X/r, 0, √(1 − (X/r)²)). Lit from to_light = (0, 1, 1)/√2 with the dry baseline
 // (profile none, no specular: radiance = albedo · max(N·L, 0)), unskinned normals would
 // light the upper part like the lower one (n·L = cos a/√2); skinned ones give (s + c)/√2.
-TEST_F(GpuTest, BentCylinderLightingMatchesItsAnalyticNormal) {
+TEST_F(Deformation, BentCylinderLightingMatchesItsAnalyticNormal) {
     const auto dir = test::scratchDir("DeformBentLighting");
     auto doc = cylinderScene(test::writeBentCylinder(dir / "cyl.gltf", {.around = 96, .rows = 64}));
     const int size = 96;
@@ -275,7 +172,7 @@ TEST_F(GpuTest, BentCylinderLightingMatchesItsAnalyticNormal) {
 
 // setScene's path for a changed pose (no re-upload: objects[].morph_weights edited) gives
 // the deformed mesh and stretch chain a fresh renderer builds for the same scene.
-TEST_F(GpuTest, PoseEditsInSetSceneMatchAFreshRenderer) {
+TEST_F(Deformation, PoseEditsInSetSceneMatchAFreshRenderer) {
     const auto dir = test::scratchDir("DeformSetScenePath");
     auto doc = test::flatPlaneScene(8, 64);
     doc["objects"][0] = {{"mesh", test::writeMorphPlane(dir / "plane.gltf").string()},
