@@ -1,4 +1,4 @@
-// dermis render --time / --frames / --fps and dermis bench --animation (issue 12), on the
+// dermis render --time / --frames / --fps and dermis bench --animation, on the
 // morph-plane fixture (tests/support/RigFixtures.h): tiny targets, a few frames.
 #include "CliTestUtil.h"
 #include "support/RigFixtures.h"

@@ -1,4 +1,4 @@
-// Determinism (issue 14): the same input gives the same bytes. Two processes render the
+// Determinism: the same input gives the same bytes. Two processes render the
 // same scene to identical PNG and EXR files; `bake ao` writes the same map with 1 and 2
 // threads; `fit` writes the same terms twice.
 #include "CliTestUtil.h"

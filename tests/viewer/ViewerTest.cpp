@@ -135,7 +135,7 @@ TEST(Viewer, ScreenshotEqualsRenderOfSavedScene) {
 // Orbiting is a view-only change: those frames run the culling's visibility pass,
 // composite and output only (the timer's record: the levels already hold every tile the
 // view reads), and on llvmpipe they take well under a third of a full frame here
-// (UV-space targets 512², screen 64²; the bar is 3×).
+// (UV-space targets 512², screen 64²; the speed-up asked for is 3×).
 TEST(Viewer, CameraOnlyFramesSkipUvPassesAndAreFaster) {
     const fs::path dir = testDir();
     writeJson(dir / "scene.json", planeScene(512));

@@ -1,4 +1,4 @@
-// Deforming meshes on the CPU (issue 12): the glTF 2.0 animation samplers (§3.11 and its
+// Deforming meshes on the CPU: the glTF 2.0 animation samplers (§3.11 and its
 // appendix C), skins and morph targets as the loader flattens them (core/scene/Rig.h), the
 // CPU deformation the GPU path is tested against, and bad input.
 #include <gtest/gtest.h>
