@@ -1,4 +1,4 @@
-// The `dermis fit --params` file: dermis::app::parseParamsText (src/app/FitParams.cpp,
+// The `dermis fit --params` file: dermis::app::parseParamsText (src/tools/FitParams.cpp,
 // the code FitCommand runs after reading the file).
 #include <cstddef>
 #include <cstdint>

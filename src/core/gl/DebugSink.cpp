@@ -30,8 +30,8 @@ DebugSink::~DebugSink() {
 void GLAPIENTRY DebugSink::deliver(GLenum source, GLenum type, GLuint id, GLenum severity,
                                    GLsizei length, const GLchar* message, const void* self) {
     const auto* sink = static_cast<const DebugSink*>(self);
-    const std::string_view text = length >= 0 ? std::string_view(message, size_t(length))
-                                              : std::string_view(message);
+    const std::string_view text =
+        length >= 0 ? std::string_view(message, size_t(length)) : std::string_view(message);
     if (sink && sink->mListener) sink->mListener({source, type, id, severity, text});
 }
 

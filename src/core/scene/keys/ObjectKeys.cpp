@@ -115,7 +115,8 @@ const Schema<ObjectDesc>& objectSchema() {
                 object("transform", &ObjectDesc::transform, &transformSchema, "dermis",
                        "Object to scene transform."),
                 tagged(Invalidates::Upload,
-                       boolean("flip_v", &ObjectDesc::flipV, "src/core/asset/include/dermis/asset/Mesh.h",
+                       boolean("flip_v", &ObjectDesc::flipV,
+                               "src/core/asset/include/dermis/asset/Mesh.h",
                                "The mesh's UVs have v = 0 at the bottom of its images "
                                "(OpenGL convention); flip v on load.")),
             },

@@ -1,6 +1,7 @@
-// Hardening (issue 14): a full render raises no GL error or high/medium debug message for
-// any shipped scene and view, and a renderer that re-renders and re-sets scenes keeps a
-// constant number of live GL objects and constant host memory.
+// GL hygiene over whole frames: a full render raises no GL error or high/medium debug
+// message for any shipped scene and view, and a renderer that re-renders and re-sets
+// scenes keeps a constant number of live GL objects and constant host memory.
+
 #include <fmt/format.h>
 #include <unistd.h>
 
@@ -8,12 +9,14 @@
 #include <fstream>
 #include <set>
 
-#include "GpuFixture.h"
 #include "dermis/base/Error.h"
+#include "dermis/gl/DebugSink.h"
 #include "dermis/gl/Object.h"
+#include "gpu/GpuFixture.h"
 
 using namespace dermis;
 using dermis::test::GpuTest;
+using GlHygiene = GpuTest;
 
 namespace {
 
@@ -21,16 +24,15 @@ namespace {
 // performance problems), collected while a DebugCounter lives.
 class DebugCounter {
 public:
-    DebugCounter() {
-        glEnable(GL_DEBUG_OUTPUT);
-        glEnable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
+    // gl::DebugSink (the one KHR_debug callback) with every message enabled; this listener
+    // keeps those of high or medium severity.
+    DebugCounter()
+        : mSink([this](const gl::DebugMessage& m) {
+              if (m.severity != GL_DEBUG_SEVERITY_HIGH && m.severity != GL_DEBUG_SEVERITY_MEDIUM)
+                  return;
+              mMessages.push_back(fmt::format("type 0x{:x}: {}", m.type, m.text));
+          }) {
         glDebugMessageControl(GL_DONT_CARE, GL_DONT_CARE, GL_DONT_CARE, 0, nullptr, GL_TRUE);
-        glDebugMessageCallback(&DebugCounter::callback, this);
-    }
-    ~DebugCounter() {
-        glDebugMessageCallback(nullptr, nullptr);
-        glDisable(GL_DEBUG_OUTPUT_SYNCHRONOUS);
-        glDisable(GL_DEBUG_OUTPUT);
     }
     DebugCounter(const DebugCounter&) = delete;
     DebugCounter& operator=(const DebugCounter&) = delete;
@@ -38,14 +40,8 @@ public:
     void clear() { mMessages.clear(); }
 
 private:
-    static void GLAPIENTRY callback(GLenum, GLenum type, GLuint, GLenum severity, GLsizei length,
-                                    const GLchar* message, const void* self) {
-        if (severity != GL_DEBUG_SEVERITY_HIGH && severity != GL_DEBUG_SEVERITY_MEDIUM) return;
-        auto* counter = static_cast<DebugCounter*>(const_cast<void*>(self));
-        counter->mMessages.push_back(
-            fmt::format("type 0x{:x}: {}", type, std::string(message, size_t(length))));
-    }
     std::vector<std::string> mMessages;
+    gl::DebugSink mSink;  // after mMessages: destroyed first, while the listener's target lives
 };
 
 // Every scene file in scenes/ (not the profile fits beside them).
@@ -71,7 +67,7 @@ long residentKiB() {
 
 }  // namespace
 
-TEST_F(GpuTest, DebugCounterSeesErrors) {
+TEST_F(GlHygiene, DebugCounterSeesErrors) {
     // The counter itself can fail: an invalid enum is reported as a high-severity error.
     DebugCounter counter;
     glEnable(GL_INVALID_ENUM);
@@ -79,7 +75,7 @@ TEST_F(GpuTest, DebugCounterSeesErrors) {
     glGetError();
 }
 
-TEST_F(GpuTest, EveryShippedSceneAndViewRendersWithoutGlErrors) {
+TEST_F(GlHygiene, EveryShippedSceneAndViewRendersWithoutGlErrors) {
     const std::vector<std::string> small = {"render.width=48", "render.height=48",
                                             "render.irradiance_size=128", "render.shadow_size=256"};
     std::set<std::string> rendered, skipped;
@@ -123,7 +119,7 @@ TEST_F(GpuTest, EveryShippedSceneAndViewRendersWithoutGlErrors) {
     EXPECT_FALSE(rendered.empty());
 }
 
-TEST_F(GpuTest, RepeatedRenderAndSetSceneLeakNothing) {
+TEST_F(GlHygiene, RepeatedRenderAndSetSceneLeakNothing) {
     auto doc = test::flatPlaneScene(16, 32);
     doc["materials"]["skin"]["profile"] = "gpu-gems-3";
     doc["lights"][0]["shadow"] = true;
