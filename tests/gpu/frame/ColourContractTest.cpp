@@ -5,27 +5,13 @@
 #include <algorithm>
 
 #include "dermis/physics/Srgb.h"
+#include "gpu/CentreProbe.h"
 #include "gpu/GpuFixture.h"
 
 using namespace dermis;
 using dermis::test::GpuTest;
 
-namespace {
-struct Probe {
-    glm::vec3 radiance;
-    glm::ivec3 png;
-};
-Probe renderCentre(const nlohmann::json& doc, gl::ShaderLibrary& lib) {
-    Scene scene = parseScene(doc, {});
-    Renderer r(scene, lib);
-    r.render();
-    const ImageF hdr = r.readRadiance();
-    const Image8 png = r.readOutput8();
-    const size_t i = (size_t(hdr.height / 2) * hdr.width + hdr.width / 2) * 4;
-    return {{hdr.pixels[i], hdr.pixels[i + 1], hdr.pixels[i + 2]},
-            {png.pixels[i], png.pixels[i + 1], png.pixels[i + 2]}};
-}
-}  // namespace
+using dermis::test::renderCentre;
 
 class ColourContract : public GpuTest, public ::testing::WithParamInterface<const char*> {};
 
@@ -37,7 +23,7 @@ TEST_P(ColourContract, FlatLitSurfaceGivesAlbedoTimesIntensity) {
         doc["materials"]["skin"]["albedo"] = {a.r, a.g, a.b};
         doc["materials"]["skin"]["profile"] = profile;
         doc["lights"][0]["intensity"] = intensity;
-        const Probe p = renderCentre(doc, library());
+        const auto p = renderCentre(doc, library());
         for (int c = 0; c < 3; ++c) {
             const float expected = a[c] * intensity;
             // RGBA16F holds 11 significant bits: relative error ≤ 2^-11 ≈ 5e-4, plus the
