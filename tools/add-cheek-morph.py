@@ -16,6 +16,7 @@ keep it out of the repository, e.g. under build/assets/ with DERMIS_ASSET_PATH n
 import argparse
 import json
 import math
+import os
 import struct
 
 
@@ -100,6 +101,8 @@ def main():
                                         "interpolation": "LINEAR"}],
                           "channels": [{"sampler": 0,
                                         "target": {"node": mesh_index, "path": "weights"}}]}]
+    folder = os.path.dirname(os.path.abspath(a.output))
+    os.makedirs(folder, exist_ok=True)  # the README writes into build/assets/, new on a fresh build
     write_glb(a.output, doc, binary)
     print("%s: cheek centres %s, %s; wrote %s" % (a.input, centres[0], centres[1], a.output))
 

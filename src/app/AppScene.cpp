@@ -1,6 +1,7 @@
 #include "AppScene.h"
 
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -29,6 +30,17 @@ void addSetOption(CLI::App* cmd, std::vector<std::string>& overrides) {
            "--set render.irradiance_size=512 --set lights.0.intensity=2; see docs/scene-format.md")
         ->take_all()
         ->allow_extra_args(false);
+}
+
+CLI::Validator finiteNumber() {
+    return CLI::Validator(
+        [](std::string& text) -> std::string {
+            double v = 0.0;
+            if (!CLI::detail::lexical_cast(text, v)) return "'" + text + "' is not a number";
+            if (!std::isfinite(v)) return "'" + text + "' is not a finite number";
+            return {};
+        },
+        "FINITE");
 }
 
 LoadedScene loadCommandScene(const std::string& file, const std::vector<std::string>& overrides) {

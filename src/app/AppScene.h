@@ -28,6 +28,11 @@ auto withSceneContext(const LoadedScene& loaded, F&& f) -> decltype(f());
 // Adds the --set option (repeatable) to a command.
 void addSetOption(CLI::App* cmd, std::vector<std::string>& overrides);
 
+// A check for number options: a finite number (CLI::Range and CLI::NonNegativeNumber let
+// "nan" through, and "1e999" reads as infinity). Combine with a range: ->check(finite())
+// ->check(CLI::Range(a, b)).
+CLI::Validator finiteNumber();
+
 template <typename F>
 auto withSceneContext(const LoadedScene& loaded, F&& f) -> decltype(f()) {
     try {

@@ -1,6 +1,7 @@
 // dermis: real-time skin rendering with texture-space diffusion (d'Eon & Luebke 2007).
 #include <cstdio>
 #include <exception>
+#include <string>
 
 #include "Commands.h"
 #include "dermis/base/Error.h"
@@ -38,7 +39,17 @@ int main(int argc, char** argv) {
     try {
         root.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        return root.exit(e);
+        // --help and --version: CLI11 prints them and the exit status is 0.
+        if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return root.exit(e);
+        // A usage error is a bad input like any other: one line, exit 1 (README §Commands).
+        std::string command = "dermis";
+        for (const CLI::App* app = &root; !app->get_subcommands().empty();) {
+            app = app->get_subcommands().front();
+            command += " " + app->get_name();
+        }
+        std::fprintf(stderr, "dermis: %s (see %s --help)\n",
+                     base::oneLineText(e.what(), 4096).c_str(), command.c_str());
+        return 1;
     }
     try {
         return action ? action() : 0;

@@ -53,8 +53,8 @@ std::string objText(const std::string& v0, bool uvs, bool normals,
     return s;
 }
 
-// Usage errors are CLI11's (its own message and exit code, README §Commands leaves them to
-// the parser): still non-zero, no crash, a message that names the option, no output.
+// Usage errors (CLI11 finds them): like every bad input, one line that names the option
+// and exit status 1 (CLI11's own codes are 104–109, with a second line), no output.
 void expectUsageError(const fs::path& dir, const std::string& what, const std::string& args,
                       const std::string& option, const fs::path& out) {
     SCOPED_TRACE("usage error: " + what + "\n  dermis " + args);
@@ -63,8 +63,8 @@ void expectUsageError(const fs::path& dir, const std::string& what, const std::s
     const auto after = listTree(dir);
     const std::string trace =
         "\n  exit " + std::to_string(r.exitCode) + "\n  stderr: [" + r.err + "]";
-    EXPECT_NE(r.exitCode, 0) << trace;
-    EXPECT_LT(r.exitCode, 128) << "killed by a signal" << trace;
+    EXPECT_EQ(r.exitCode, 1) << trace;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "one line" << trace;
     EXPECT_NE(r.err.find(option), std::string::npos) << "the message must name " << option << trace;
     EXPECT_FALSE(fs::exists(out)) << trace;
     EXPECT_EQ(before, after) << "the run left files behind" << trace;
@@ -634,6 +634,13 @@ TEST(CliUsage, BadOptionValues) {
                      "bench " + q(scene) + " --frames 0 --json " + q(dir / "b.json"), "--frames",
                      dir / "b.json");
     expectUsageError(dir, "no subcommand", "", "", out);
+    expectUsageError(dir, "--fps nan", render(scene, dir / "f%d.png", "--frames 2 --fps nan"),
+                     "--fps", dir / "f0.png");
+    expectUsageError(dir, "--time nan", render(scene, out, "--time nan"), "--time", out);
+    expectUsageError(dir, "--time 1e999", render(scene, out, "--time 1e999"), "--time", out);
+    expectUsageError(dir, "bake ao --size 0",
+                     "bake ao " + q(dir / "m.obj") + " --size 0 --out " + q(dir / "ao.png"),
+                     "--size", dir / "ao.png");
 }
 
 // ---- bench --------------------------------------------------------------------------

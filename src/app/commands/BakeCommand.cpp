@@ -11,6 +11,7 @@
 #include <memory>
 #include <string>
 
+#include "AppScene.h"
 #include "Commands.h"
 #include "OutputFile.h"
 #include "dermis/bake/AoBaker.h"
@@ -156,6 +157,7 @@ void registerBakeCommand(CLI::App& root, CommandAction& action) {
     ao->add_option("--max-distance", opts->bake.maxDistance,
                    "Hits farther than this do not occlude, scene units; 0 = half the bounding-box\n"
                    "diagonal")
+        ->check(finiteNumber())
         ->check(CLI::NonNegativeNumber)
         ->capture_default_str();
     ao->add_option(

@@ -242,7 +242,7 @@ int runBenchPlot(const BenchPlotOptions& o) {
     nlohmann::json doc;
     try {
         doc = nlohmann::json::parse(text.begin(), text.end());
-    } catch (const nlohmann::json::parse_error& e) {
+    } catch (const nlohmann::json::exception& e) {  // parse_error, and out_of_range for 1e999
         throw Error("{}: not valid JSON ({})", o.spec, e.what());
     }
     plot::writeFigure(o.out, benchPlotFigure(doc, o.spec), "--out");

@@ -151,6 +151,7 @@ void registerRenderCommand(CLI::App& root, CommandAction& action) {
     cmd->add_option("--time", opts->time,
                     "Scene time in seconds: animated objects play their clip at\n"
                     "objects[].animation.time + speed * T")
+        ->check(finiteNumber())
         ->capture_default_str();
     cmd->add_option("--frames", opts->frames,
                     "Render an image sequence of N frames, frame f at time T + f / fps; --out\n"
@@ -158,6 +159,7 @@ void registerRenderCommand(CLI::App& root, CommandAction& action) {
         ->check(CLI::Range(1, 100000))
         ->capture_default_str();
     cmd->add_option("--fps", opts->fps, "Frames per second of the sequence")
+        ->check(finiteNumber())
         ->check(CLI::Range(1e-3, 1e4))
         ->capture_default_str();
     cmd->add_flag("--quiet,-q", opts->quiet, "Print nothing on success");

@@ -2,12 +2,12 @@
 
 #include <fmt/format.h>
 
-#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "dermis/base/Error.h"
+#include "dermis/base/FileIo.h"
 
 namespace dermis::viewer {
 
@@ -28,6 +28,9 @@ float degrees(const json& obj, const char* key, const std::string& where) {
     return j.get<float>();
 }
 
+// Above any scene's light count (the scene keys allow far fewer lights).
+constexpr int64_t kMaxScriptLightIndex = 1024;
+
 std::string pathOf(const json& j, const std::string& where) {
     if (!j.is_string() || j.get<std::string>().empty())
         throw Error("{}: expected a file name", where);
@@ -39,7 +42,7 @@ std::vector<ScriptStep> parseScript(const std::string& text, const std::string& 
     json doc;
     try {
         doc = json::parse(text, nullptr, true, true);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {  // parse_error, and out_of_range for 1e999
         throw Error("{}: not valid JSON: {}", fileLabel, e.what());
     }
     if (!doc.is_object() || !doc.contains("steps") || !doc["steps"].is_array())
@@ -94,9 +97,14 @@ std::vector<ScriptStep> parseScript(const std::string& text, const std::string& 
                 step.yawDeg = degrees(v, "yaw_deg", where);
                 step.pitchDeg = degrees(v, "pitch_deg", where);
                 if (v.contains("light")) {
-                    if (!v["light"].is_number_integer() || v["light"].get<int>() < 0)
-                        throw Error("{}: light must be a light's index", where);
-                    step.light = v["light"].get<int>();
+                    // Read as a 64-bit value: 4294967296 must not wrap to light 0. The
+                    // scene's light count is checked when the step runs.
+                    const json& l = v["light"];
+                    if (!l.is_number_integer() || l.get<int64_t>() < 0 ||
+                        l.get<int64_t>() >= kMaxScriptLightIndex)
+                        throw Error("{}: light must be a light's index (an integer in [0, {}))",
+                                    where, kMaxScriptLightIndex);
+                    step.light = static_cast<int>(l.get<int64_t>());
                 }
                 break;
             case ScriptStep::Kind::Wait:
@@ -122,11 +130,10 @@ std::vector<ScriptStep> parseScript(const std::string& text, const std::string& 
 }
 
 std::vector<ScriptStep> loadScript(const std::filesystem::path& file) {
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw Error("{}: cannot open script file", file.string());
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return parseScript(ss.str(), file.string());
+    // The one checked reader: a folder, /dev/zero or a FIFO is refused before any read,
+    // and a script is a document (at most 256 MiB), not read without end.
+    const std::vector<uint8_t> bytes = base::readFileBytes(file, base::kMaxDocumentFileBytes);
+    return parseScript(std::string(bytes.begin(), bytes.end()), file.string());
 }
 
 }  // namespace dermis::viewer

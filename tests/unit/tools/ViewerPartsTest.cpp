@@ -1,6 +1,8 @@
 // The viewer's parts that need no window: camera moves (what the mouse and the script's
 // orbit do) and script parsing.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <glm/geometric.hpp>
@@ -92,6 +94,35 @@ TEST(ViewerScript, RefusesWithTheStepNamed) {
               "s.json: steps[0]: expected a file name");
     EXPECT_EQ(message(R"([1])"), "s.json: expected an object {\"steps\": [...]}");
     EXPECT_NE(message("{"), "no error");
+    // A number no double holds is bad JSON of this file, not an internal error.
+    EXPECT_EQ(message(R"({"steps": [{"wait": 1e999}]})").rfind("s.json: not valid JSON", 0), 0u)
+        << message(R"({"steps": [{"wait": 1e999}]})");
+    // 2^32 used to wrap to light 0.
+    EXPECT_EQ(message(R"({"steps": [{"move_light": {"light": 4294967296, "yaw_deg": 10}}]})"),
+              "s.json: steps[0]: light must be a light's index (an integer in [0, 1024))");
+}
+
+TEST(ViewerScript, ReadsOnlyRegularFilesOfDocumentSize) {
+    // /dev/zero used to be read without end, a FIFO to block the viewer; a folder was
+    // reported as invalid JSON.
+    auto message = [](const std::filesystem::path& p) {
+        try {
+            loadScript(p);
+        } catch (const Error& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    EXPECT_NE(message("/dev/zero").find("not a regular file"), std::string::npos)
+        << message("/dev/zero");
+    const auto dir =
+        std::filesystem::temp_directory_path() / ("dermis-script-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    ASSERT_EQ(::mkfifo((dir / "fifo.json").c_str(), 0600), 0);
+    EXPECT_NE(message(dir / "fifo.json").find("not a regular file"), std::string::npos)
+        << message(dir / "fifo.json");
+    EXPECT_NE(message(dir).find("is a folder"), std::string::npos) << message(dir);
+    std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -5,11 +5,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <glm/vec3.hpp>
 #include <nlohmann/json.hpp>
 
 #include "dermis/base/Error.h"
+#include "dermis/base/FileIo.h"
 #include "dermis/physics/GaussianSum.h"
 #include "dermis/render/Renderer.h"
 #include "viewer/panels/Panels.h"
@@ -124,9 +124,14 @@ void drawProfilePanel(ViewerState& state) {
     if (ImGui::Button("load fit --json")) {
         const json before = state.doc;
         try {
-            std::ifstream in(state.fitPath, std::ios::binary);
-            if (!in) throw Error("{}: cannot open", state.fitPath);
-            json j = json::parse(in, nullptr, true, true);
+            const std::vector<uint8_t> text =
+                base::readFileBytes(state.fitPath, base::kMaxDocumentFileBytes);
+            json j;
+            try {
+                j = json::parse(text.begin(), text.end(), nullptr, true, true);
+            } catch (const json::exception& e) {
+                throw Error("{}: not valid JSON ({})", state.fitPath, e.what());
+            }
             if (!j.is_object() || !j.contains("gaussians"))
                 throw Error("{}: not a `dermis fit --json` profile (no \"gaussians\")",
                             state.fitPath);

@@ -8,7 +8,6 @@
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <span>
 
@@ -92,10 +91,12 @@ void openFile(ViewerState& state, const std::string& path) {
     const std::string ext = base::lowerExtension(fs::path(path));
     const json before = state.doc;
     if (ext == ".json") {
-        std::ifstream in(path, std::ios::binary);
         json j;
         try {
-            j = json::parse(in, nullptr, true, true);
+            // The checked reader: a FIFO named *.json is refused, not waited on.
+            const std::vector<uint8_t> text =
+                base::readFileBytes(path, base::kMaxDocumentFileBytes);
+            j = json::parse(text.begin(), text.end(), nullptr, true, true);
         } catch (const std::exception&) {
             j = nullptr;  // loadScene names the problem
         }
