@@ -16,10 +16,10 @@
 #define VIEW_B 5
 #define VIEW_TRANSMISSION 6
 #define VIEW_THICKNESS 7
-in vec3 vPosWorld;
-in vec3 vNormalWorld;
-in vec4 vTangentWorld;
-in vec2 vUv;
+centroid in vec3 vPosWorld;
+centroid in vec3 vNormalWorld;
+centroid in vec4 vTangentWorld;
+centroid in vec2 vUv;
 // The diffusion Σ_levels weight ⊙ level (UV space), accumulated by the blur chain.
 layout(binding = DERMIS_UNIT_DIFFUSION) uniform sampler2D uDiffusionMap;
 layout(binding = DERMIS_UNIT_NEAREST_COVERED) uniform sampler2D uNearestCovered;  // uv of the nearest covered texel
@@ -42,6 +42,7 @@ uniform int uSeamRenormalize;
 uniform vec3 uEyeWorld;
 uniform vec4 uViewDirWorld;         // xyz toward the camera; w = 1 for orthographic cameras
 uniform int uView;
+uniform int uSpecularAa;            // render.specular_aa
 uniform vec3 uRimColor;             // colour × intensity (0: off)
 uniform float uRimPower;
 layout(location = 0) out vec4 outRadiance;
@@ -100,6 +101,18 @@ vec3 transmittedAt(vec3 posWorld, vec3 geomN, vec2 uv) {
 
 void main() {
     vec3 N = shadingNormal(vNormalWorld, vTangentWorld, vUv);
+    // Geometric specular anti-aliasing (Kaplanyan & Hill 2016; Tokuyoshi & Kaplanyan 2019):
+    // the normals a pixel covers spread its highlight, so the lobe is widened by their
+    // variance across the pixel (screen-space derivatives; a filter of variance 1/4 pixel²,
+    // at most 0.18 added to m²). Where the normal turns fast (silhouettes, fine bumps) a
+    // highlight narrower than a pixel no longer lands on one pixel centre as a white dot;
+    // on flat or smooth skin the derivatives vanish and the lobes are untouched. Taken
+    // here, before any branch, on the normal as interpolated (before the back-face flip).
+    float filterM2 = 0.0;
+    if (uSpecularAa != 0) {
+        vec3 dNdx = dFdx(N), dNdy = dFdy(N);
+        filterM2 = min(2.0 * 0.25 * (dot(dNdx, dNdx) + dot(dNdy, dNdy)), 0.18);
+    }
     // Orthographic cameras look along one direction; perspective ones from a point.
     vec3 V = uViewDirWorld.w > 0.5 ? uViewDirWorld.xyz : normalize(uEyeWorld - vPosWorld);
     vec3 geomN = normalize(vNormalWorld);
@@ -133,7 +146,7 @@ void main() {
         float NdotL = dot(N, L);
         if (NdotL <= 0.0) continue;
         float s = shadowFactor(i, vPosWorld, geomN, L);
-        specular += E * s * rhoS * NdotL * specularBrdf(N, V, L, roughnessScale);
+        specular += E * s * rhoS * NdotL * specularBrdf(N, V, L, roughnessScale, filterM2);
     }
     // Optional rim light (technique §7): white unless coloured, occluded like ambient light.
     vec3 rim = uRimColor * pow(1.0 - clamp(dot(N, V), 0.0, 1.0), uRimPower) * texture(uAoMap, vUv).r;

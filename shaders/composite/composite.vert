@@ -1,9 +1,12 @@
 #include "common/mesh_inputs.glsl"
 uniform mat4 uViewProj;
-out vec3 vPosWorld;
-out vec3 vNormalWorld;
-out vec4 vTangentWorld;
-out vec2 vUv;
+// centroid: with render.msaa > 1 a pixel whose centre lies outside the triangle still
+// shades it (some of its samples are inside); centre-interpolated attributes would be
+// extrapolated there (normals past the silhouette, UVs off the chart).
+centroid out vec3 vPosWorld;
+centroid out vec3 vNormalWorld;
+centroid out vec4 vTangentWorld;
+centroid out vec2 vUv;
 void main() {
     vec4 posWorld = uModel * vec4(inPosObject, 1.0);
     vPosWorld = posWorld.xyz;

@@ -36,7 +36,8 @@ protected:
 // directional light, specular off, energy conservation off: the baseline the colour
 // and diffusion tests modify.
 // Culling and LOD are off: the tests read whole UV-space textures at irradianceSize (the
-// LOD tests turn them on).
+// LOD tests turn them on). Anti-aliasing is off (render.msaa = 1): each pixel is the
+// shading at its centre, which the tests compare with formulas.
 inline nlohmann::json flatPlaneScene(int sizePx, int irradianceSize) {
     nlohmann::json doc = nlohmann::json::parse(R"({
       "units_mm": 1.0,
@@ -45,7 +46,8 @@ inline nlohmann::json flatPlaneScene(int sizePx, int irradianceSize) {
       "objects": [{"mesh": "builtin:plane", "transform": {"scale": 100}, "material": "skin"}],
       "materials": {"skin": {"albedo": [0.5, 0.5, 0.5], "mix": 0.5, "profile": "none",
                               "specular": {"model": "none"}}},
-      "render": {"energy_conservation": false, "seams": "mask", "culling": false, "lod": false}
+      "render": {"energy_conservation": false, "seams": "mask", "culling": false, "lod": false,
+                 "msaa": 1}
     })");
     doc["render"]["width"] = sizePx;
     doc["render"]["height"] = sizePx;

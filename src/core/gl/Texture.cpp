@@ -6,8 +6,14 @@ namespace dermis::gl {
 
 namespace {
 GLuint createTexture(const TextureDesc& d) {
-    DERMIS_ASSERT(d.width > 0 && d.height > 0 && d.levels > 0 && d.layers >= 0);
+    DERMIS_ASSERT(d.width > 0 && d.height > 0 && d.levels > 0 && d.layers >= 0 && d.samples >= 1);
     GLuint id = 0;
+    if (d.samples > 1) {
+        DERMIS_ASSERT(d.layers == 0 && d.levels == 1);
+        glCreateTextures(GL_TEXTURE_2D_MULTISAMPLE, 1, &id);
+        glTextureStorage2DMultisample(id, d.samples, d.internalFormat, d.width, d.height, GL_TRUE);
+        return id;
+    }
     glCreateTextures(d.layers > 0 ? GL_TEXTURE_2D_ARRAY : GL_TEXTURE_2D, 1, &id);
     if (d.layers > 0)
         glTextureStorage3D(id, d.levels, d.internalFormat, d.width, d.height, d.layers);
@@ -20,6 +26,7 @@ GLuint createTexture(const TextureDesc& d) {
 Texture::Texture(const TextureDesc& desc, std::string_view label)
     : Object(createTexture(desc)), mDesc(desc) {
     setLabel(GL_TEXTURE, id(), label);
+    if (desc.samples > 1) return;  // multisample textures have no sampler state
     setFilter(desc.levels > 1 ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR, GL_LINEAR);
     setWrap(GL_CLAMP_TO_EDGE);
 }

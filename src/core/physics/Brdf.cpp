@@ -18,7 +18,7 @@ double pow5(double x) {
 // f_KSK with the Fresnel factor and roughness split out, so the multi-lobe sum can share
 // H, N·H, F and h·h between lobes (technique §5.4: "reusing H, N·H and F").
 struct HalfVector {
-    bool valid = false;  // false: N·L ≤ 0 or L = −V
+    bool valid = false;  // false: N·L ≤ 0, N·V ≤ 0 or L = −V
     double cosNH = 0.0;
     double fresnel = 0.0;
     double hDotH = 0.0;  // |L + V|², unnormalised (technique §5.1)
@@ -26,7 +26,10 @@ struct HalfVector {
 
 HalfVector halfVector(const glm::dvec3& N, const glm::dvec3& V, const glm::dvec3& L, double f0) {
     HalfVector out;
-    if (glm::dot(N, L) <= 0.0) return out;
+    // N·V ≤ 0: the eye is below the surface the normal describes. An interpolated or
+    // bumped shading normal turns away from the eye at silhouettes, where L ≈ −V for a
+    // light behind the object would make h·h → 0 and f unbounded (fireflies).
+    if (glm::dot(N, L) <= 0.0 || glm::dot(N, V) <= 0.0) return out;
     const glm::dvec3 h = L + V;
     out.hDotH = glm::dot(h, h);
     // L = −V: no half vector; the limit of P_H·F/(h·h) is not finite, but this direction
@@ -79,7 +82,7 @@ double kskSpecularLobes(const glm::dvec3& N, const glm::dvec3& V, const glm::dve
 
 double blinnPhongSpecular(const glm::dvec3& N, const glm::dvec3& V, const glm::dvec3& L,
                           double exponent) {
-    if (glm::dot(N, L) <= 0.0) return 0.0;
+    if (glm::dot(N, L) <= 0.0 || glm::dot(N, V) <= 0.0) return 0.0;
     const glm::dvec3 h = L + V;
     const double hLength = glm::length(h);
     if (hLength <= 1e-6) return 0.0;
@@ -90,7 +93,7 @@ double blinnPhongSpecular(const glm::dvec3& N, const glm::dvec3& V, const glm::d
 double phongSpecular(const glm::dvec3& N, const glm::dvec3& V, const glm::dvec3& L,
                      double exponent) {
     const double cosNL = glm::dot(N, L);
-    if (cosNL <= 0.0) return 0.0;
+    if (cosNL <= 0.0 || glm::dot(N, V) <= 0.0) return 0.0;
     const glm::dvec3 R = 2.0 * cosNL * N - L;  // mirror direction of L about N
     const double cosRV = std::max(glm::dot(R, V), 0.0);
     return (exponent + 2.0) / 2.0 * std::pow(cosRV, exponent);  // normalisation: see Brdf.h

@@ -51,7 +51,8 @@ void Renderer::uploadScene() {
     loadEnvironment();
     mGpu = GpuScene::upload(mScene, mAssets);
     resolveDeformations();
-    mScreen.allocate(mScene.render.width, mScene.render.height, mScene.render.gamma);
+    mScreen.allocate(mScene.render.width, mScene.render.height, mScene.render.gamma,
+                     mScene.render.msaa);
     allocateUvTargets();
 }
 
@@ -238,7 +239,8 @@ void Renderer::apply(const scene::ChangeSet& changes) {
     }
     if (changes.has(Invalidates::Environment)) loadEnvironment();
     if (changes.has(Invalidates::Screen))
-        mScreen.allocate(scene.render.width, scene.render.height, scene.render.gamma);
+        mScreen.allocate(scene.render.width, scene.render.height, scene.render.gamma,
+                         scene.render.msaa);
     // A profile's terms change the layout of the objects that use it only.
     bool uvChanged = any(changes.scene & Invalidates::Layout);
     for (const auto& obj : mGpu.objects)

@@ -4,8 +4,13 @@
 // irradiance against the CPU projection, the rim light, and every specular lobe the keys
 // accept contributing.
 
+#include <fmt/format.h>
+
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
+#include <tuple>
 
 #include "dermis/physics/Brdf.h"
 #include "dermis/physics/Luts.h"
@@ -186,4 +191,117 @@ TEST_F(Composite, AllSpecularLobesContribute) {
     const size_t centre = (size_t(16) * last.width + 16) * 4;
     EXPECT_GT(first.pixels[centre], 1e-3f);
     EXPECT_NEAR(last.pixels[centre], first.pixels[centre], 1e-4f);
+}
+
+// The N·V guard on its own: a plane seen at 85° from its normal, its normal map tilting the
+// shading normal 10° away from the eye (N·V = −0.09; the geometric normal still faces the
+// eye), lit from behind at 80° (N·L = 0.34, h·h = 0.07). KSK there used to give 3.3, a
+// white pixel from a light of intensity 1; a normal that faces away reflects nothing.
+TEST_F(Composite, ShadingNormalFacingAwayReflectsNothing) {
+    const auto dir = test::scratchDir("Composite.NormalFacingAway");
+    const double tilt = 10.0 * std::numbers::pi / 180.0;
+    Image8 normals{4, 4, 3, {}};
+    for (int k = 0; k < 16; ++k) {  // tangent space (+x: the plane's tangent, +X in world)
+        normals.pixels.push_back(uint8_t(std::lround(255 * (0.5 + 0.5 * std::sin(tilt)))));
+        normals.pixels.push_back(128);
+        normals.pixels.push_back(uint8_t(std::lround(255 * (0.5 + 0.5 * std::cos(tilt)))));
+    }
+    io::writePng(dir / "tilted.png", normals);
+    for (const char* model : {"ksk", "blinn-phong", "phong"}) {
+        auto doc = test::flatPlaneScene(32, 32);
+        const glm::dvec3 L = dirInXz(80.0), V = dirInXz(-85.0);
+        doc["lights"][0]["to_light"] = {L.x, L.y, L.z};
+        doc["camera"]["eye"] = {100 * V.x, 100 * V.y, 100 * V.z};
+        doc["materials"]["skin"]["albedo"] = {0.0, 0.0, 0.0};
+        doc["materials"]["skin"]["normal_map"] = (dir / "tilted.png").string();
+        doc["materials"]["skin"]["specular"] = {{"model", model}, {"lut", false}};
+        doc["render"]["view"] = "specular";
+        Renderer r(parseScene(doc, {}), library());
+        r.render();
+        const ImageF img = r.readRadiance();
+        const size_t centre = (size_t(img.height / 2) * img.width + img.width / 2) * 4;
+        EXPECT_EQ(img.pixels[centre], 0.0f) << model;
+    }
+}
+
+// A UV sphere of radius 1 with few facets (segments × rings) and the true sphere's normal
+// at every vertex, written as OBJ: its silhouette shows interpolated normals that face
+// away from the eye (builtin:sphere's 128 × 64 hardly does).
+static std::filesystem::path coarseSphereObj(const std::string& testName, int segments, int rings) {
+    const auto path = test::scratchDir(testName) / "coarse-sphere.obj";
+    std::ofstream out(path);
+    for (int r = 0; r <= rings; ++r) {
+        for (int s = 0; s <= segments; ++s) {
+            const double theta = std::numbers::pi * r / rings,
+                         phi = 2 * std::numbers::pi * s / segments;
+            const double x = std::sin(theta) * std::cos(phi), y = std::cos(theta),
+                         z = std::sin(theta) * std::sin(phi);
+            out << fmt::format("v {} {} {}\nvn {} {} {}\nvt {} {}\n", x, y, z, x, y, z,
+                               double(s) / segments, 1.0 - double(r) / rings);
+        }
+    }
+    for (int r = 0; r < rings; ++r) {
+        for (int s = 0; s < segments; ++s) {
+            const int a = r * (segments + 1) + s + 1, b = a + segments + 1;
+            for (const auto& [i, j, k] : {std::tuple{a, b, a + 1}, std::tuple{a + 1, b, b + 1}})
+                out << fmt::format("f {0}/{0}/{0} {1}/{1}/{1} {2}/{2}/{2}\n", i, j, k);
+        }
+    }
+    return path;
+}
+
+// Fireflies: a coarse sphere (24 × 12 facets, smooth normals) seen against a light just
+// behind it (3° off the view axis). At the silhouette the interpolated normal turns away
+// from the eye (N·V < 0) while still facing the light, and there KSK's P_H·F/h·h
+// (h·h ≈ 0.003 here) used to reach several times what any normal of the true sphere that
+// both the eye and the light see can reflect. Every specular model must stay under that
+// bound, taken over a dense set of the sphere's normals with N·V > 0 and N·L > 0.
+TEST_F(Composite, BackLitSilhouetteStaysUnderTheBrightestVisibleNormal) {
+    const double rhoS = 0.18, m = 0.3, f0 = 0.02778, offAxisDeg = 3.0;
+    const glm::dvec3 V{0, 0, 1};
+    const glm::dvec3 L = -dirInXz(offAxisDeg);  // behind the sphere, toward the camera
+    double bound = 0.0;                         // max over visible, lit normals of ρs·N·L·f
+    for (int i = 0; i <= 2000; ++i) {
+        for (int j = 0; j <= 400; ++j) {
+            const double theta = std::numbers::pi * i / 2000.0,
+                         phi = 2 * std::numbers::pi * j / 400;
+            const glm::dvec3 N{std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
+                               std::cos(theta)};
+            bound = std::max(
+                bound, rhoS * std::max(glm::dot(N, L), 0.0) * physics::kskSpecular(N, V, L, m, f0));
+        }
+    }
+    const auto sphere = coarseSphereObj("Composite.BackLitSilhouette", 24, 12);
+    auto brightest = [&](const char* model, bool specularAa) {
+        auto doc = test::flatPlaneScene(96, 32);
+        doc["objects"][0]["mesh"] = sphere.string();
+        doc["objects"][0]["transform"] = {{"scale", 30.0}};
+        doc["lights"][0]["to_light"] = {L.x, L.y, L.z};
+        doc["materials"]["skin"]["albedo"] = {0.0, 0.0, 0.0};
+        doc["materials"]["skin"]["specular"] = {{"model", model},
+                                                {"rho_s", rhoS},
+                                                {"f0", f0},
+                                                {"lut", false},
+                                                {"lobes", {{{"weight", 1.0}, {"roughness", m}}}}};
+        doc["render"]["view"] = "specular";
+        doc["render"]["specular_aa"] = specularAa;
+        Renderer r(parseScene(doc, {}), library());
+        r.render();
+        const ImageF img = r.readRadiance();
+        float most = 0.0f;
+        for (size_t k = 0; k < img.pixels.size(); k += 4) most = std::max(most, img.pixels[k]);
+        return double(most);
+    };
+    for (const char* model : {"ksk", "blinn-phong", "phong"}) {
+        const double on = brightest(model, true), off = brightest(model, false);
+        std::printf(
+            "[ measure  ] %s, back light %.0f° off axis: brightest silhouette pixel %.4f "
+            "(specular_aa false: %.4f); KSK bound over visible lit normals %.4f\n",
+            model, offAxisDeg, on, off, bound);
+        EXPECT_LE(on, 1.02 * bound + 1e-3) << model;
+        EXPECT_LE(off, 1.02 * bound + 1e-3) << model;
+        // The silhouette's normals turn fast across a pixel: the filtered lobe is wider
+        // and its sub-pixel peak lower.
+        if (std::string(model) == "ksk") EXPECT_LT(on, 0.8 * off);
+    }
 }

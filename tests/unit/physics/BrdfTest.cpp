@@ -174,3 +174,18 @@ TEST(Phong, PeakAndShape) {
     EXPECT_NEAR(phongSpecular(kNormal, V2, L, n), 3.5 * std::pow(std::cos(deg(20)), 5.0), 1e-12);
     EXPECT_EQ(phongSpecular(kNormal, V, direction(deg(91), 0.0), n), 0.0);
 }
+
+// The eye below the surface the shading normal describes (a silhouette's interpolated
+// normal): no model reflects, however close L is to −V (h·h → 0 made KSK blow up).
+TEST(Specular, NothingWhenTheEyeIsBelowTheSurface) {
+    const glm::dvec3 N{0, 0, 1};
+    const glm::dvec3 V = glm::normalize(glm::dvec3{-1.0, 0.0, -0.05});  // N·V < 0
+    const glm::dvec3 L = glm::normalize(glm::dvec3{1.0, 0.0, 0.1});     // N·L > 0, L ≈ −V
+    EXPECT_EQ(kskSpecular(N, V, L, 0.3, kSkinF0), 0.0);
+    EXPECT_EQ(kskSpecularLobes(N, V, L, kAdrianneLobes, kSkinF0), 0.0);
+    EXPECT_EQ(blinnPhongSpecular(N, V, L, 20.0), 0.0);
+    EXPECT_EQ(phongSpecular(N, V, L, 20.0), 0.0);
+    // Just above the surface it is finite and positive.
+    const glm::dvec3 Vup = glm::normalize(glm::dvec3{-1.0, 0.0, 0.05});
+    EXPECT_GT(kskSpecular(N, Vup, L, 0.3, kSkinF0), 0.0);
+}

@@ -65,7 +65,7 @@ const char* kEveryKey = R"({
   "render": {"width": 640, "height": 480, "irradiance_size": 512, "shadow_size": 1024,
              "stretch_correction": false, "blurred_stretch": false, "energy_conservation": false, "gamma": false, "transmission": false,
              "seams": "clear-color", "culling": false, "lod": false, "lod_texels_per_pixel": 2.0,
-             "exposure": -1.5, "tonemap": "aces", "view": "blur:3",
+             "exposure": -1.5, "tonemap": "aces", "view": "blur:3", "msaa": 8, "specular_aa": false,
              "background": [0.1, 0.1, 0.2]}
 })";
 
@@ -227,6 +227,8 @@ TEST(SceneParse, EveryKeyIsRead) {
     EXPECT_EQ(s.render.seams, SeamMode::ClearColor);
     EXPECT_FLOAT_EQ(s.render.exposure, -1.5f);
     EXPECT_EQ(s.render.tonemap, Tonemap::Aces);
+    EXPECT_EQ(s.render.msaa, 8);
+    EXPECT_FALSE(s.render.specularAa);
     EXPECT_EQ(s.render.view, "blur:3");
     expectVec(s.render.background, 0.1f, 0.1f, 0.2f);
 }

@@ -79,6 +79,10 @@ TEST(SceneValidation, OutOfRangeValues) {
               "head.json: camera.ortho_height: must be > 0, got -1");
     EXPECT_EQ(parseError(R"({"render": {"irradiance_size": 0}})"),
               "head.json: render.irradiance_size: must be in [1, 16384], got 0");
+    EXPECT_EQ(parseError(R"({"render": {"msaa": 3}})"),
+              "head.json: render.msaa: 3 is not a power of two (1, 2, 4, 8 or 16)");
+    EXPECT_EQ(parseError(R"({"render": {"msaa": 32}})"),
+              "head.json: render.msaa: must be in [1, 16], got 32");
     EXPECT_EQ(parseError(R"({"render": {"shadow_size": 32768}})"),
               "head.json: render.shadow_size: must be in [1, 16384], got 32768");
     EXPECT_EQ(parseError(R"({"render": {"width": 1e30}})"),

@@ -42,16 +42,17 @@ void CompositePass::run(const std::vector<ObjectInputs>& objects, const CameraMa
                         const FrameLighting& lighting, const LookupTables& tables,
                         const RenderDesc& render, CompositeView view, ScreenTargets& screen) {
     gl::DebugGroup group("composite");
-    screen.hdrFb.bind();
+    const gl::Framebuffer& target = screen.compositeFb();
+    target.bind();
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
     glDisable(GL_CULL_FACE);  // open meshes (the ogre) show their inside
     glDisable(GL_BLEND);
     const float bg[4] = {render.background.r, render.background.g, render.background.b, 1.0f};
-    glClearNamedFramebufferfv(screen.hdrFb.id(), GL_COLOR, 0, bg);
+    glClearNamedFramebufferfv(target.id(), GL_COLOR, 0, bg);
     const float one = 1.0f;
-    glClearNamedFramebufferfv(screen.hdrFb.id(), GL_DEPTH, 0, &one);
+    glClearNamedFramebufferfv(target.id(), GL_DEPTH, 0, &one);
     mComposite.use();
     mComposite.set("uViewProj", camera.proj * camera.view);
     mComposite.set("uEyeWorld", camera.eyeWorld);
@@ -59,6 +60,7 @@ void CompositePass::run(const std::vector<ObjectInputs>& objects, const CameraMa
                    glm::vec4(camera.toCameraWorld, camera.orthographic ? 1.0f : 0.0f));
     mComposite.set("uView", static_cast<int>(view));
     mComposite.set("uSeamRenormalize", render.seams == SeamMode::Mask ? 1 : 0);
+    mComposite.set("uSpecularAa", render.specularAa ? 1 : 0);
     lighting.apply(mComposite);
     lighting.applyTransmission(mComposite);
     for (size_t i = 0; i < objects.size(); ++i) {
@@ -81,6 +83,7 @@ void CompositePass::run(const std::vector<ObjectInputs>& objects, const CameraMa
         o.object->mesh.draw();
     }
     glDisable(GL_DEPTH_TEST);
+    screen.resolveComposite();
 }
 
 }  // namespace dermis

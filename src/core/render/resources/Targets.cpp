@@ -172,11 +172,23 @@ void ShadowTargets::ensure(int size, int layers, bool withTranslucent) {
     }
 }
 
-void ScreenTargets::allocate(int w, int h, bool gammaOn) {
+void ScreenTargets::allocate(int w, int h, bool gammaOn, int sampleCount) {
     checkTextureSize(w, "render.width");
     checkTextureSize(h, "render.height");
+    if (sampleCount > 1) {
+        GLint colourMax = 0, depthMax = 0;
+        glGetIntegerv(GL_MAX_COLOR_TEXTURE_SAMPLES, &colourMax);
+        glGetIntegerv(GL_MAX_DEPTH_TEXTURE_SAMPLES, &depthMax);
+        const int most = std::min(colourMax, depthMax);
+        if (sampleCount > most)
+            throw Error(
+                "render.msaa: {} samples per pixel is more than this OpenGL implementation "
+                "gives ({}); use {} or fewer (1 turns anti-aliasing off)",
+                sampleCount, most, most);
+    }
     width = w;
     height = h;
+    samples = sampleCount;
     gamma = gammaOn;
     generation = nextGeneration();
     hdr = gl::Texture({.internalFormat = GL_RGBA16F, .width = w, .height = h}, "scene hdr");
@@ -187,9 +199,32 @@ void ScreenTargets::allocate(int w, int h, bool gammaOn) {
         "output");
     hdrFb = gl::Framebuffer({{GL_COLOR_ATTACHMENT0, &hdr}, {GL_DEPTH_ATTACHMENT, &depth}},
                             "scene hdr + depth");
+    if (samples > 1) {
+        msaaHdr =
+            gl::Texture({.internalFormat = GL_RGBA16F, .width = w, .height = h, .samples = samples},
+                        "scene hdr msaa");
+        msaaDepth = gl::Texture(
+            {.internalFormat = GL_DEPTH_COMPONENT32F, .width = w, .height = h, .samples = samples},
+            "scene depth msaa");
+        msaaFb =
+            gl::Framebuffer({{GL_COLOR_ATTACHMENT0, &msaaHdr}, {GL_DEPTH_ATTACHMENT, &msaaDepth}},
+                            "scene hdr + depth msaa");
+    } else {
+        msaaHdr = {};
+        msaaDepth = {};
+        msaaFb = {};
+    }
     hdrColourFb = gl::Framebuffer({{GL_COLOR_ATTACHMENT0, &hdr}}, "scene hdr");
     depthFb = gl::Framebuffer({{GL_DEPTH_ATTACHMENT, &depth}}, "scene depth");
     outputFb = gl::Framebuffer({{GL_COLOR_ATTACHMENT0, &output}}, "output");
+}
+
+void ScreenTargets::resolveComposite() const {
+    if (samples <= 1) return;
+    // A multisample blit averages the samples of each pixel (GL 4.5 §18.3.1): for a float
+    // format that is the mean radiance over the pixel, the box-filtered integral.
+    glBlitNamedFramebuffer(msaaFb.id(), hdrColourFb.id(), 0, 0, width, height, 0, 0, width, height,
+                           GL_COLOR_BUFFER_BIT, GL_NEAREST);
 }
 
 }  // namespace dermis

@@ -65,6 +65,19 @@ const Schema<RenderDesc>& renderSchema() {
                        "texels per pixel", "dermis",
                        "With lod: the least irradiance texels per output pixel across, at the mean "
                        "UV density and the depth of the object's centre."),
+                tagged(
+                    Invalidates::Screen,
+                    integer("msaa", &RenderDesc::msaa, closed(1, 16), "samples per pixel", "dermis",
+                            "Anti-aliasing: 1, 2, 4, 8 or 16 samples per pixel of the final "
+                            "image (MSAA), averaged in linear radiance before exposure and "
+                            "tone mapping; 1: off (stair-stepped edges). The UV-space passes "
+                            "are unaffected.")),
+                tagged(Invalidates::View,
+                       boolean("specular_aa", &RenderDesc::specularAa, "Kaplanyan & Hill 2016",
+                               "Specular anti-aliasing: widen every lobe's m^2 by the variance of "
+                               "the normals the pixel covers (at most +0.18), so highlights "
+                               "narrower than a pixel at silhouettes and fine bumps do not land "
+                               "on single pixels as white dots; false: the lobes as given.")),
                 tagged(Invalidates::View,
                        number("exposure", &RenderDesc::exposure, anyValue(), "EV stops", "dermis",
                               "Scales radiance by 2^exposure before tone mapping (PNG only; EXR is "
@@ -73,7 +86,12 @@ const Schema<RenderDesc>& renderSchema() {
                        enumeration("tonemap", &RenderDesc::tonemap, kTonemaps, "dermis",
                                    "Tone curve after exposure (PNG only).")),
             },
-            {}};
+            [](const ParseContext& c, const json&, const std::string& p, RenderDesc& d) {
+                const int n = d.msaa;
+                if ((n & (n - 1)) != 0)
+                    c.fail(joinKey(p, "msaa"),
+                           fmt::format("{} is not a power of two (1, 2, 4, 8 or 16)", n));
+            }};
         static const std::string views = "one of: " + viewGrammar();
         auto view = field<RenderDesc>(
             "view", "string", "—", views, "dermis",

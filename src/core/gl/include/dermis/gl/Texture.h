@@ -13,6 +13,9 @@ struct TextureDesc {
     int width = 1, height = 1;
     int layers = 0;  // 0: GL_TEXTURE_2D; ≥ 1: GL_TEXTURE_2D_ARRAY with that many layers
     int levels = 1;  // mip levels (1 = none)
+    // > 1: a GL_TEXTURE_2D_MULTISAMPLE render target with this many samples per texel
+    // (fixed sample locations; no layers, no mips, no sampler state: resolved by a blit).
+    int samples = 1;
 };
 
 class Texture : public Object<detail::deleteTexture> {
@@ -31,6 +34,7 @@ public:
     glm::ivec2 size() const { return {mDesc.width, mDesc.height}; }
     int layers() const { return mDesc.layers == 0 ? 1 : mDesc.layers; }
     bool isArray() const { return mDesc.layers > 0; }
+    int samples() const { return mDesc.samples; }
     // Uploads level 0 (of one layer) from tightly packed rows (bottom row first, GL convention).
     void upload(GLenum format, GLenum type, const void* pixels, int layer = -1);
     void generateMipmaps();

@@ -40,7 +40,8 @@ inline constexpr double kSkinRoughnessM = 0.3;
 // Kelemen/Szirmay-Kalos specular (technique §5.1):
 //     f_KSK = max(P_H(N·H, m) · F(V·H) / (h·h), 0),  h = L + V unnormalised, H = h/|h|.
 // h·h = 4(L·H)² stands in for Cook–Torrance's geometry and 1/(4 N·L N·V) terms.
-// Returns 0 when N·L ≤ 0 or L = −V. At N = V = L: f = f0 / (4 m²).
+// Returns 0 when N·L ≤ 0, N·V ≤ 0 (the eye below the surface: a shading normal turned
+// away at a silhouette) or L = −V. At N = V = L: f = f0 / (4 m²).
 double kskSpecular(const glm::dvec3& N, const glm::dvec3& V, const glm::dvec3& L, double roughnessM,
                    double f0);
 

@@ -183,7 +183,13 @@ struct RenderDesc {
     // core/render/Renderer.h); false pins it at irradiance_size.
     bool lod = true;
     float lodTexelsPerPixel = 1.0f;  // the LOD keeps at least this many texels per pixel across
-    float exposure = 0.0f;           // EV stops applied before tone mapping (PNG only)
+    // Anti-aliasing: samples per pixel of the composite (MSAA), resolved in linear radiance
+    // before exposure and tone mapping; 1: one sample at each pixel's centre (aliased edges).
+    int msaa = 4;
+    // Geometric specular anti-aliasing: every lobe's m² widened by the variance of the
+    // normals across the pixel (composite.frag); false: the lobes as given (for comparisons).
+    bool specularAa = true;
+    float exposure = 0.0f;  // EV stops applied before tone mapping (PNG only)
     Tonemap tonemap = Tonemap::None;
     std::string view = "final";  // one of viewGrammar() (core/scene/View.h)
     glm::vec3 background{0.0f};  // linear RGB behind the objects

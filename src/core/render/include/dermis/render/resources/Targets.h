@@ -122,18 +122,31 @@ struct ShadowTargets {
     void ensure(int size, int layers, bool withTranslucent);
 };
 
+// The screen-space targets. With render.msaa > 1 the composite draws into multisampled
+// colour and depth, resolved (a box filter over each pixel's samples, in linear radiance,
+// before exposure and tone mapping) into hdr; with 1 it draws into hdr directly.
 struct ScreenTargets {
     int width = 0, height = 0;
+    int samples = 1;              // render.msaa: samples per pixel of the composite
     gl::Texture hdr;              // RGBA16F linear radiance (EXR output reads this)
     gl::Texture depth;            // DEPTH32F
     gl::Texture output;           // SRGB8_ALPHA8 (RGBA8 with render.gamma off)
-    gl::Framebuffer hdrFb;        // hdr + depth (composite)
-    gl::Framebuffer hdrColourFb;  // hdr alone (UV-space texture views)
+    gl::Texture msaaHdr;          // RGBA16F × samples (empty with samples = 1)
+    gl::Texture msaaDepth;        // DEPTH32F × samples (empty with samples = 1)
+    gl::Framebuffer hdrFb;        // hdr + depth (the composite with samples = 1)
+    gl::Framebuffer msaaFb;       // msaaHdr + msaaDepth (the composite with samples > 1)
+    gl::Framebuffer hdrColourFb;  // hdr alone (UV-space texture views, the resolve's target)
     gl::Framebuffer depthFb;      // depth alone (the culling's visibility pre-pass)
     gl::Framebuffer outputFb;
     bool gamma = true;
     uint64_t generation = 0;  // distinct for every allocate() in the process
-    void allocate(int w, int h, bool gammaOn);
+    // Throws dermis::Error naming render.msaa when the driver cannot give `sampleCount`
+    // samples to an RGBA16F and a DEPTH32F target.
+    void allocate(int w, int h, bool gammaOn, int sampleCount);
+    // The framebuffer the composite draws into: msaaFb or hdrFb.
+    const gl::Framebuffer& compositeFb() const { return samples > 1 ? msaaFb : hdrFb; }
+    // Averages each pixel's samples into hdr (no-op with samples = 1).
+    void resolveComposite() const;
 };
 
 // Throws dermis::Error "<what>: N is outside this OpenGL implementation's texture size
