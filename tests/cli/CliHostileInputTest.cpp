@@ -653,6 +653,13 @@ TEST(CliBadBench, BenchPlotBadInputsWriteNoImage) {
                          "notjson.json",
                          {"JSON"},
                          dir / "p.png"});
+    // A number no double holds used to be an internal error (exit 2) naming no file.
+    writeText(dir / "huge.json", R"({"panels": [{"series": [{"points": [[1, 1e999]]}]}]})");
+    expectBadInput(dir, {"bench-plot: 1e999",
+                         "bench-plot " + q(dir / "huge.json") + " --out " + q(dir / "p.png"),
+                         "huge.json",
+                         {"JSON"},
+                         dir / "p.png"});
     fs::create_directories(dir / "folder.json");
     expectBadInput(dir, {"bench-plot: a folder as the description",
                          "bench-plot " + q(dir / "folder.json") + " --out " + q(dir / "p.png"),
