@@ -302,6 +302,8 @@ TEST_F(Composite, BackLitSilhouetteStaysUnderTheBrightestVisibleNormal) {
         EXPECT_LE(off, 1.02 * bound + 1e-3) << model;
         // The silhouette's normals turn fast across a pixel: the filtered lobe is wider
         // and its sub-pixel peak lower.
-        if (std::string(model) == "ksk") EXPECT_LT(on, 0.8 * off);
+        if (std::string(model) == "ksk") {
+            EXPECT_LT(on, 0.8 * off);
+        }
     }
 }
