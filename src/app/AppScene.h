@@ -29,7 +29,7 @@ auto withSceneContext(const LoadedScene& loaded, F&& f) -> decltype(f());
 void addSetOption(CLI::App* cmd, std::vector<std::string>& overrides);
 
 // A check for number options: a finite number (CLI::Range and CLI::NonNegativeNumber let
-// "nan" through, and "1e999" reads as infinity). Combine with a range: ->check(finite())
+// "nan" through, and "1e999" reads as infinity). Combine with a range: ->check(finiteNumber())
 // ->check(CLI::Range(a, b)).
 CLI::Validator finiteNumber();
 

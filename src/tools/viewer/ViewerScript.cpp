@@ -4,7 +4,6 @@
 
 #include <map>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "dermis/base/Error.h"
 #include "dermis/base/FileIo.h"
