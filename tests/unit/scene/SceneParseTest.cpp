@@ -33,7 +33,7 @@ const char* kEveryKey = R"({
   "lights": [
     {"type": "spot", "to_light": [0, 3, 4], "position": [1, 5, 2], "direction": [0, -2, 0],
      "inner_cone_deg": 10, "outer_cone_deg": 25, "color": [1, 0.5, 0.25], "intensity": 3,
-     "shadow": false},
+     "shadow": false, "shadow_bias_texels": 2.5, "shadow_pcf_radius_texels": 0},
     {"type": "point"}
   ],
   "ambient": [0.1, 0.2, 0.3],
@@ -142,8 +142,12 @@ TEST(SceneParse, EveryKeyIsRead) {
     expectVec(spot.color, 1, 0.5f, 0.25f);
     EXPECT_FLOAT_EQ(spot.intensity, 3.0f);
     EXPECT_FALSE(spot.shadow);
+    EXPECT_FLOAT_EQ(spot.shadowBiasTexels, 2.5f);
+    EXPECT_FLOAT_EQ(spot.shadowPcfRadiusTexels, 0.0f);
     EXPECT_EQ(s.lights[1].type, LightType::Point);
     EXPECT_TRUE(s.lights[1].shadow);  // unset keys keep their defaults
+    EXPECT_FLOAT_EQ(s.lights[1].shadowBiasTexels, 1.0f);
+    EXPECT_FLOAT_EQ(s.lights[1].shadowPcfRadiusTexels, 1.0f);
 
     expectVec(s.ambient, 0.1f, 0.2f, 0.3f);
     EXPECT_EQ(s.environment, (dir / "env/studio.hdr").string());

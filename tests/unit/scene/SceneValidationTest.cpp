@@ -83,6 +83,10 @@ TEST(SceneValidation, OutOfRangeValues) {
               "head.json: render.msaa: 3 is not a power of two (1, 2, 4, 8 or 16)");
     EXPECT_EQ(parseError(R"({"render": {"msaa": 32}})"),
               "head.json: render.msaa: must be in [1, 16], got 32");
+    EXPECT_EQ(parseError(R"({"lights": [{"shadow_bias_texels": -0.5}]})"),
+              "head.json: lights[0].shadow_bias_texels: must be in [0, 16], got -0.5");
+    EXPECT_EQ(parseError(R"({"lights": [{}, {"shadow_pcf_radius_texels": 4.5}]})"),
+              "head.json: lights[1].shadow_pcf_radius_texels: must be in [0, 4], got 4.5");
     EXPECT_EQ(parseError(R"({"render": {"shadow_size": 32768}})"),
               "head.json: render.shadow_size: must be in [1, 16384], got 32768");
     EXPECT_EQ(parseError(R"({"render": {"width": 1e30}})"),

@@ -24,8 +24,9 @@ std::vector<ShadowView> ShadowPass::run(const Scene& scene, const GpuScene& gpu,
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDisable(GL_CULL_FACE);
-    // Slope-scaled polygon offset handles acne on surfaces at grazing light; the
-    // receiver-side normal offset (common/shadow.glsl) handles the rest.
+    // Slope-scaled polygon offset covers the bilinear footprint of each lookup (up to a
+    // texel from the receiver's point along the caster's slope); common/shadow.glsl's
+    // receiver plane covers the filter's spread and its normal offset curved receivers.
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(1.5f, 2.0f);
     const bool translucent = bool(targets.translucent);
@@ -66,7 +67,9 @@ std::vector<ShadowView> ShadowPass::run(const Scene& scene, const GpuScene& gpu,
         const glm::mat4 bias = glm::translate(glm::mat4(1.0f), glm::vec3(0.5f)) *
                                glm::scale(glm::mat4(1.0f), glm::vec3(0.5f));
         v.textureMatrix = bias * v.viewProj;
-        v.normalOffsetWorld = 1.5f * texelWorld;
+        v.planeMatrix = glm::transpose(glm::inverse(v.textureMatrix));
+        v.normalOffsetWorld = l.shadowBiasTexels * texelWorld;
+        v.pcfRadiusTexels = l.shadowPcfRadiusTexels;
         v.texelWorld = texelWorld;
         if (translucent) {
             mTranslucency.drawLayer(gpu, l, v.viewProj, targets, layer);

@@ -40,13 +40,13 @@ void FrameLighting::apply(const gl::Program& p) const {
     int layers[kMaxSceneLights];
     glm::vec3 vectors[kMaxSceneLights], colors[kMaxSceneLights], spotDirs[kMaxSceneLights];
     glm::vec2 spotCos[kMaxSceneLights];
-    glm::mat4 shadowMatrices[kMaxSceneLights];
-    float offsets[kMaxSceneLights] = {};
+    glm::mat4 shadowMatrices[kMaxSceneLights], shadowPlanes[kMaxSceneLights];
+    float offsets[kMaxSceneLights] = {}, pcfRadii[kMaxSceneLights] = {};
     for (int i = 0; i < kMaxSceneLights; ++i) {
         layers[i] = -1;
         vectors[i] = colors[i] = spotDirs[i] = glm::vec3(0.0f);
         spotCos[i] = glm::vec2(0.0f);
-        shadowMatrices[i] = glm::mat4(1.0f);
+        shadowMatrices[i] = shadowPlanes[i] = glm::mat4(1.0f);
     }
     for (int i = 0; i < n; ++i) {
         const LightDesc& l = lights[i];
@@ -59,7 +59,9 @@ void FrameLighting::apply(const gl::Program& p) const {
         if (i < static_cast<int>(shadows.size()) && shadowMaps) {
             layers[i] = shadows[i].layer;
             shadowMatrices[i] = shadows[i].textureMatrix;
+            shadowPlanes[i] = shadows[i].planeMatrix;
             offsets[i] = shadows[i].normalOffsetWorld;
+            pcfRadii[i] = shadows[i].pcfRadiusTexels;
         }
     }
     p.set("uLightCount", n);
@@ -70,7 +72,9 @@ void FrameLighting::apply(const gl::Program& p) const {
     glProgramUniform2fv(p.id(), p.location("uLightSpotCos"), kMaxSceneLights, &spotCos[0].x);
     glProgramUniform1iv(p.id(), p.location("uShadowLayer"), kMaxSceneLights, layers);
     p.setArray("uShadowMatrix", shadowMatrices, kMaxSceneLights);
+    p.setArray("uShadowPlaneMatrix", shadowPlanes, kMaxSceneLights);
     p.setArray("uShadowNormalOffset", offsets, kMaxSceneLights);
+    p.setArray("uShadowPcfRadius", pcfRadii, kMaxSceneLights);
     p.set("uAmbient", scene->ambient);
     static const std::array<glm::vec3, 9> kNoEnvironment{};
     p.setArray("uShIrradiance", (environmentSh ? *environmentSh : kNoEnvironment).data(), 9);

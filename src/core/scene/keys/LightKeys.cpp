@@ -33,6 +33,15 @@ const Schema<LightDesc>& lightSchema() {
                    "spot lights C*I/d^2 at d scene units."),
             boolean("shadow", &LightDesc::shadow, "technique §7",
                     "Cast shadows (evaluated in the irradiance pass, so they are diffused)."),
+            number("shadow_bias_texels", &LightDesc::shadowBiasTexels, closed(0, 16),
+                   "shadow texels", "technique §7",
+                   "Normal offset of the shadow lookup at grazing light (times sin of the "
+                   "light's angle to the surface); raise it for acne, lower it for shadows that "
+                   "leave their casters."),
+            number("shadow_pcf_radius_texels", &LightDesc::shadowPcfRadiusTexels, closed(0, 4),
+                   "shadow texels", "technique §7",
+                   "Shadow softness: the radius of the percentage-closer filter (0 hard, 1 a 3x3 "
+                   "grid, 4 a 9x9 grid)."),
         },
         [](const ParseContext& c, const json&, const std::string& p, LightDesc& l) {
             if (l.innerConeDeg > l.outerConeDeg)

@@ -38,6 +38,12 @@ struct LightDesc {
     // C·I/d² at distance d in scene units (so C·I at one scene unit).
     float intensity = 1.0f;
     bool shadow = true;
+    // Receiver normal offset of the shadow lookup, in shadow texels, at grazing light (it
+    // scales with sin θ, so a surface facing the light gets none): common/shadow.glsl.
+    float shadowBiasTexels = 1.0f;
+    // Radius of the percentage-closer filter in shadow texels: 0 one bilinear tap (hard),
+    // 1 a 3 × 3 grid, up to 4 (a 9 × 9 grid spaced radius / 4).
+    float shadowPcfRadiusTexels = 1.0f;
 };
 
 struct TransformDesc {

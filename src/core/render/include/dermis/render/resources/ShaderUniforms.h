@@ -19,7 +19,9 @@ struct ShadowView {
     int layer = -1;
     glm::mat4 viewProj{1.0f};        // world → light clip
     glm::mat4 textureMatrix{1.0f};   // world → [0,1]³ shadow texture space
-    float normalOffsetWorld = 0.0f;  // receiver offset, ≈ 1.5 shadow texels in world units
+    glm::mat4 planeMatrix{1.0f};     // world planes → shadow texture space: textureMatrix⁻ᵀ
+    float normalOffsetWorld = 0.0f;  // receiver offset at grazing light: shadow_bias_texels
+    float pcfRadiusTexels = 1.0f;    // shadow_pcf_radius_texels
     float texelWorld = 0.0f;         // one shadow texel in world units (at the scene for spots)
 };
 
