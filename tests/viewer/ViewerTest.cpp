@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -254,6 +255,36 @@ TEST(Viewer, BadScriptFailsWithOneLine) {
         runUnderXvfb(dir, "view scene.json --script script2.json --width 32 --height 32");
     EXPECT_EQ(s.exitCode, 1);
     EXPECT_NE(s.err.find("materials.skin.mix"), std::string::npos) << s.err;
+    // Once: the message used to be printed by the GUI's error report and again on exit.
+    const auto count = [](const std::string& text, const std::string& what) {
+        size_t n = 0;
+        for (size_t p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
+        return n;
+    };
+    EXPECT_EQ(count(s.err, "must be in [0, 1], got 3"), 1u) << s.err;
+}
+
+// A script's set render.width/height resizes the window (docs/viewer.md), and the steps
+// after it see the new size; a screenshot's name must say PNG.
+TEST(Viewer, ScriptSetOfTheRenderSizeResizesTheWindow) {
+    const fs::path dir = testDir();
+    writeJson(dir / "scene.json", planeScene(64));
+    writeJson(dir / "script.json", json::parse(R"({"steps": [
+        {"wait": 1}, {"set": ["render.width=72", "render.height=40"]}, {"wait": 1},
+        {"screenshot": "resized.png"}]})"));
+    const Result v =
+        runUnderXvfb(dir, "view scene.json --script script.json --width 48 --height 48");
+    ASSERT_EQ(v.exitCode, 0) << v.err;
+    // The PNG's IHDR: width and height, big-endian, at bytes 16 and 20.
+    const std::string png = slurp(dir / "resized.png");
+    ASSERT_GE(png.size(), 24u);
+    auto be32 = [&](size_t at) {
+        uint32_t v = 0;
+        for (size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(png[at + i]);
+        return v;
+    };
+    EXPECT_EQ(be32(16), 72u);
+    EXPECT_EQ(be32(20), 40u);
 }
 
 // Interactive, without a script: the viewer runs (panels, input handling, the file

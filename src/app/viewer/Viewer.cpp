@@ -125,8 +125,6 @@ int Viewer::run() {
         ImGui_ImplGlfw_NewFrame();
         ImGui::NewFrame();
 
-        int fbW = 0, fbH = 0;
-        glfwGetFramebufferSize(win, &fbW, &fbH);
         std::string stepLabel;
         if (mState.scripted) {
             mScript.beforeFrame(mState);
@@ -135,6 +133,9 @@ int Viewer::run() {
             detail::handleInput(mState);
             detail::watchFile(mState);
         }
+        // After the steps: a script's set render.width/height has resized the window.
+        int fbW = 0, fbH = 0;
+        glfwGetFramebufferSize(win, &fbW, &fbH);
         detail::fitRenderSize(mState, fbW, fbH);
 
         const auto renderStart = Clock::now();

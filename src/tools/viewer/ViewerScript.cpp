@@ -2,11 +2,15 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
 
 #include "dermis/base/Error.h"
 #include "dermis/base/FileIo.h"
+#include "dermis/base/MessageText.h"
 
 namespace dermis::viewer {
 
@@ -110,7 +114,18 @@ std::vector<ScriptStep> parseScript(const std::string& text, const std::string& 
                 step.frames = frameCount(v, where);
                 break;
             case ScriptStep::Kind::Screenshot:
-            case ScriptStep::Kind::WindowScreenshot:
+            case ScriptStep::Kind::WindowScreenshot: {
+                step.path = pathOf(v, where);
+                // Screenshots are PNG (as `dermis render`'s 8-bit output): a .jpg name would
+                // hold PNG bytes.
+                std::string ext = std::filesystem::path(step.path).extension().string();
+                std::transform(ext.begin(), ext.end(), ext.begin(),
+                               [](unsigned char c) { return char(std::tolower(c)); });
+                if (ext != ".png")
+                    throw Error("{}: {}: screenshots are written as PNG; name the file .png", where,
+                                base::quotedInput(step.path));
+                break;
+            }
             case ScriptStep::Kind::SaveScene:
             case ScriptStep::Kind::Stats:
             case ScriptStep::Kind::Open:

@@ -112,9 +112,8 @@ TEST_F(Shadow, SphereIsUnshadowedUpToItsTerminator) {
     const double R = 25.0, theta = 70.0 * kPi / 180.0;
     const glm::dvec3 L{std::sin(theta), 0.0, std::cos(theta)};
     auto doc = litScene(128, 256);
-    doc["objects"].push_back({{"mesh", "builtin:sphere"},
-                              {"material", "skin"},
-                              {"transform", {{"scale", R}}}});
+    doc["objects"].push_back(
+        {{"mesh", "builtin:sphere"}, {"material", "skin"}, {"transform", {{"scale", R}}}});
     doc["lights"][0]["to_light"] = {L.x, L.y, L.z};
     const auto [on, off] = renderOnOff(doc, library());
     Ratio r;
@@ -211,8 +210,8 @@ TEST_F(Shadow, BiasKeyMovesTheEdgeByItsNormalOffset) {
     // the lookup rises by 6·texel·sin45 along z, and along the ray that is the same height.
     const double want = 6.0 * texelMm * std::sqrt(0.5);
     std::printf(
-        "[ measure  ] shadow_bias_texels 0 → 6: edge %.3f → %.3f mm (moved %.3f, want %.3f)\n",
-        lo, hi, hi - lo, want);
+        "[ measure  ] shadow_bias_texels 0 → 6: edge %.3f → %.3f mm (moved %.3f, want %.3f)\n", lo,
+        hi, hi - lo, want);
     EXPECT_NEAR(hi - lo, want, 0.5 * texelMm);
 }
 

@@ -92,6 +92,12 @@ TEST(ViewerScript, RefusesWithTheStepNamed) {
               "s.json: steps[0]: yaw_deg must be a number in [-360, 360]");
     EXPECT_EQ(message(R"({"steps": [{"screenshot": 3}]})"),
               "s.json: steps[0]: expected a file name");
+    // A .jpg name used to get PNG bytes.
+    EXPECT_EQ(message(R"({"steps": [{"wait": 1}, {"screenshot": "shot.jpg"}]})"),
+              "s.json: steps[1]: 'shot.jpg': screenshots are written as PNG; name the file .png");
+    EXPECT_EQ(message(R"({"steps": [{"window_screenshot": "w"}]})"),
+              "s.json: steps[0]: 'w': screenshots are written as PNG; name the file .png");
+    EXPECT_EQ(message(R"({"steps": [{"screenshot": "A.PNG"}]})"), "no error");
     EXPECT_EQ(message(R"([1])"), "s.json: expected an object {\"steps\": [...]}");
     EXPECT_NE(message("{"), "no error");
     // A number no double holds is bad JSON of this file, not an internal error.

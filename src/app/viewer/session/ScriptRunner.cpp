@@ -61,7 +61,7 @@ void ScriptRunner::beforeFrame(ViewerState& state) {
                     Scene scene = state.renderer->scene();
                     orbit(scene.camera, s.yawDeg, s.pitchDeg);
                     state.doc["camera"] = sceneToJson(scene)["camera"];
-                    if (!applyDoc(state, s.label)) throw Error("{}", state.error);
+                    applyDoc(state, s.label, true);
                 } else if (s.kind == ScriptStep::Kind::MoveLight) {
                     Scene scene = state.renderer->scene();
                     if (s.light >= int(scene.lights.size()))
@@ -76,7 +76,7 @@ void ScriptRunner::beforeFrame(ViewerState& state) {
                                          glm::length(off);
                     }
                     state.doc["lights"] = sceneToJson(scene)["lights"];
-                    if (!applyDoc(state, s.label)) throw Error("{}", state.error);
+                    applyDoc(state, s.label, true);
                 }
                 return;  // this frame belongs to the step
             }

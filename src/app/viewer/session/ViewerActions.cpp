@@ -2,6 +2,8 @@
 // reloaded and saved, errors reported.
 #include "viewer/session/ViewerActions.h"
 
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -30,7 +32,8 @@ void reportError(ViewerState& state, const std::string& message) {
     std::fprintf(stderr, "dermis view: %s\n", message.c_str());
 }
 
-bool applyDoc(ViewerState& state, const std::string& what) {
+bool applyDoc(ViewerState& state, const std::string& what, bool fatalInScript) {
+    std::string message;
     try {
         Scene scene = parseScene(state.doc, state.sceneFile);
         state.renderer->setScene(scene);
@@ -39,10 +42,11 @@ bool applyDoc(ViewerState& state, const std::string& what) {
     } catch (const std::exception& e) {
         // dermis::Error for any bad value or file; anything else is reported the same way
         // rather than ending the session.
-        reportError(state, fmt::format("{}: {} (not applied; the previous scene keeps rendering)",
-                                       what, e.what()));
-        return false;
+        message = fmt::format("{}: {}", what, e.what());
     }
+    if (fatalInScript && state.scripted) throw Error("{}", message);
+    reportError(state, message + " (not applied; the previous scene keeps rendering)");
+    return false;
 }
 
 void setKey(ViewerState& state, const std::string& assignment) {
@@ -50,10 +54,31 @@ void setKey(ViewerState& state, const std::string& assignment) {
     applyOverride(doc, assignment, "--script set");
     const json before = state.doc;
     state.doc = doc;
-    if (!applyDoc(state, "set " + assignment)) {
+    try {
+        if (!applyDoc(state, "set " + assignment, true)) state.doc = before;
+    } catch (const Error&) {
         state.doc = before;
-        if (state.scripted) throw Error("{}", state.error);
+        throw;
     }
+    // The image renders at the window's size (docs/viewer.md): a set render.width/height
+    // resizes the window, as the panel's edit does, and waits for it, so that the steps
+    // after it see the new size.
+    const RenderDesc& r = state.renderer->scene().render;
+    const int w = r.width, h = r.height;
+    int fbW = 0, fbH = 0;
+    if (!state.window) return;
+    GLFWwindow* win = state.window->handle();
+    glfwGetFramebufferSize(win, &fbW, &fbH);
+    if (fbW == w && fbH == h) return;
+    glfwSetWindowSize(win, w, h);
+    for (int i = 0; i < 200 && (fbW != w || fbH != h); ++i) {
+        glfwWaitEventsTimeout(0.01);
+        glfwGetFramebufferSize(win, &fbW, &fbH);
+    }
+    if (fbW != w || fbH != h)
+        reportError(state, fmt::format("set {}: the window could not be resized to {}x{} (it is "
+                                       "{}x{}); the image follows the window",
+                                       assignment, w, h, fbW, fbH));
 }
 
 void setView(ViewerState& state, const std::string& view) {
@@ -133,8 +158,8 @@ void saveScene(ViewerState& state, const fs::path& file) {
             abs, std::span(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
         std::fprintf(stderr, "dermis view: saved %s\n", file.string().c_str());
     } catch (const Error& e) {
+        if (state.scripted) throw;  // the run ends with this message, printed once
         reportError(state, e.what());
-        if (state.scripted) throw;
     }
 }
 

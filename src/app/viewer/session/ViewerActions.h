@@ -14,8 +14,9 @@ struct ViewerState;
 // Shows `message` in the Error window, keeps it for the stats (the last 20) and prints it.
 void reportError(ViewerState& state, const std::string& message);
 // Parses the document and hands the scene to the renderer; on an error reports it (naming
-// `what`) and returns false, the previous scene still rendering.
-bool applyDoc(ViewerState& state, const std::string& what);
+// `what`) and returns false, the previous scene still rendering. With fatalInScript, a
+// script's run throws the message instead (printed once, by the caller's caller: exit 1).
+bool applyDoc(ViewerState& state, const std::string& what, bool fatalInScript = false);
 // A `key.path=value` assignment, as --set takes it (a script's "set" step).
 void setKey(ViewerState& state, const std::string& assignment);
 void setView(ViewerState& state, const std::string& view);
