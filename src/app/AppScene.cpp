@@ -6,9 +6,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <set>
+#include <string>
 
 #include "DefaultScenes.h"  // generated: kHeadSceneJson (scenes/head.json)
 #include "dermis/base/Error.h"
+#include "dermis/base/MessageText.h"
 #include "dermis/scene/SceneLoader.h"
 
 namespace dermis::app {
@@ -43,7 +46,39 @@ CLI::Validator finiteNumber() {
         "FINITE");
 }
 
+namespace {
+
+// A --set of materials.NAME.… that no object uses changes nothing in the image: say so
+// (the ogre's material is "ogre", not "skin"), naming the materials the objects use.
+void warnUnusedMaterialOverrides(const Scene& scene, const std::vector<std::string>& overrides) {
+    std::set<std::string> used;
+    for (const ObjectDesc& o : scene.objects) used.insert(o.material);
+    for (const std::string& ov : overrides) {
+        const size_t eq = ov.find('=');
+        const std::string key = ov.substr(0, eq);
+        if (key.rfind("materials.", 0) != 0) continue;
+        const size_t end = key.find_first_of(".[", 10);
+        const std::string name = key.substr(10, end == std::string::npos ? end : end - 10);
+        if (name.empty() || used.count(name)) continue;
+        std::string names;
+        for (const std::string& u : used) names += (names.empty() ? "'" : ", '") + u + "'";
+        std::fprintf(stderr, "dermis: warning: --set %s: no object uses material '%s' (%s)\n",
+                     base::oneLineText(ov, 200).c_str(), base::oneLineText(name, 80).c_str(),
+                     used.empty() ? "the scene has no objects"
+                                  : ("the objects use " + base::oneLineText(names, 200)).c_str());
+    }
+}
+
+}  // namespace
+
 LoadedScene loadCommandScene(const std::string& file, const std::vector<std::string>& overrides) {
+    LoadedScene out = loadCommandSceneQuietly(file, overrides);
+    warnUnusedMaterialOverrides(out.scene, overrides);
+    return out;
+}
+
+LoadedScene loadCommandSceneQuietly(const std::string& file,
+                                    const std::vector<std::string>& overrides) {
     ensureAssetPath();
     LoadedScene out;
     if (!file.empty()) {

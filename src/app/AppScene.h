@@ -19,6 +19,10 @@ struct LoadedScene {
 // Empty `file`: the built-in default, announced on stderr. When DERMIS_ASSET_PATH is
 // unset, the checkout's assets/ (scripts/fetch-assets) and ../shared/assets are searched.
 LoadedScene loadCommandScene(const std::string& file, const std::vector<std::string>& overrides);
+// The same without the warning for a --set of a material no object uses (the gallery's own
+// per-panel sets).
+LoadedScene loadCommandSceneQuietly(const std::string& file,
+                                    const std::vector<std::string>& overrides);
 
 // Runs `f`; a dermis::Error from it is rethrown prefixed with the scene's name (the file,
 // or "built-in scene"), so errors the renderer finds in scene values name the scene.

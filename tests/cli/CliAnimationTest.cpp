@@ -44,6 +44,28 @@ TEST(CliAnimation, SequenceNamesNeedOneFrameNumber) {
     }
 }
 
+// A sequence that fails part-way (frame 2's name is taken by a folder) removes the frames
+// it wrote (they used to stay behind) and says so, in one line, exit 1.
+TEST(CliAnimation, FailedSequenceLeavesNoFramesBehind) {
+    const fs::path dir = testDir();
+    writeScene(dir / "anim.json", morphPlaneScene(dir));
+    fs::create_directories(dir / "f_2.png");
+    const auto r = runDermis("render " + q(dir / "anim.json") + " --frames 4 --quiet --out " +
+                             q(dir / "f_%d.png"));
+    EXPECT_EQ(r.exitCode, 1) << trace(r);
+    EXPECT_NE(r.err.find("f_2.png"), std::string::npos) << trace(r);
+    EXPECT_NE(r.err.find("the 2 frames written before it were removed"), std::string::npos)
+        << trace(r);
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << trace(r);
+    for (const char* f : {"f_0.png", "f_1.png", "f_3.png"})
+        EXPECT_FALSE(fs::exists(dir / f)) << f << trace(r);
+    // A frame name past the system's limit is found before the first frame renders.
+    const auto longName = runDermis("render " + q(dir / "anim.json") + " --frames 2 --out " +
+                                    q(dir / (std::string(260, 'f') + "_%d.png")));
+    EXPECT_EQ(longName.exitCode, 1) << trace(longName);
+    EXPECT_NE(longName.err.find("longer than 255 bytes"), std::string::npos) << trace(longName);
+}
+
 TEST(CliAnimation, BenchOverTheAnimationListsDeformAndStretch) {
     const fs::path dir = testDir();
     writeScene(dir / "anim.json", morphPlaneScene(dir));

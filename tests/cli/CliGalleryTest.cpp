@@ -278,6 +278,19 @@ TEST(CliGalleryBadInput, OptionsAndScenesAreRefusedWithOneLine) {
                          "--only",
                          {"row numbers"},
                          dir / "g"});
+    // An empty list used to render every row.
+    expectBadInput(dir, {"empty rows",
+                         "gallery --only '' --out " + q(dir / "g"),
+                         "--only",
+                         {"row numbers", "''"},
+                         dir / "g"});
+    // Found before any rendering (it used to be after, and the message was cut before the
+    // reason).
+    expectBadInput(dir, {"out name too long",
+                         "gallery --out " + q(dir / std::string(300, 'a')),
+                         "--out",
+                         {"longer than 255 bytes"},
+                         {}});
     expectBadInput(dir, {"out is a file",
                          "gallery --out " + q(dir / "file.txt"),
                          "file.txt",

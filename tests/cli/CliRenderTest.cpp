@@ -182,6 +182,18 @@ TEST(CliRender, SetOverrideChangesTheOutput) {
     EXPECT_NE(da, db) << "--set materials.skin.albedo did not change the image";
 }
 
+// The ogre's material is "ogre": a --set of materials.skin.… used to change nothing, silently.
+TEST(CliRender, SetOfAMaterialNoObjectUsesIsReported) {
+    const fs::path dir = testDir();
+    writeScene(dir / "plane.json", planeScene());
+    const auto r = runDermis("render " + q(dir / "plane.json") + " --out " + q(dir / "a.png") +
+                             " --set materials.ogre.mix=1 --set materials.skin.mix=0.25 -q");
+    ASSERT_EQ(r.exitCode, 0) << trace(r);
+    EXPECT_EQ(r.err,
+              "dermis: warning: --set materials.ogre.mix=1: no object uses material 'ogre' (the "
+              "objects use 'skin')\n");
+}
+
 TEST(CliBench, JsonAndTable) {
     const fs::path dir = testDir();
     writeScene(dir / "plane.json", planeScene());

@@ -40,6 +40,7 @@ struct GalleryOptions {
     std::string out = "gallery";
     int size = 512;
     std::string only;
+    bool onlyGiven = false;
     std::string scene;
     std::vector<std::string> overrides;
     bool quiet = false;
@@ -137,6 +138,9 @@ std::string percent(double v) {
 int runGallery(const GalleryOptions& o, const std::string& invocation) {
     const auto start = std::chrono::steady_clock::now();
     const fs::path outDir = o.out;
+    // Every output check before the work (minutes of rendering): the longest name the
+    // gallery writes inside the folder must fit, the folder must be creatable and writable.
+    checkOutputPathLength(outDir / "row-17-difference.png", "--out ");
     if (fs::exists(outDir) && !fs::is_directory(outDir))
         throw Error("{}: --out names a file, not a folder", o.out);
     {
@@ -144,6 +148,22 @@ int runGallery(const GalleryOptions& o, const std::string& invocation) {
         if (!fs::is_directory(parent))
             throw Error("{}: --out folder's parent '{}' does not exist", o.out, parent.string());
     }
+    const bool createdOut = !fs::exists(outDir);
+    {
+        std::error_code ec;
+        fs::create_directories(outDir, ec);
+        if (ec) throw Error("{}: cannot create the --out folder: {}", o.out, ec.message());
+        checkOutputFolder(outDir / "gallery.json", "--out ");
+    }
+    // A run that fails after this leaves no empty folder of its own making behind.
+    struct RemoveIfEmpty {
+        fs::path dir;
+        bool armed;
+        ~RemoveIfEmpty() {
+            std::error_code ec;
+            if (armed && fs::is_empty(dir, ec)) fs::remove(dir, ec);
+        }
+    } removeIfEmpty{outDir, createdOut};
 
     // The scenes: the given one for every row, or the checkout's head and back-lit head.
     fs::path sceneFile, backlitFile;
@@ -201,7 +221,8 @@ int runGallery(const GalleryOptions& o, const std::string& invocation) {
 
     const std::vector<Row> allRows = rows(context);
     std::vector<int> selected;
-    if (!o.only.empty()) selected = parseRowList(o.only, "--only " + o.only);
+    // --only '' is an empty list, not "all rows".
+    if (o.onlyGiven) selected = parseRowList(o.only, "--only " + o.only);
     auto wanted = [&](int n) {
         return selected.empty() || std::find(selected.begin(), selected.end(), n) != selected.end();
     };
@@ -261,7 +282,7 @@ int runGallery(const GalleryOptions& o, const std::string& invocation) {
                 const std::string sceneShown = p.scene.empty() ? sceneText : p.scene;
                 panel.command = "dermis render " + shellQuote(sceneShown) + " --out " + file;
                 for (const auto& s : sets) panel.command += " --set " + shellQuote(s);
-                const LoadedScene loaded = loadCommandScene(scenePath, sets);
+                const LoadedScene loaded = loadCommandSceneQuietly(scenePath, sets);
                 withSceneContext(loaded, [&] {
                     if (!renderer)
                         renderer = std::make_unique<Renderer>(loaded.scene, library);
@@ -457,10 +478,11 @@ void registerGalleryCommand(CLI::App& root, CommandAction& action) {
                     "for row 14)");
     addSetOption(cmd, opts->overrides);
     cmd->add_flag("--quiet,-q", opts->quiet, "No progress bar and no summary");
-    cmd->callback([&action, opts] {
+    cmd->callback([&action, opts, cmd] {
+        opts->onlyGiven = cmd->get_option("--only")->count() > 0;
         std::string invocation = "dermis gallery --out " + shellQuote(opts->out) + " --size " +
                                  std::to_string(opts->size);
-        if (!opts->only.empty()) invocation += " --only " + shellQuote(opts->only);
+        if (opts->onlyGiven) invocation += " --only " + shellQuote(opts->only);
         if (!opts->scene.empty()) invocation += " --scene " + shellQuote(opts->scene);
         for (const auto& s : opts->overrides) invocation += " --set " + shellQuote(s);
         action = [opts, invocation] { return runGallery(*opts, invocation); };

@@ -77,6 +77,7 @@ int runRender(const RenderOptions& o) {
     const bool sequence = o.frames > 1;
     // frameName checks the pattern before anything renders.
     checkOutputFolder(sequence ? std::filesystem::path(frameName(o.out, 0)) : out);
+    if (sequence) checkOutputPathLength(frameName(o.out, o.frames - 1));
 
     std::vector<std::string> overrides = o.overrides;
     if (o.width > 0) overrides.push_back("render.width=" + std::to_string(o.width));
@@ -88,28 +89,45 @@ int runRender(const RenderOptions& o) {
     auto context = platform::createHeadlessContext();
     gl::ShaderLibrary library;
     const bool tty = isatty(fileno(stderr));
-    withSceneContext(loaded, [&] {
-        Renderer renderer(loaded.scene, library);
-        for (int f = 0; f < o.frames; ++f) {
-            // Frame f shows scene time T + f / fps (objects[].animation).
-            renderer.setTime(o.time + double(f) / o.fps);
-            renderer.render();
-            const std::filesystem::path file = sequence ? frameName(o.out, f) : o.out;
-            if (ext == ".png")
-                io::writePng(file, renderer.readOutput8());
-            else
-                io::writeExr(file, renderer.readRadiance());
-            if (sequence && !o.quiet) {
-                if (tty)
-                    std::fprintf(stderr, "\rdermis: frame %d/%d (t = %.3f s) %s", f + 1, o.frames,
-                                 renderer.time(), file.string().c_str());
+    // A sequence that fails part-way removes the frames it wrote: nothing half-written.
+    std::vector<std::filesystem::path> written;
+    auto removeWritten = [&] {
+        std::error_code ec;
+        for (const auto& f : written) std::filesystem::remove(f, ec);
+    };
+    try {
+        withSceneContext(loaded, [&] {
+            Renderer renderer(loaded.scene, library);
+            for (int f = 0; f < o.frames; ++f) {
+                // Frame f shows scene time T + f / fps (objects[].animation).
+                renderer.setTime(o.time + double(f) / o.fps);
+                renderer.render();
+                const std::filesystem::path file = sequence ? frameName(o.out, f) : o.out;
+                if (ext == ".png")
+                    io::writePng(file, renderer.readOutput8());
                 else
-                    std::fprintf(stderr, "dermis: frame %d/%d (t = %.3f s) %s\n", f + 1, o.frames,
-                                 renderer.time(), file.string().c_str());
+                    io::writeExr(file, renderer.readRadiance());
+                if (sequence) written.push_back(file);
+                if (sequence && !o.quiet) {
+                    if (tty)
+                        std::fprintf(stderr, "\rdermis: frame %d/%d (t = %.3f s) %s", f + 1,
+                                     o.frames, renderer.time(), file.string().c_str());
+                    else
+                        std::fprintf(stderr, "dermis: frame %d/%d (t = %.3f s) %s\n", f + 1,
+                                     o.frames, renderer.time(), file.string().c_str());
+                }
             }
-        }
-        if (sequence && tty && !o.quiet) std::fprintf(stderr, "\r\033[K");
-    });
+            if (sequence && tty && !o.quiet) std::fprintf(stderr, "\r\033[K");
+        });
+    } catch (const Error& e) {
+        if (written.empty()) throw;
+        if (tty && !o.quiet) std::fprintf(stderr, "\r\033[K");
+        removeWritten();
+        throw Error("{} (the {} frames written before it were removed)", e.what(), written.size());
+    } catch (...) {
+        removeWritten();
+        throw;
+    }
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (!o.quiet && sequence)
