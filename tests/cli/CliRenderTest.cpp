@@ -1,5 +1,8 @@
 // `dermis render` / `dermis bench` / help: the happy paths of the command-line contract
 // (README §Commands). Every render is 16×16 with a 32² irradiance and 64² shadow targets.
+#include <regex>
+#include <sstream>
+
 #include "CliTestUtil.h"
 #include "dermis/io/image/ImageFile.h"
 #include "dermis/physics/Srgb.h"
@@ -249,6 +252,35 @@ TEST(CliBench, CameraOnlyRunsNoUvSpacePass) {
     // The plan's blur chain is reported even when no measured frame ran it.
     EXPECT_GE(doc.value("blur_levels", 0), 1) << doc.dump();
     EXPECT_GE(doc.value("blur_steps", 0), doc.value("blur_levels", 0)) << doc.dump();
+}
+
+// Orbiting the head, the culling's visible set changes now and then and the irradiance
+// and blur passes re-run in a frame or two of ten. Their share used to be their median over
+// the frames they ran in, so the column added to well over 100 %; a pass now counts 0 ms in
+// a frame that reused it, and the shares are of the mean frame: they add to 100 %.
+TEST(CliBench, CameraOnlySharesAddToAHundredPercent) {
+    const auto assets = dermis::test::findAssetDir("lee-perry-smith/LeePerrySmith.glb");
+    if (!assets) GTEST_SKIP() << "lee-perry-smith/LeePerrySmith.glb not found on DERMIS_ASSET_PATH";
+    ScopedEnv env("DERMIS_ASSET_PATH", assets->string());
+    const auto r = runDermis("bench " + q(fs::path(DERMIS_SOURCE_DIR) / "scenes/head.json") +
+                             " --frames 10 --camera-only --width 96 --height 96"
+                             " --set render.irradiance_size=256 --set render.shadow_size=256");
+    ASSERT_EQ(r.exitCode, 0) << trace(r);
+    std::istringstream lines(r.out);
+    std::string line;
+    double sum = 0.0;
+    int rows = 0;
+    const std::regex row(R"(^\S+( \S+)?\s+[0-9.]+\s+[0-9.]+\s+[0-9.]+\s+([0-9.]+)%)");
+    while (std::getline(lines, line)) {
+        std::smatch m;
+        if (!std::regex_search(line, m, row)) continue;
+        sum += std::stod(m[2]);
+        ++rows;
+    }
+    EXPECT_GE(rows, 3) << r.out;
+    EXPECT_NEAR(sum, 100.0, 0.5) << r.out;
+    // Ten frames: a progress line at each.
+    EXPECT_NE(r.err.find("dermis bench: frame 10/10"), std::string::npos) << trace(r);
 }
 
 // bench-plot: a line plot described in JSON (what bench/run writes) becomes a PNG.

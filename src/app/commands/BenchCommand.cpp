@@ -58,6 +58,7 @@ int runBench(const BenchOptions& o) {
     // Warm-up frames are not measured (the per-layout stretch chain is built when the
     // renderer takes the scene; its time is reported as layout_ms).
     withSceneContext(loaded, [&] {
+        if (tty) std::fprintf(stderr, "\rdermis bench: warm-up");
         rendererPtr = std::make_unique<Renderer>(loaded.scene, library);
         for (int i = 0; i < o.warmup; ++i) {
             rendererPtr->invalidate();
@@ -100,13 +101,30 @@ int runBench(const BenchOptions& o) {
         renderer.render(&timer);
         double total = 0.0;
         for (const auto& s : timer.frame()) {
-            if (!samples.count(s.pass)) order.push_back(s.pass);
+            // A pass first seen now took 0 ms in the frames before (it was reused).
+            if (!samples.count(s.pass)) {
+                order.push_back(s.pass);
+                samples[s.pass].assign(size_t(f), 0.0);
+                cpuSamples[s.pass].assign(size_t(f), 0.0);
+            }
             samples[s.pass].push_back(s.ms());
             cpuSamples[s.pass].push_back(s.cpuMs);
             total += s.ms();
         }
+        // A pass that did not run this frame (--camera-only reuses the view-independent
+        // ones) took 0 ms in it, so that every pass has a sample per frame.
+        for (const auto& name : order)
+            if (samples[name].size() < size_t(f) + 1) {
+                samples[name].push_back(0.0);
+                cpuSamples[name].push_back(0.0);
+            }
         totals.push_back(total);
-        if (tty) std::fprintf(stderr, "\rdermis bench: frame %d/%d", f + 1, o.frames);
+        // Progress (a run takes up to a minute on llvmpipe): one updated line on a
+        // terminal, else a line at every tenth of the frames.
+        if (tty)
+            std::fprintf(stderr, "\rdermis bench: frame %d/%d", f + 1, o.frames);
+        else if (o.frames >= 10 && (f + 1) % (o.frames / 10) == 0)
+            std::fprintf(stderr, "dermis bench: frame %d/%d\n", f + 1, o.frames);
     }
     if (tty) std::fprintf(stderr, "\r\033[K");
 
@@ -125,6 +143,14 @@ int runBench(const BenchOptions& o) {
     std::printf("%-24s %10s %10s %10s %7s %10s\n", "pass", "median ms", "min ms", "max ms", "share",
                 "wall ms");
     const double totalMedian = median(totals);
+    // The share is of the mean frame (the shares add to 100 %); medians do not add up when
+    // a pass runs in some frames only.
+    auto mean = [](const std::vector<double>& v) {
+        double sum = 0.0;
+        for (double x : v) sum += x;
+        return v.empty() ? 0.0 : sum / double(v.size());
+    };
+    const double totalMean = mean(totals);
     nlohmann::json passes = nlohmann::json::array();
     for (const auto& name : order) {
         const auto& v = samples[name];
@@ -132,7 +158,7 @@ int runBench(const BenchOptions& o) {
         const double wall = median(cpuSamples[name]);
         std::printf("%-24s %10.3f %10.3f %10.3f %6.1f%% %10.3f\n", name.c_str(), m,
                     *std::min_element(v.begin(), v.end()), *std::max_element(v.begin(), v.end()),
-                    totalMedian > 0 ? 100.0 * m / totalMedian : 0.0, wall);
+                    totalMean > 0 ? 100.0 * mean(v) / totalMean : 0.0, wall);
         passes.push_back({{"name", name}, {"ms", m}, {"wall_ms", wall}});
     }
     std::printf("%-24s %10.3f\n", "total", totalMedian);
