@@ -8,6 +8,7 @@
 //                  weight w stretches it (1 + w)× along X. Animation "stretch": the weight
 //                  goes 0 → 1 over 1 s (LINEAR).
 // The options break them on purpose for the bad-input tests.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -16,12 +17,13 @@
 namespace dermis::test {
 
 struct CylinderOptions {
-    int badJointIndex = -1;       // ≥ 0: every vertex's first joint is this index
-    bool zeroWeights = false;     // every weight 0
-    int inverseBindAccessor = 0;  // 0: written; −1: absent (identity); other: this index
-    int extraJoints = 0;          // unused joints appended to the skin
-    bool secondSkin = false;      // a second cylinder at x = 1 with its own skin
-    int around = 24, rows = 32;   // tessellation (small for the fuzz seeds)
+    int badJointIndex = -1;        // ≥ 0: every vertex's first joint is this index
+    bool zeroWeights = false;      // every weight 0
+    int inverseBindAccessor = 0;   // 0: written; −1: absent (identity); other: this index
+    int extraJoints = 0;           // unused joints appended to the skin
+    bool secondSkin = false;       // a second cylinder at x = 1 with its own skin
+    int around = 24, rows = 32;    // tessellation (small for the fuzz seeds)
+    bool zeroInverseBind = false;  // every inverse-bind matrix all zeros: the mesh collapses
 };
 
 inline std::filesystem::path writeBentCylinder(const std::filesystem::path& path,
@@ -64,6 +66,7 @@ inline std::filesystem::path writeBentCylinder(const std::filesystem::path& path
         skinJoints.push_back(roots.back());
         ibm.insert(ibm.end(), {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1});
     }
+    if (o.zeroInverseBind) std::fill(ibm.begin(), ibm.end(), 0.0f);
     nlohmann::json skin = {{"joints", skinJoints}};
     if (o.inverseBindAccessor == 0)
         skin["inverseBindMatrices"] = b.floats(ibm, "MAT4");
@@ -95,7 +98,9 @@ inline std::filesystem::path writeBentCylinder(const std::filesystem::path& path
     return b.write(path, roots);
 }
 
-inline std::filesystem::path writeMorphPlane(const std::filesystem::path& path, int nx = 64) {
+// endWeight: the weight "stretch" reaches at 1 s (3e38 blows the plane past float range).
+inline std::filesystem::path writeMorphPlane(const std::filesystem::path& path, int nx = 64,
+                                             float endWeight = 1.0f) {
     GltfBuilder b;
     const GridData g = makeGrid(100.0f, 40.0f, nx, 2);
     std::vector<float> delta(g.positions.size(), 0.0f);
@@ -110,7 +115,7 @@ inline std::filesystem::path writeMorphPlane(const std::filesystem::path& path, 
                                 {"weights", {0.0}}});
     const int node = b.addNode({{"name", "plane"}, {"mesh", mesh}});
     const int input = b.floats({0.0f, 1.0f}, "SCALAR");
-    const int output = b.floats({0.0f, 1.0f}, "SCALAR");
+    const int output = b.floats({0.0f, endWeight}, "SCALAR");
     b.doc["animations"].push_back(
         {{"name", "stretch"},
          {"samplers", {{{"input", input}, {"output", output}, {"interpolation", "LINEAR"}}}},

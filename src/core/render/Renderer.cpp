@@ -1,5 +1,7 @@
 #include "dermis/render/Renderer.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -261,6 +263,35 @@ void Renderer::apply(const scene::ChangeSet& changes) {
 
 // ---- deforming meshes (docs/architecture.md, "Deforming meshes") ------------------------
 
+namespace {
+
+// A rig or morph can wreck a mesh that loaded fine: zero inverse-bind matrices collapse it
+// to a point, a morph weight of 3e38 throws it past float range. Found here (setScene),
+// with what happened, instead of as "covers no texel of its UV space" or a black image.
+void checkPosedExtent(const ObjectDesc& object, const Mesh& rest, glm::vec3 lo, glm::vec3 hi,
+                      size_t index) {
+    const glm::vec3 restExtent = rest.boundsMax - rest.boundsMin;
+    const float restSize = std::max({restExtent.x, restExtent.y, restExtent.z});
+    const glm::vec3 extent = hi - lo;
+    const float size = std::max({extent.x, extent.y, extent.z});
+    const bool finite = std::isfinite(lo.x) && std::isfinite(lo.y) && std::isfinite(lo.z) &&
+                        std::isfinite(hi.x) && std::isfinite(hi.y) && std::isfinite(hi.z);
+    // 1e18 scene units: past that a camera's matrices overflow float on the way to clip space.
+    if (!finite || size > 1e18f || std::max(glm::length(lo), glm::length(hi)) > 1e18f)
+        throw Error(
+            "objects[{}] ({}): posed by its skin, morphs or animation the mesh reaches beyond "
+            "float range (bounds {} to {}); a joint transform or morph weight is out of range",
+            index, object.mesh, fmt::format("[{}, {}, {}]", lo.x, lo.y, lo.z),
+            fmt::format("[{}, {}, {}]", hi.x, hi.y, hi.z));
+    if (restSize > 0.0f && size <= 1e-6f * restSize)
+        throw Error(
+            "objects[{}] ({}): posed by its skin, morphs or animation the mesh collapses to a "
+            "point (extent {} of its rest extent {}); e.g. inverse-bind matrices of zeros",
+            index, object.mesh, size, restSize);
+}
+
+}  // namespace
+
 void Renderer::resolveDeformations() {
     mDeform.clear();
     bool first = true;
@@ -272,6 +303,7 @@ void Renderer::resolveDeformations() {
             // The frame's fits (camera, shadows) use the posed mesh's bounds over its clip.
             glm::vec3 lo, hi;
             deformedBounds(*gd.rest, mDeform.back(), 16, lo, hi);
+            checkPosedExtent(mScene.objects[i], *gd.rest, lo, hi, i);
             g.boundsMinWorld = glm::vec3(1e30f);
             g.boundsMaxWorld = glm::vec3(-1e30f);
             for (int c = 0; c < 8; ++c) {

@@ -123,6 +123,30 @@ TEST_F(Deformation, DeformationKeysFailInSetSceneWithOneLineErrors) {
               std::string::npos);
 }
 
+// A rig or morph that wrecks the mesh is named as such, in setScene: zero inverse-bind
+// matrices used to be reported as "the mesh covers no texel of its UV space" (blaming the
+// UVs), a morph weight of 3e38 rendered a black image with no error.
+TEST_F(Deformation, CollapsedOrBlownUpPosesAreReportedAsSuch) {
+    const auto dir = test::scratchDir("DeformWrecked");
+    const auto collapsed =
+        cylinderScene(test::writeBentCylinder(dir / "zero-ibm.gltf", {.zeroInverseBind = true}));
+    const std::string c =
+        test::thrownMessage([&] { Renderer r(parseScene(collapsed, {}), library()); });
+    EXPECT_NE(c.find("objects[0]"), std::string::npos) << c;
+    EXPECT_NE(c.find("collapses to a point"), std::string::npos) << c;
+    EXPECT_EQ(c.find("covers no texel"), std::string::npos) << c;
+
+    auto blown = test::flatPlaneScene(8, 64);
+    blown["objects"][0] = {
+        {"mesh", test::writeMorphPlane(dir / "huge-weight.gltf", 4, 3e38f).string()},
+        {"material", "skin"},
+        {"animation", {{"clip", "stretch"}, {"speed", 1}, {"loop", false}}}};
+    const std::string b =
+        test::thrownMessage([&] { Renderer r(parseScene(blown, {}), library()); });
+    EXPECT_NE(b.find("objects[0]"), std::string::npos) << b;
+    EXPECT_NE(b.find("beyond float range"), std::string::npos) << b;
+}
+
 // Lighting of the bent cylinder against its analytic normal: bent 90° about +Z at y = 1, the
 // upper part lies along −X, and seen head-on (orthographic, from +Z) a pixel at height Y over
 // it sees the normal (0, s, √(1 − s²)) with s = (Y − 1)/r, the lower part at X the normal

@@ -106,15 +106,24 @@ StretchPass::LayoutReadback StretchPass::run(const GpuObject& object, double uni
     std::vector<float> coverage = t.coverage.readFloat(1);
     std::vector<float> s = stretch0.readFloat(2);
     glm::dvec2 sum(0.0);
-    size_t count = 0;
+    size_t count = 0, coveredTexels = 0;
     std::vector<float> covered;
     for (size_t i = 0; i < coverage.size(); ++i) {
+        coveredTexels += coverage[i] > 0.5f;
         if (coverage[i] > 0.5f && s[2 * i] > 0.0f && s[2 * i + 1] > 0.0f) {
             sum += glm::dvec2(s[2 * i], s[2 * i + 1]);
             covered.push_back(0.5f * (s[2 * i] + s[2 * i + 1]));
             ++count;
         }
     }
+    // UVs that cover texels but a surface with no finite area there: the positions, not
+    // the UVs, are at fault (a pose or morph collapsed the mesh or blew it past float range).
+    if (count == 0 && coveredTexels > 0)
+        throw Error(
+            "{}: the mesh covers {} texels of its {}² UV space but has no finite surface area "
+            "there (its positions collapsed or out of float range, e.g. by a skin, morph or "
+            "pose), so its stretch cannot be measured",
+            object.mesh.name, coveredTexels, size);
     if (count == 0)
         throw Error(
             "{}: the mesh covers no texel of its {}² UV space (UVs outside [0,1] or degenerate)",
