@@ -683,11 +683,34 @@ TEST(CliBadBench, BenchPlotBadInputsWriteNoImage) {
                          "badpoint.json",
                          {"panels[0].series[0].points", "[x, y]"},
                          dir / "p.png"});
+    // ±1.7e308 used to overflow the axis's span and draw an empty panel, exit 0.
+    writeText(dir / "wide.json",
+              R"({"panels": [{"series": [{"points": [[0, -1.7e308], [1, 1.7e308]]}]}]})");
+    expectBadInput(dir, {"bench-plot: a range no linear axis spans",
+                         "bench-plot " + q(dir / "wide.json") + " --out " + q(dir / "p.png"),
+                         "wide.json",
+                         {"panels[0].series[0].points", "1e300"},
+                         dir / "p.png"});
     expectBadInput(dir, {"bench-plot: unknown image type",
                          "bench-plot " + q(dir / "badpoint.json") + " --out " + q(dir / "p.gif"),
                          "p.gif",
                          {".png or .svg"},
                          dir / "p.gif"});
+}
+
+// Points a log axis cannot show (<= 0) used to vanish without a word.
+TEST(CliBadBench, BenchPlotSaysWhichPointsALogAxisLeavesOut) {
+    const fs::path dir = testDir();
+    writeText(dir / "log.json", R"({"panels": [{"log_y": true, "series": [
+        {"name": "ms", "points": [[1, 2], [2, 0], [3, -1], [4, 8]]}]}]})");
+    const auto r =
+        dermis::test::runDermis("bench-plot " + q(dir / "log.json") + " --out " + q(dir / "p.png"));
+    EXPECT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_TRUE(fs::exists(dir / "p.png"));
+    EXPECT_NE(r.err.find("panels[0].series[0] ('ms'): 2 points with a value <= 0 left out of "
+                         "the log axis"),
+              std::string::npos)
+        << r.err;
 }
 
 TEST(CliBadBench, BadInputsWriteNoJson) {

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -18,6 +19,7 @@
 #include "OutputFile.h"
 #include "dermis/base/Error.h"
 #include "dermis/base/FileIo.h"
+#include "dermis/base/MessageText.h"
 #include "dermis/io/image/ImageFile.h"
 #include "dermis/tools/PlotFigure.h"
 
@@ -36,6 +38,8 @@ constexpr Rgb kSeriesColours[] = {{205, 35, 35},  {35, 70, 210},  {25, 145, 45},
 constexpr int kPlotW = 380, kPlotH = 300, kLeft = 90, kTop = 56, kLegendW = 190;
 constexpr int kCellW = kLeft + kPlotW + 24 + kLegendW, kCellH = kTop + kPlotH + 64;
 constexpr int kColumns = 2, kTitleH = 36;
+// The largest |value| a linear axis takes (its span and margins stay finite doubles).
+constexpr double kMaxLinearValue = 1e300;
 
 struct Series {
     std::string name;
@@ -84,15 +88,34 @@ std::vector<PanelSpec> parsePanels(const nlohmann::json& doc, const std::string&
         for (size_t k = 0; k < series.size(); ++k) {
             const std::string w = fmt::format("{}.series[{}]", where, k);
             Series out;
+            size_t dropped = 0;
             out.name = field<std::string>(series[k], "name", w, "");
             out.dashed = field<bool>(series[k], "dashed", w, false);
             for (const auto& pt : field<nlohmann::json>(series[k], "points", w, {})) {
                 if (!pt.is_array() || pt.size() != 2 || !pt[0].is_number() || !pt[1].is_number())
                     throw Error("{}.points: each point is [x, y]", w);
                 const glm::dvec2 v{pt[0].get<double>(), pt[1].get<double>()};
-                if ((s.logX && !(v.x > 0)) || (s.logY && !(v.y > 0))) continue;
+                // A linear axis scales its span with margins: past ±1e300 that overflows a
+                // double and the panel came out empty.
+                if ((!s.logX && std::abs(v.x) > kMaxLinearValue) ||
+                    (!s.logY && std::abs(v.y) > kMaxLinearValue))
+                    throw Error(
+                        "{}.points: [{}, {}] is beyond ±1e300, too large for a linear axis "
+                        "(log_x / log_y plot it)",
+                        w, v.x, v.y);
+                if ((s.logX && !(v.x > 0)) || (s.logY && !(v.y > 0))) {
+                    ++dropped;
+                    continue;
+                }
                 out.points.push_back(v);
             }
+            // Said, not silently dropped.
+            if (dropped > 0)
+                std::fprintf(stderr,
+                             "dermis bench-plot: warning: %s ('%s'): %zu point%s with a value <= 0 "
+                             "left out of the log axis\n",
+                             w.c_str(), base::oneLineText(out.name, 80).c_str(), dropped,
+                             dropped == 1 ? "" : "s");
             std::sort(out.points.begin(), out.points.end(),
                       [](glm::dvec2 a, glm::dvec2 b) { return a.x < b.x; });
             s.series.push_back(std::move(out));
