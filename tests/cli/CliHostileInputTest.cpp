@@ -326,12 +326,13 @@ TEST(CliBadScene, UndefinedMaterialAndNoObjects) {
                          "scene.json",
                          {"objects[0].material", "skn", "did you mean 'skin'"},
                          out});
-    // "A scene without objects parses; dermis render refuses to render it."
+    // docs/scene-format.md: "A scene without objects parses; render, bench, view and
+    // gallery refuse to render it, with a message that says how to add an object."
     writeText(dir / "empty-scene.json", "{}");
     expectBadInput(dir, {"scene without objects",
                          render(dir / "empty-scene.json", out),
                          "empty-scene.json",
-                         {"objects"},
+                         {"no objects", "--set objects.0.mesh="},
                          out});
 }
 

@@ -211,7 +211,10 @@ void Renderer::apply(const scene::ChangeSet& changes) {
     std::string why;
     const auto view = parseView(mScene.render.view, &why);
     if (!view) throw Error("render.view: {}", why);
-    if (mScene.objects.empty()) throw Error("scene has no objects to render");
+    if (mScene.objects.empty())
+        throw Error(
+            "scene has no objects to render (add one to objects[], e.g. --set "
+            "objects.0.mesh=builtin:sphere --set objects.0.material=NAME)");
     completeSceneAssets(mScene, mAssets);
     mView = *view;
     checkTextureSize(mScene.render.shadowSize, "render.shadow_size");
