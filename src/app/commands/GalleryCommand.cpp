@@ -396,8 +396,7 @@ int runGallery(const GalleryOptions& o, const std::string& invocation) {
     info.baselineIdentical = identical;
     info.command = invocation;
 
-    // Everything rendered: now write (each file atomically).
-    fs::create_directories(outDir);
+    // Everything rendered: now write (each file atomically) into the folder made above.
     nlohmann::ordered_json record;
     record["scene"] = sceneText;
     record["size"] = o.size;

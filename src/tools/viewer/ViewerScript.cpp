@@ -2,9 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
-#include <cctype>
-#include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
 
@@ -118,10 +115,7 @@ std::vector<ScriptStep> parseScript(const std::string& text, const std::string& 
                 step.path = pathOf(v, where);
                 // Screenshots are PNG (as `dermis render`'s 8-bit output): a .jpg name would
                 // hold PNG bytes.
-                std::string ext = std::filesystem::path(step.path).extension().string();
-                std::transform(ext.begin(), ext.end(), ext.begin(),
-                               [](unsigned char c) { return char(std::tolower(c)); });
-                if (ext != ".png")
+                if (base::lowerExtension(step.path) != ".png")
                     throw Error("{}: {}: screenshots are written as PNG; name the file .png", where,
                                 base::quotedInput(step.path));
                 break;

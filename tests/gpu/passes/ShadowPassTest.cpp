@@ -154,13 +154,17 @@ namespace {
 // so the shadow's lower edge is at y = 25 mm, inside the image (which ends at y = 30).
 // Returns the edge as the height where the shadow factor crosses one half, along the
 // middle columns.
-double shadowEdgeYmm(const nlohmann::json& lightOverrides, const gl::ShaderLibrary& lib) {
+nlohmann::json occluderScene(const nlohmann::json& lightOverrides) {
     auto doc = litScene(240, 512);
     doc["objects"].push_back(box({60, 60, 2}, {0, 0, 0}));
     doc["objects"].push_back(box({60, 20, 2}, {0, 45, 10}));
     doc["lights"][0]["to_light"] = {0.0, std::sqrt(0.5), std::sqrt(0.5)};
     doc["lights"][0].update(lightOverrides);
-    const auto [on, off] = renderOnOff(doc, lib);
+    return doc;
+}
+
+double shadowEdgeYmm(const nlohmann::json& lightOverrides, const gl::ShaderLibrary& lib) {
+    const auto [on, off] = renderOnOff(occluderScene(lightOverrides), lib);
     const double mmPerPx = 60.0 / on.width;
     double sum = 0.0;
     int n = 0;
@@ -219,12 +223,8 @@ TEST_F(Shadow, BiasKeyMovesTheEdgeByItsNormalOffset) {
 // texels wide; the edge itself stays put.
 TEST_F(Shadow, PcfRadiusWidensThePenumbraAroundTheSameEdge) {
     auto width = [&](double radius) {
-        auto doc = litScene(240, 512);
-        doc["objects"].push_back(box({60, 60, 2}, {0, 0, 0}));
-        doc["objects"].push_back(box({60, 20, 2}, {0, 45, 10}));
-        doc["lights"][0]["to_light"] = {0.0, std::sqrt(0.5), std::sqrt(0.5)};
-        doc["lights"][0]["shadow_pcf_radius_texels"] = radius;
-        const auto [on, off] = renderOnOff(doc, library());
+        const auto [on, off] =
+            renderOnOff(occluderScene({{"shadow_pcf_radius_texels", radius}}), library());
         // Rows in the middle column whose factor lies strictly between 0.05 and 0.95.
         int rows = 0;
         const int x = on.width / 2;

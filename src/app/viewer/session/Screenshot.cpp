@@ -6,12 +6,12 @@
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
-#include <cctype>
 #include <cstdint>
 #include <cstdio>
 #include <vector>
 
 #include "dermis/base/Error.h"
+#include "dermis/base/FileIo.h"
 #include "dermis/base/MessageText.h"
 #include "dermis/io/image/ImageFile.h"
 #include "dermis/render/Renderer.h"
@@ -24,10 +24,7 @@ namespace fs = std::filesystem;
 
 void screenshot(ViewerState& state, const fs::path& file) {
     try {
-        std::string ext = file.extension().string();
-        std::transform(ext.begin(), ext.end(), ext.begin(),
-                       [](unsigned char c) { return char(std::tolower(c)); });
-        if (ext != ".png")  // a .jpg name would hold PNG bytes
+        if (base::lowerExtension(file) != ".png")  // a .jpg name would hold PNG bytes
             throw Error("{}: screenshots are written as PNG; name the file .png",
                         base::displayPath(file));
         io::writePng(file, state.renderer->readOutput8());  // the encoding `dermis render` writes
