@@ -74,7 +74,9 @@ void checkEveryRenderableRowHasItsPanelsAndThePendingOneIsListed(const Built& g)
                 EXPECT_EQ(img.height, 128);
             }
         }
-        if (r["number"] != 5) EXPECT_TRUE(g.files.count(r["difference"]["file"]));
+        if (r["number"] != 5) {
+            EXPECT_TRUE(g.files.count(r["difference"]["file"]));
+        }
     }
     ASSERT_EQ(g.record["pending"].size(), 1u);
     EXPECT_EQ(g.record["pending"][0]["number"], 17);
@@ -93,8 +95,9 @@ void checkPageReferencesEveryImageAndNoMissingOne(const Built& g) {
     for (const auto& name : referenced)
         EXPECT_TRUE(g.files.count(name)) << "the page references a missing file: " << name;
     for (const auto& [name, bytes] : g.files)
-        if (name.size() > 4 && name.substr(name.size() - 4) == ".png")
+        if (name.size() > 4 && name.substr(name.size() - 4) == ".png") {
             EXPECT_TRUE(referenced.count(name)) << "an image the page does not show: " << name;
+        }
     EXPECT_NE(html.find("not rendered yet"), std::string::npos);
     EXPECT_NE(html.find("bloom"), std::string::npos);
 }

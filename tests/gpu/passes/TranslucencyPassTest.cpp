@@ -119,7 +119,7 @@ TEST_P(SlabTransmission, MatchesTheFactorisedProfile) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Thickness, SlabTransmission, ::testing::Values(1.0, 2.0, 3.0, 5.0),
-                         [](const auto& info) { return std::to_string(int(info.param)) + "mm"; });
+                         [](const auto& param) { return std::to_string(int(param.param)) + "mm"; });
 
 // Lit from the front, the front face faces the light: its thickness is infinite
 // (technique §6.3 step 6) and transmission adds nothing to what diffusion already carries.

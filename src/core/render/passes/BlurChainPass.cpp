@@ -69,14 +69,14 @@ void BlurChainPass::blurStep(const Step& in, const gl::Framebuffer& scratch,
     // The interior split: the unmasked kernel where the stencil says every tap is inside.
     const bool split = in.useMask && in.interiorPass >= 0;
     const GLuint bit = split ? GLuint(2u << in.interiorPass) : 0u;
-    auto draw = [&](bool accumulate, const glm::vec2& direction) {
+    auto draw = [&](bool accumulateHere, const glm::vec2& direction) {
         for (const bool inside : {true, false}) {
             if (!split && inside) continue;
             const bool mask = split ? !inside : in.useMask;
             if (split) glStencilFunc(GL_EQUAL, int(0x01u | (inside ? bit : 0u)), 0x01u | bit);
-            const gl::Program& p = mBlur[size_t(variantIndex(mask, stretchMap, accumulate))];
+            const gl::Program& p = mBlur[size_t(variantIndex(mask, stretchMap, accumulateHere))];
             setStep(p, direction);
-            if (accumulate) p.set("uAccumulateWeight", in.accumulateWeight);
+            if (accumulateHere) p.set("uAccumulateWeight", in.accumulateWeight);
             mTriangle.draw();
         }
         if (split) glStencilFunc(GL_EQUAL, 1, 0x01);
