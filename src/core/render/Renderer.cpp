@@ -55,6 +55,7 @@ void Renderer::uploadScene() {
     resolveDeformations();
     mScreen.allocate(mScene.render.width, mScene.render.height, mScene.render.gamma,
                      mScene.render.msaa);
+    mOutputPass.prepare(mScreen.samples);
     allocateUvTargets();
 }
 
@@ -243,9 +244,11 @@ void Renderer::apply(const scene::ChangeSet& changes) {
         deformChanged = oldDeform != mDeform;
     }
     if (changes.has(Invalidates::Environment)) loadEnvironment();
-    if (changes.has(Invalidates::Screen))
+    if (changes.has(Invalidates::Screen)) {
         mScreen.allocate(scene.render.width, scene.render.height, scene.render.gamma,
                          scene.render.msaa);
+        mOutputPass.prepare(mScreen.samples);
+    }
     // A profile's terms change the layout of the objects that use it only.
     bool uvChanged = any(changes.scene & Invalidates::Layout);
     for (const auto& obj : mGpu.objects)
@@ -576,7 +579,9 @@ void Renderer::render(PassTimer* timer) {
     // 5 Output.
     {
         ScopedPassTime t(timer, "output");
-        mOutputPass.run(render, mScreen);
+        mOutputPass.run(
+            render, mScreen,
+            plan.uvView ? OutputPass::Source::Resolved : OutputPass::Source::CompositeSamples);
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }

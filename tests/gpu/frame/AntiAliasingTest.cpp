@@ -1,7 +1,9 @@
 // Anti-aliasing (render.msaa) on llvmpipe: each pixel of a rotated square's edge against the
 // exact fraction of the pixel the square covers, with the default (on) and with msaa = 1
 // (one sample at the pixel centre: each edge pixel is all or nothing). The resolve is in
-// linear radiance, so the image's total radiance is the square's area in either case.
+// linear radiance, so the image's total radiance is the square's area in either case. The
+// displayed (8-bit) image averages what each sample displays, so a square far brighter
+// than white still shows each edge pixel's covered fraction instead of a white band.
 
 #include <algorithm>
 #include <cmath>
@@ -62,9 +64,17 @@ struct EdgeResult {
     int edgePixels = 0;
 };
 
+// Which image squareEdge measures: the linear radiance (the EXR's), or the displayed 8-bit
+// image with gamma off and no tone curve, exposed so the square's interior is
+// `overWhite` times white.
+struct Readout {
+    bool displayed = false;
+    double overWhite = 1.0;
+};
+
 // A white square (side 40 scene units, rotated 20° about the view axis) lit head-on,
 // seen by an orthographic camera 100 units high on a `size`² image; msaa < 0: the default.
-EdgeResult squareEdge(gl::ShaderLibrary& lib, int size, int msaa) {
+EdgeResult squareEdge(gl::ShaderLibrary& lib, int size, int msaa, Readout readout = {}) {
     constexpr double kSide = 40.0, kAngleDeg = 20.0, kViewUnits = 100.0;
     auto doc = test::flatPlaneScene(size, 32);
     doc["objects"][0]["transform"] = {{"scale", kSide}, {"rotate_deg", {0.0, 0.0, kAngleDeg}}};
@@ -72,11 +82,26 @@ EdgeResult squareEdge(gl::ShaderLibrary& lib, int size, int msaa) {
     if (msaa > 0)
         doc["render"]["msaa"] = msaa;
     else
-        doc["render"].erase("msaa");  // the scene default
-    Renderer r(parseScene(doc, {}), lib);
-    r.render();
-    const ImageF img = r.readRadiance();
-    const double interior = img.pixels[(size_t(size / 2) * size + size / 2) * 4];
+        doc["render"].erase("msaa");                 // the scene default
+    std::vector<double> pixel(size_t(size) * size);  // red, per pixel, rows top first
+    double interior = 0.0;
+    {
+        Renderer r(parseScene(doc, {}), lib);
+        r.render();
+        const ImageF img = r.readRadiance();
+        for (size_t i = 0; i < pixel.size(); ++i) pixel[i] = img.pixels[i * 4];
+        interior = pixel[size_t(size / 2) * size + size / 2];
+    }
+    if (readout.displayed) {
+        doc["render"]["gamma"] = false;
+        doc["render"]["tonemap"] = "none";
+        doc["render"]["exposure"] = std::log2(readout.overWhite / interior);
+        Renderer r(parseScene(doc, {}), lib);
+        r.render();
+        const Image8 img = r.readOutput8();
+        for (size_t i = 0; i < pixel.size(); ++i) pixel[i] = img.pixels[i * 4] / 255.0;
+        interior = pixel[size_t(size / 2) * size + size / 2];  // white when overWhite > 1
+    }
 
     const double a = kAngleDeg * std::numbers::pi / 180.0, h = kSide / 2.0;
     std::vector<Point> square;
@@ -89,7 +114,7 @@ EdgeResult squareEdge(gl::ShaderLibrary& lib, int size, int msaa) {
         for (int x = 0; x < size; ++x) {
             const double x0 = -kViewUnits / 2 + x * px, y1 = kViewUnits / 2 - y * px;
             const double covered = clippedArea(square, x0, x0 + px, y1 - px, y1) / (px * px);
-            const double value = img.pixels[(size_t(y) * size + x) * 4] / interior;
+            const double value = pixel[size_t(y) * size + x] / interior;
             total += value;
             if (covered <= 0.01 || covered >= 0.99) continue;
             const double e = value - covered;
@@ -123,6 +148,24 @@ TEST_F(AntiAliasing, OnByDefaultEdgePixelsHoldTheirCoveredFraction) {
     // The samples are averaged in linear radiance: the image holds the square's area.
     EXPECT_NEAR(on.totalOverArea, 1.0, 0.01);
     EXPECT_NEAR(off.totalOverArea, 1.0, 0.02);
+}
+
+// A highlight narrower than a pixel (technique §5.5) is the same case: a sample far
+// brighter than white. Averaging the radiance first paints the whole pixel white (the
+// silhouette fireflies); averaging what each sample displays gives it its share.
+TEST_F(AntiAliasing, AnEdgeFarBrighterThanWhiteShowsItsCoveredFraction) {
+    const EdgeResult plain = squareEdge(library(), 48, -1, {.displayed = true, .overWhite = 0.9});
+    const EdgeResult bright = squareEdge(library(), 48, -1, {.displayed = true, .overWhite = 30});
+    std::printf(
+        "[ measure  ] displayed rotated-square edge, %d pixels: RMS error vs exact coverage "
+        "%.3f (interior 0.9 of white), %.3f (interior 30 × white); worst %.3f / %.3f\n",
+        plain.edgePixels, plain.rmsError, bright.rmsError, plain.worstError, bright.worstError);
+    ASSERT_GT(bright.edgePixels, 60);
+    // Averaged radiance would show min(1, 30 × coverage): nearly every edge pixel white,
+    // an RMS error near 0.45. Per-sample display keeps the four-sample error.
+    EXPECT_LT(plain.rmsError, 0.14);
+    EXPECT_LT(bright.rmsError, 0.14);
+    EXPECT_LT(bright.worstError, 0.4);
 }
 
 TEST_F(AntiAliasing, MoreSamplesThanTheDriverGivesIsAnErrorNamingTheKey) {

@@ -237,6 +237,19 @@ bool SceneEditor::drawValue(json& v, const SceneKeyDoc& key, const std::string& 
             v = x;
             changed = true;
         }
+    } else if (v.is_number() && key.type == "integer" && !choices(key.range).empty()) {
+        // Integers with a list of allowed values (render.msaa: 1, 2, 4, 8, 16): a list, so
+        // the panel never offers a value the parser refuses.
+        const std::string s = std::to_string(v.get<int>());
+        if (ImGui::BeginCombo(name.c_str(), s.c_str())) {
+            for (const auto& o : choices(key.range)) {
+                if (ImGui::Selectable(o.c_str(), o == s) && o != s) {
+                    v = std::stoi(o);
+                    changed = true;
+                }
+            }
+            ImGui::EndCombo();
+        }
     } else if (v.is_number() && key.type == "integer") {
         const auto dragged = mDraggedInt.find(path);
         int x = dragged != mDraggedInt.end() ? dragged->second : v.get<int>();

@@ -197,9 +197,8 @@ void ScreenTargets::allocate(int w, int h, bool gammaOn, int sampleCount) {
     output = gl::Texture(
         {.internalFormat = GLenum(gammaOn ? GL_SRGB8_ALPHA8 : GL_RGBA8), .width = w, .height = h},
         "output");
-    hdrFb = gl::Framebuffer({{GL_COLOR_ATTACHMENT0, &hdr}, {GL_DEPTH_ATTACHMENT, &depth}},
-                            "scene hdr + depth");
     if (samples > 1) {
+        hdrFb = {};  // the composite draws into msaaFb and resolves into hdrColourFb
         msaaHdr =
             gl::Texture({.internalFormat = GL_RGBA16F, .width = w, .height = h, .samples = samples},
                         "scene hdr msaa");
@@ -210,6 +209,8 @@ void ScreenTargets::allocate(int w, int h, bool gammaOn, int sampleCount) {
             gl::Framebuffer({{GL_COLOR_ATTACHMENT0, &msaaHdr}, {GL_DEPTH_ATTACHMENT, &msaaDepth}},
                             "scene hdr + depth msaa");
     } else {
+        hdrFb = gl::Framebuffer({{GL_COLOR_ATTACHMENT0, &hdr}, {GL_DEPTH_ATTACHMENT, &depth}},
+                                "scene hdr + depth");
         msaaHdr = {};
         msaaDepth = {};
         msaaFb = {};

@@ -65,13 +65,17 @@ const Schema<RenderDesc>& renderSchema() {
                        "texels per pixel", "dermis",
                        "With lod: the least irradiance texels per output pixel across, at the mean "
                        "UV density and the depth of the object's centre."),
-                tagged(
-                    Invalidates::Screen,
-                    integer("msaa", &RenderDesc::msaa, closed(1, 16), "samples per pixel", "dermis",
-                            "Anti-aliasing: 1, 2, 4, 8 or 16 samples per pixel of the final "
-                            "image (MSAA), averaged in linear radiance before exposure and "
-                            "tone mapping; 1: off (stair-stepped edges). The UV-space passes "
-                            "are unaffected.")),
+                tagged(Invalidates::Screen,
+                       withRange("one of: 1, 2, 4, 8, 16",
+                                 integer("msaa", &RenderDesc::msaa, closed(1, 16),
+                                         "samples per pixel", "dermis",
+                                         "Anti-aliasing: 1, 2, 4, 8 or 16 samples per pixel of "
+                                         "the final image (MSAA). The PNG averages what each "
+                                         "sample displays (exposed, tone mapped, clamped), so "
+                                         "a highlight narrower than a pixel is not a white "
+                                         "dot; the EXR averages the linear radiance. 1: off "
+                                         "(stair-stepped edges). The UV-space passes are "
+                                         "unaffected."))),
                 tagged(Invalidates::View,
                        boolean("specular_aa", &RenderDesc::specularAa, "Kaplanyan & Hill 2016",
                                "Specular anti-aliasing: widen every lobe's m^2 by the variance of "

@@ -138,8 +138,8 @@ std::string enumName(const EnumTable<E>& table, E value) {
 }
 
 struct AssetRule {
-    bool allowEmpty = true;           // "" means "no file" (optional maps, no environment)
-    bool allowBuiltin = false;        // "builtin:NAME" (procedural meshes)
+    bool allowEmpty = true;                 // "" means "no file" (optional maps, no environment)
+    bool allowBuiltin = false;              // "builtin:NAME" (procedural meshes)
     const char* extension = nullptr;  // required extension, lower case, e.g. ".hdr"
 };
 
@@ -191,6 +191,14 @@ struct Schema {
         return names;
     }
 };
+
+// A field whose allowed values are fewer than its range's (msaa: powers of two): the text
+// the docs and the viewer show instead of the range; the field's own check refuses the rest.
+template <class T>
+Field<T> withRange(std::string range, Field<T> f) {
+    f.range = std::move(range);
+    return f;
+}
 
 // A field with its invalidation tag: tagged(Invalidates::View, vec3("eye", ...)).
 template <class T>

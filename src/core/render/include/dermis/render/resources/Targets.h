@@ -133,7 +133,7 @@ struct ScreenTargets {
     gl::Texture output;           // SRGB8_ALPHA8 (RGBA8 with render.gamma off)
     gl::Texture msaaHdr;          // RGBA16F × samples (empty with samples = 1)
     gl::Texture msaaDepth;        // DEPTH32F × samples (empty with samples = 1)
-    gl::Framebuffer hdrFb;        // hdr + depth (the composite with samples = 1)
+    gl::Framebuffer hdrFb;        // hdr + depth (the composite with samples = 1; else empty)
     gl::Framebuffer msaaFb;       // msaaHdr + msaaDepth (the composite with samples > 1)
     gl::Framebuffer hdrColourFb;  // hdr alone (UV-space texture views, the resolve's target)
     gl::Framebuffer depthFb;      // depth alone (the culling's visibility pre-pass)
