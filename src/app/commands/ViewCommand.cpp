@@ -32,7 +32,7 @@ void registerViewCommand(CLI::App& root, CommandAction& action) {
         "and the profile, and open, save and screenshot files. Without SCENE, opens the\n"
         "default scene as render does. Mouse: left drag orbits, middle (or shift + left)\n"
         "pans, wheel zooms, right drag turns the selected light; F1 lists the shortcuts.\n"
-        "Drop a scene, mesh or .hdr on the window to open it. Needs a display (DISPLAY or\n"
+        "Drop a scene, mesh or .hdr/.exr on the window to open it. Needs a display (DISPLAY or\n"
         "Xvfb: xvfb-run -a dermis view --script FILE.json). See docs/viewer.md.");
     cmd->add_option("scene", opts->scene, "Scene file (JSON, docs/scene-format.md)");
     addSetOption(cmd, opts->overrides);

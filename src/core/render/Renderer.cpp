@@ -39,9 +39,12 @@ void Renderer::loadEnvironment() {
     mEnvironmentSh = {};
     if (mScene.environment.empty()) return;
     const ImageF& map = mAssets.environments.at(mScene.environment);
+    // RGB, or RGBA with the alpha unused; a grey map (Y, or Y and A, as an embedder's
+    // SceneAssets may hold it) lights in grey.
     std::vector<float> rgb(size_t(map.width) * map.height * 3);
     for (size_t i = 0; i < size_t(map.width) * map.height; ++i)
-        for (int c = 0; c < 3; ++c) rgb[i * 3 + c] = map.pixels[i * map.channels + c];
+        for (int c = 0; c < 3; ++c)
+            rgb[i * 3 + c] = map.pixels[i * map.channels + (map.channels >= 3 ? c : 0)];
     const auto sh = physics::projectEquirect(rgb, map.width, map.height,
                                              {.rotationYDeg = mScene.environmentRotationDeg},
                                              mScene.environment);

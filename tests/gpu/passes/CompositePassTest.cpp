@@ -149,6 +149,48 @@ TEST_F(Composite, EnvironmentIrradianceMatchesTheCpuProjection) {
                 expected.z);
 }
 
+// The same map as OpenEXR lights the same (the key accepts .exr); a grey EXR (one Y
+// channel) lights in grey, as its channel replicated into R, G and B.
+TEST_F(Composite, EnvironmentFromExrLightsAsTheSameHdr) {
+    const auto assets = test::findAssetDir("hdri/venice_sunset_1k.hdr");
+    if (!assets) GTEST_SKIP() << "HDR environments not found on DERMIS_ASSET_PATH";
+    const auto hdr = *assets / "hdri/venice_sunset_1k.hdr";
+    const ImageF map = io::loadImageF(hdr);
+    const auto dir = test::scratchDir("EnvironmentFromExr");
+    io::writeExr(dir / "venice.exr", map);
+    ImageF grey;
+    grey.width = map.width;
+    grey.height = map.height;
+    grey.channels = 1;
+    grey.pixels.resize(size_t(map.width) * map.height);
+    for (size_t i = 0; i < grey.pixels.size(); ++i) grey.pixels[i] = map.pixels[i * 3 + 1];
+    io::writeExr(dir / "venice-grey.EXR", grey);  // the extension in any case
+    auto centre = [&](const std::string& environment) {
+        auto doc = test::flatPlaneScene(8, 32);
+        doc["lights"] = nlohmann::json::array();
+        doc["environment"] = environment;
+        doc["materials"]["skin"]["albedo"] = {1, 1, 1};
+        Renderer r(parseScene(doc, {}), library());
+        r.render();
+        const ImageF img = r.readRadiance();
+        const size_t i = (size_t(img.height / 2) * img.width + img.width / 2) * 4;
+        return glm::vec3(img.pixels[i], img.pixels[i + 1], img.pixels[i + 2]);
+    };
+    const glm::vec3 fromHdr = centre(hdr.string());
+    const glm::vec3 fromExr = centre((dir / "venice.exr").string());
+    const glm::vec3 fromGrey = centre((dir / "venice-grey.EXR").string());
+    std::printf(
+        "[ measure  ] venice_sunset E(+Z): .hdr %.4f %.4f %.4f, .exr %.4f %.4f %.4f, "
+        "grey .exr %.4f %.4f %.4f\n",
+        fromHdr.x, fromHdr.y, fromHdr.z, fromExr.x, fromExr.y, fromExr.z, fromGrey.x, fromGrey.y,
+        fromGrey.z);
+    for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR(fromExr[c], fromHdr[c], 1e-3f * fromHdr[c]) << c;
+        EXPECT_NEAR(fromGrey[c], fromHdr.y, 1e-3f * fromHdr.y) << c;
+    }
+    EXPECT_GT(std::abs(fromHdr.x - fromHdr.z), 0.05f * fromHdr.y) << "the map is not grey";
+}
+
 TEST_F(Composite, RimLightFollowsOneMinusNdotVToThePower) {
     for (double viewDeg : {0.0, 45.0, 70.0}) {
         auto doc = test::flatPlaneScene(8, 32);

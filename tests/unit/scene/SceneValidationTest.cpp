@@ -223,9 +223,13 @@ TEST(SceneValidation, SpecularAndProfileRules) {
               "an object {\"gaussians\": [...]}, got number");
 }
 
-TEST(SceneValidation, EnvironmentMustBeHdr) {
+TEST(SceneValidation, EnvironmentMustBeHdrOrExr) {
     EXPECT_EQ(parseError(R"({"environment": "sky.png"})"),
-              "head.json: environment: expected a .hdr file, got 'sky.png'");
+              "head.json: environment: expected a .hdr or .exr file, got 'sky.png'");
+    // An .exr passes the extension check and is then looked for like any asset.
+    EXPECT_NE(
+        parseError(R"({"environment": "missing-sky.exr"})").find("'missing-sky.exr' not found"),
+        std::string::npos);
     EXPECT_EQ(parseError(R"({"environment": ""})"), "(no error)");  // "" means none
 }
 

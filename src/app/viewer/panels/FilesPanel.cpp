@@ -27,7 +27,7 @@ void drawFilesPanel(ViewerState& state) {
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip(
             "a scene or fit profile (.json), mesh (.glb .gltf .obj) or HDR\n"
-            "(.hdr); or drop the file on the window");
+            "(.hdr .exr); or drop the file on the window");
     ImGui::InputText("##save", &state.savePath);
     ImGui::SameLine();
     if (ImGui::Button("save scene")) saveScene(state, state.savePath);

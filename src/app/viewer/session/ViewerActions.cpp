@@ -111,7 +111,7 @@ void loadSceneFile(ViewerState& state, const fs::path& file,
 }
 
 // A dropped or opened file, by what it is: a scene (or a `dermis fit --json` profile) for
-// .json, the first object's mesh for .glb/.gltf/.obj, the environment for .hdr.
+// .json, the first object's mesh for .glb/.gltf/.obj, the environment for .hdr/.exr.
 void openFile(ViewerState& state, const std::string& path) {
     const std::string ext = base::lowerExtension(fs::path(path));
     const json before = state.doc;
@@ -137,12 +137,12 @@ void openFile(ViewerState& state, const std::string& path) {
     }
     if (ext == ".glb" || ext == ".gltf" || ext == ".obj") {
         state.doc["objects"][0]["mesh"] = fs::absolute(path).string();
-    } else if (ext == ".hdr") {
+    } else if (ext == ".hdr" || ext == ".exr") {
         state.doc["environment"] = fs::absolute(path).string();
     } else {
         reportError(state,
                     fmt::format("{}: not a scene (.json), mesh (.glb, .gltf, .obj) or environment "
-                                "(.hdr)",
+                                "(.hdr, .exr)",
                                 path));
         return;
     }

@@ -38,9 +38,16 @@ void completeSceneAssets(const Scene& scene, SceneAssets& assets) {
                 assets.images.emplace(*map, io::loadImage8(*map));
     if (!scene.environment.empty() && !assets.environments.contains(scene.environment)) {
         ImageF env = io::loadImageF(scene.environment);
-        if (env.channels < 3)
-            throw Error("{}: an environment map needs RGB channels, it has {}", scene.environment,
-                        env.channels);
+        if (env.channels < 3) {  // a grey OpenEXR (Y, or Y and A): lights in grey
+            ImageF rgb;
+            rgb.width = env.width;
+            rgb.height = env.height;
+            rgb.channels = 3;
+            rgb.pixels.resize(size_t(env.width) * env.height * 3);
+            for (size_t i = 0; i < size_t(env.width) * env.height; ++i)
+                for (int c = 0; c < 3; ++c) rgb.pixels[i * 3 + c] = env.pixels[i * env.channels];
+            env = std::move(rgb);
+        }
         assets.environments.emplace(scene.environment, std::move(env));
     }
 }

@@ -108,7 +108,7 @@ const Schema<ObjectDesc>& objectSchema() {
         Schema<ObjectDesc> o{
             {
                 tagged(Invalidates::Upload,
-                       asset("mesh", &ObjectDesc::mesh, AssetRule{false, true, nullptr},
+                       asset("mesh", &ObjectDesc::mesh, AssetRule{false, true, {}},
                              "file or builtin:NAME", "dermis",
                              "Mesh with UVs (.glb, .gltf, .obj), or a procedural mesh "
                              "such as builtin:plane.")),

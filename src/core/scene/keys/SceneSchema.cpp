@@ -21,11 +21,13 @@ const Schema<Scene>& sceneSchema() {
                       "Direct lights; their irradiance is summed in one irradiance pass."),
                 vec3("ambient", &Scene::ambient, VecKind::Color, "linear RGB irradiance",
                      "technique §7", "Constant irradiance from all directions, times the AO map."),
-                tagged(
-                    Invalidates::Environment,
-                    asset("environment", &Scene::environment, AssetRule{true, false, ".hdr"},
-                          "an .hdr file; \"\": none", "technique §7",
-                          "Equirectangular HDR environment for diffuse light, times the AO map.")),
+                tagged(Invalidates::Environment,
+                       asset("environment", &Scene::environment,
+                             AssetRule{true, false, {".hdr", ".exr"}},
+                             "an .hdr or .exr file; \"\": none", "technique §7",
+                             "Equirectangular HDR environment (Radiance RGBE or OpenEXR, linear "
+                             "RGB; a grey EXR is used as grey) for diffuse light, times the AO "
+                             "map.")),
                 tagged(Invalidates::Environment,
                        number("environment_intensity", &Scene::environmentIntensity, atLeast(0),
                               "—", "technique §7", "Scale of the environment's radiance.")),

@@ -2,6 +2,7 @@
 // ParseContext::fail, the ranges and the value readers and writers the fields use.
 #include "schema/Schema.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cfloat>
 #include <cmath>
@@ -228,11 +229,19 @@ std::string readAsset(const ParseContext& ctx, const json& j, const std::string&
         if (name.size() == 8) ctx.fail(path, "'builtin:' needs a mesh name, e.g. 'builtin:plane'");
         return name;  // the renderer generates these (procedural meshes)
     }
-    if (rule.extension) {
+    if (!rule.extensions.empty()) {
         std::string ext = std::filesystem::path(name).extension().string();
         for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-        if (ext != rule.extension)
-            ctx.fail(path, fmt::format("expected a {} file, got {}", rule.extension, quoted(name)));
+        if (std::find(rule.extensions.begin(), rule.extensions.end(), ext) ==
+            rule.extensions.end()) {
+            std::string allowed;
+            for (size_t i = 0; i < rule.extensions.size(); ++i)
+                allowed += (i == 0                            ? ""
+                            : i + 1 == rule.extensions.size() ? " or "
+                                                              : ", ") +
+                           rule.extensions[i];
+            ctx.fail(path, fmt::format("expected a {} file, got {}", allowed, quoted(name)));
+        }
     }
     std::vector<std::filesystem::path> looked;
     const auto found = findAsset(name, ctx.sceneDir, looked);

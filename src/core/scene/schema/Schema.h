@@ -140,7 +140,7 @@ std::string enumName(const EnumTable<E>& table, E value) {
 struct AssetRule {
     bool allowEmpty = true;                 // "" means "no file" (optional maps, no environment)
     bool allowBuiltin = false;              // "builtin:NAME" (procedural meshes)
-    const char* extension = nullptr;  // required extension, lower case, e.g. ".hdr"
+    std::vector<std::string> extensions{};  // allowed extensions, lower case; empty: any
 };
 
 std::string readAsset(const ParseContext& ctx, const json& j, const std::string& path,
