@@ -3,6 +3,7 @@
 // what it wrote: screenshots against `dermis render` of the scene it saved, the pass
 // record of camera-only frames, GL errors and live GL objects over many edited frames.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <cstdint>
@@ -117,6 +118,10 @@ TEST(Viewer, ScreenshotEqualsRenderOfSavedScene) {
     const Result v =
         runUnderXvfb(dir, "view scene.json --script script.json --width 80 --height 56");
     ASSERT_EQ(v.exitCode, 0) << v.err;
+    // Progress (stderr is a file here: plain lines, the first at the first step of frames).
+    EXPECT_NE(v.err.find("dermis view: script step 2/11 steps[1] (orbit): frame 1/3\n"),
+              std::string::npos)
+        << v.err;
 
     const json saved = readJson(dir / "saved.json");
     EXPECT_EQ(saved["render"]["width"], 80);
@@ -222,18 +227,27 @@ TEST(Viewer, ManyEditedFramesNoGlErrorsNoObjectGrowth) {
 }
 
 // A bad file opened (as if dropped) is reported in the GUI and the stats; the scene keeps
-// rendering the same image and the viewer exits 0.
+// rendering the same image and the viewer exits 0. FIFOs with a scene's, a mesh's and an
+// environment's name are refused without reading them (a read would wait for a writer
+// forever, until ctest's timeout fails the test).
 TEST(Viewer, BadFileIsReportedAndTheSceneKeepsRendering) {
     const fs::path dir = testDir();
     writeJson(dir / "scene.json", planeScene(64));
     std::ofstream(dir / "broken.glb") << "not a mesh";
     std::ofstream(dir / "broken.json") << "{ \"objects\": 3 }";
+    for (const char* fifo : {"fifo.json", "fifo.glb", "fifo.exr"}) {
+        fs::remove(dir / fifo);
+        ASSERT_EQ(mkfifo((dir / fifo).c_str(), 0600), 0) << fifo;
+    }
     writeJson(dir / "script.json", json::parse(R"({"steps": [
         {"wait": 1},
         {"screenshot": "before.png"},
         {"open": "broken.glb"},
         {"open": "broken.json"},
         {"open": "notes.txt"},
+        {"open": "fifo.json"},
+        {"open": "fifo.glb"},
+        {"open": "fifo.exr"},
         {"wait": 2},
         {"screenshot": "after.png"},
         {"stats": "stats.json"}]})"));
@@ -241,9 +255,14 @@ TEST(Viewer, BadFileIsReportedAndTheSceneKeepsRendering) {
         runUnderXvfb(dir, "view scene.json --script script.json --width 48 --height 48");
     ASSERT_EQ(v.exitCode, 0) << v.err;
     const json stats = readJson(dir / "stats.json");
-    ASSERT_EQ(stats["gui_errors"].size(), 3u) << stats["gui_errors"].dump();
+    ASSERT_EQ(stats["gui_errors"].size(), 6u) << stats["gui_errors"].dump();
     EXPECT_NE(stats["gui_errors"][0].get<std::string>().find("broken.glb"), std::string::npos);
     EXPECT_NE(stats["gui_errors"][1].get<std::string>().find("broken.json"), std::string::npos);
+    for (int i = 3; i < 6; ++i) {
+        const std::string e = stats["gui_errors"][i].get<std::string>();
+        EXPECT_NE(e.find("fifo."), std::string::npos) << e;
+        EXPECT_NE(e.find("not a regular file"), std::string::npos) << e;
+    }
     EXPECT_EQ(slurp(dir / "before.png"), slurp(dir / "after.png"));
 }
 
@@ -284,9 +303,10 @@ TEST(Viewer, ScriptSetOfTheRenderSizeResizesTheWindow) {
     const std::string png = slurp(dir / "resized.png");
     ASSERT_GE(png.size(), 24u);
     auto be32 = [&](size_t at) {
-        uint32_t v = 0;
-        for (size_t i = 0; i < 4; ++i) v = (v << 8) | static_cast<unsigned char>(png[at + i]);
-        return v;
+        uint32_t value = 0;
+        for (size_t i = 0; i < 4; ++i)
+            value = (value << 8) | static_cast<unsigned char>(png[at + i]);
+        return value;
     };
     EXPECT_EQ(be32(16), 72u);
     EXPECT_EQ(be32(20), 40u);

@@ -4,7 +4,10 @@
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
+#include <unistd.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 #include <utility>
@@ -20,7 +23,26 @@
 
 namespace dermis::viewer::detail {
 
-ScriptRunner::ScriptRunner(std::vector<ScriptStep> steps) : mScript(std::move(steps)) {}
+ScriptRunner::ScriptRunner(std::vector<ScriptStep> steps)
+    : mScript(std::move(steps)), mTty(isatty(fileno(stderr)) != 0) {}
+
+void ScriptRunner::reportProgress() {
+    const double now = glfwGetTime();
+    if (mStep >= mScript.size()) {
+        if (mProgressShown) std::fprintf(stderr, "\r\033[K");
+        mProgressShown = false;
+        return;
+    }
+    if (now - mLastReport < (mTty ? 0.25 : 2.0)) return;
+    mLastReport = now;
+    const ScriptStep& s = mScript[mStep];
+    const int done = s.frames - std::max(mStepFramesLeft, 0);
+    std::fprintf(stderr, "%sdermis view: script step %zu/%zu %s: frame %d/%d%s", mTty ? "\r" : "",
+                 mStep + 1, mScript.size(), s.label.c_str(), std::min(done + 1, s.frames), s.frames,
+                 mTty ? "\033[K" : "\n");
+    std::fflush(stderr);
+    mProgressShown = mTty;
+}
 
 std::string ScriptRunner::currentLabel() const {
     return mStep < mScript.size() ? mScript[mStep].label : std::string();
@@ -51,7 +73,10 @@ void ScriptRunner::beforeFrame(ViewerState& state) {
             case ScriptStep::Kind::Orbit:
             case ScriptStep::Kind::MoveLight:
             case ScriptStep::Kind::Wait: {
-                if (mStepFramesLeft < 0) mStepFramesLeft = s.frames;
+                if (mStepFramesLeft < 0) {
+                    mStepFramesLeft = s.frames;
+                    if (s.frames > 0) reportProgress();
+                }
                 if (mStepFramesLeft == 0) {
                     mStepFramesLeft = -1;
                     ++mStep;
@@ -95,6 +120,7 @@ void ScriptRunner::afterRender() {
         mStepFramesLeft = -1;
         ++mStep;
     }
+    if (mStepFramesLeft > 0) reportProgress();
 }
 
 // Steps that act on the frame just drawn (before the swap, so the window screenshot has
@@ -123,6 +149,7 @@ bool ScriptRunner::postSteps(ViewerState& state) {
         }
         ++mStep;
     }
+    reportProgress();  // clears a terminal's line
     return false;
 }
 

@@ -29,9 +29,17 @@ public:
     std::string currentLabel() const;
 
 private:
+    // One progress line on stderr while steps that take frames run (a long orbit takes
+    // minutes on llvmpipe): the step, its label and its frame. Rewritten in place on a
+    // terminal (4 times a second at most), else a line every 2 s at most.
+    void reportProgress();
+
     std::vector<ScriptStep> mScript;
     size_t mStep = 0;
     int mStepFramesLeft = -1;
+    bool mTty = false;
+    bool mProgressShown = false;  // a tty line waits to be cleared
+    double mLastReport = -1e9;    // glfwGetTime() of the last line
 };
 
 }  // namespace dermis::viewer::detail
