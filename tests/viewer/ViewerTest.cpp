@@ -266,6 +266,28 @@ TEST(Viewer, BadFileIsReportedAndTheSceneKeepsRendering) {
     EXPECT_EQ(slurp(dir / "before.png"), slurp(dir / "after.png"));
 }
 
+// At the default window (1280 × 800) every panel's items fit inside it: no label, button
+// or path field passes the panel's right edge (the blur:K buttons wrap, the key names
+// have their column, the fit path leaves room for its button).
+TEST(Viewer, PanelsFitTheirLabelsAtTheDefaultWindow) {
+    const fs::path dir = testDir();
+    writeJson(dir / "scene.json", planeScene(64));
+    writeJson(dir / "script.json", json::parse(R"({"steps": [
+        {"set": "render.irradiance_size=128"},
+        {"wait": 2},
+        {"stats": "stats.json"}]})"));
+    const Result v = runUnderXvfb(dir, "view scene.json --script script.json");
+    ASSERT_EQ(v.exitCode, 0) << v.err;
+    const json overflow = readJson(dir / "stats.json")["panel_overflow_px"];
+    for (const char* panel : {"Scene", "Views", "Timings", "Profile", "Files"}) {
+        ASSERT_TRUE(overflow.contains(panel)) << overflow.dump();
+        // ImGui clips items at half the window padding (4 px) past the work area: a pixel
+        // of rounding is not a cut label (before the fix: Scene 68, Views 130, Timings 48,
+        // Profile 31 px).
+        EXPECT_LE(overflow[panel].get<double>(), 2.0) << panel << ": " << overflow.dump();
+    }
+}
+
 // Script errors are setup errors: exit 1 and one line naming the file and the step.
 TEST(Viewer, BadScriptFailsWithOneLine) {
     const fs::path dir = testDir();

@@ -16,6 +16,7 @@
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
+#include <imgui_internal.h>  // ImGuiWindow: the panels' content extents (drawPanels)
 
 #include <algorithm>
 #include <chrono>
@@ -110,6 +111,14 @@ void Viewer::drawPanels() {
     detail::drawTimingsPanel(*mState.timer, *mState.renderer, mState.stats);
     detail::drawProfilePanel(mState);
     detail::drawFilesPanel(mState);
+    // How far each panel's widest item passes its right edge this frame (a label cut at
+    // the edge); the stats report the most seen, the viewer tests require 0.
+    for (const char* name : {"Scene", "Views", "Timings", "Profile", "Files"}) {
+        const ImGuiWindow* w = ImGui::FindWindowByName(name);
+        if (!w || w->Collapsed || w->Hidden) continue;
+        float& most = mState.stats.panelOverflowPx[name];
+        most = std::max(most, w->DC.CursorMaxPos.x - w->WorkRect.Max.x);
+    }
 }
 
 int Viewer::run() {

@@ -21,6 +21,10 @@ void drawFilesPanel(ViewerState& state) {
     ImGui::TextWrapped("scene: %s",
                        state.sceneFile.empty() ? "built-in" : state.sceneFile.string().c_str());
     ImGui::Checkbox("reload when the file changes", &state.watch);
+    // The path fields leave the widest button's width on their right (buttons aligned).
+    const ImGuiStyle& style = ImGui::GetStyle();
+    ImGui::PushItemWidth(
+        -(ImGui::CalcTextSize("save scene").x + 2 * style.FramePadding.x + style.ItemSpacing.x));
     ImGui::InputText("##open", &state.openPath);
     ImGui::SameLine();
     if (ImGui::Button("open") && !state.openPath.empty()) openFile(state, state.openPath);
@@ -34,6 +38,7 @@ void drawFilesPanel(ViewerState& state) {
     ImGui::InputText("##shot", &state.shotPath);
     ImGui::SameLine();
     if (ImGui::Button("screenshot")) screenshot(state, state.shotPath);
+    ImGui::PopItemWidth();
     ImGui::End();
 }
 

@@ -81,7 +81,7 @@ void drawProfilePanel(ViewerState& state) {
                 prev = p;
             }
         }
-        ImGui::Text("R(r), mm^-2, log10 %.1f .. %.1f; r 0 .. %.2f mm", yMin, yMax, rMax);
+        ImGui::TextWrapped("R(r), mm^-2, log10 %.1f .. %.1f; r 0 .. %.2f mm", yMin, yMax, rMax);
         const glm::dvec3 rd = sum.totalReflectance();
         ImGui::Text("R_d = (%.3f, %.3f, %.3f), %zu terms", rd.x, rd.y, rd.z, sum.terms.size());
     }
@@ -119,9 +119,13 @@ void drawProfilePanel(ViewerState& state) {
             applyDoc(state, "profile as terms");
         }
     }
+    // The path field leaves the button's width on its right.
+    const char* kLoad = "load fit --json";
+    ImGui::SetNextItemWidth(-(ImGui::CalcTextSize(kLoad).x + 2 * ImGui::GetStyle().FramePadding.x +
+                              ImGui::GetStyle().ItemSpacing.x));
     ImGui::InputText("##fit", &state.fitPath);
     ImGui::SameLine();
-    if (ImGui::Button("load fit --json")) {
+    if (ImGui::Button(kLoad)) {
         const json before = state.doc;
         try {
             const std::vector<uint8_t> text =

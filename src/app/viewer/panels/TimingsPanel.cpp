@@ -67,8 +67,8 @@ void drawTimingsPanel(const PassTimer& timer, const Renderer& renderer, const Fr
     // Culling and LOD of the first object as the last frame used them (a small readback).
     if (renderer.uvTargets(0)) {
         const Renderer::CullStats c = renderer.cullStats(0);
-        ImGui::Text("object 0: irradiance %d², %.0f %% of its texels shaded", c.lodSizeTexels,
-                    100.0 * c.shadedFraction);
+        ImGui::TextWrapped("object 0: irradiance %d², %.0f %% of its texels shaded",
+                           c.lodSizeTexels, 100.0 * c.shadedFraction);
     }
     const std::vector<float>& frameMs = stats.frameMsHistory;
     const std::vector<float>& renderMs = stats.renderMsHistory;

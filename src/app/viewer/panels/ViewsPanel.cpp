@@ -22,7 +22,12 @@ void drawViewsPanel(ViewerState& state) {
         return;
     }
     const std::string current = state.renderer->scene().render.view;
+    // Buttons in a row, wrapped onto the next line where the next would pass the panel's
+    // right edge (the blur levels at the default panel width).
     auto button = [&](const std::string& name) {
+        const ImGuiStyle& style = ImGui::GetStyle();
+        const float width = ImGui::CalcTextSize(name.c_str()).x + 2 * style.FramePadding.x;
+        if (ImGui::GetCursorPosX() + width > ImGui::GetWindowContentRegionMax().x) ImGui::NewLine();
         const bool on = name == current;
         if (on) ImGui::PushStyleColor(ImGuiCol_Button, ImVec4(0.8f, 0.45f, 0.2f, 1.0f));
         if (ImGui::SmallButton(name.c_str()) && !on) setView(state, name);
@@ -50,10 +55,7 @@ void drawViewsPanel(ViewerState& state) {
         ImGui::SameLine();
         button("irradiance");
         button("stretch");
-        for (int k = 1; k < uv->plan.levelCount(); ++k) {
-            if (k % 6 == 0) ImGui::NewLine();
-            button(fmt::format("blur:{}", k));
-        }
+        for (int k = 1; k < uv->plan.levelCount(); ++k) button(fmt::format("blur:{}", k));
         ImGui::NewLine();
     } else {
         ImGui::TextDisabled("UV-space views: the first object's profile is none");

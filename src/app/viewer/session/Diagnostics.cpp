@@ -110,6 +110,7 @@ void writeStats(const std::filesystem::path& file, const FrameStats& frameStats,
                         {"gl_object_sweep", sweepGlObjects()},
                         {"gpu_timers_work", timer.gpuTimersWork()},
                         {"gui_errors", errors},
+                        {"panel_overflow_px", frameStats.panelOverflowPx},
                         {"render_width", renderer.scene().render.width},
                         {"render_height", renderer.scene().render.height}};
     const std::string text = stats.dump(1) + "\n";

@@ -3,6 +3,7 @@
 // record of each frame, the GL debug-output error counter and the stats file itself.
 #include <deque>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -31,6 +32,9 @@ struct FrameStats {
     std::vector<float> frameMsHistory, renderMsHistory;
     std::vector<FrameRecord> frames;
     int frameIndex = 0;
+    // Per panel: the most its widest item passed its right edge, in pixels (0: nothing
+    // cut at the edge).
+    std::map<std::string, float> panelOverflowPx;
 };
 
 // Routes the current context's GL debug messages to the error counter (one counter for the

@@ -88,11 +88,14 @@ std::vector<std::string> choices(const std::string& range) {
     return out;
 }
 
-void tooltip(const SceneKeyDoc& key) {
+void tooltip(const SceneKeyDoc& key, const json* value = nullptr) {
     if (!ImGui::IsItemHovered()) return;
     ImGui::BeginTooltip();
     ImGui::PushTextWrapPos(ImGui::GetFontSize() * 32.0f);
     ImGui::TextUnformatted(key.path.c_str());
+    // A file path is longer than its field: the whole value.
+    if (value && value->is_string() && !value->get<std::string>().empty())
+        ImGui::TextUnformatted(value->get<std::string>().c_str());
     ImGui::Separator();
     ImGui::TextUnformatted(key.meaning.c_str());
     ImGui::Text("type: %s   unit: %s", key.type.c_str(), key.unit.c_str());
@@ -121,7 +124,16 @@ const SceneKeyDoc* SceneEditor::find(const std::string& pattern) const {
 }
 
 bool SceneEditor::draw(json& doc) {
-    return drawObject(doc, "", "");
+    // The widgets leave room on their right for the longest key name the table has
+    // ("shadow_pcf_radius_texels"), so no label is cut at the panel's edge; tree nodes
+    // indent from the left, so the labels stay in one column.
+    float longest = 0.0f;
+    for (const auto& [pattern, key] : mByPattern)
+        longest = std::max(longest, ImGui::CalcTextSize(lastSegment(pattern).c_str()).x);
+    ImGui::PushItemWidth(-(longest + ImGui::GetStyle().ItemInnerSpacing.x));
+    const bool changed = drawObject(doc, "", "");
+    ImGui::PopItemWidth();
+    return changed;
 }
 
 bool SceneEditor::drawObject(json& obj, const std::string& pattern, const std::string& path) {
@@ -289,21 +301,20 @@ bool SceneEditor::drawValue(json& v, const SceneKeyDoc& key, const std::string& 
                 }
                 ImGui::EndCombo();
             }
-            // Values the list cannot hold ("blur:3") are typed.
+            // Values the list cannot hold ("blur:3") are typed, in a field under the list
+            // (beside it, it would pass the panel's edge).
             if (key.range.find("blur:K") != std::string::npos) {
                 tooltip(key);
-                ImGui::SameLine();
-                ImGui::SetNextItemWidth(ImGui::GetFontSize() * 5);
                 std::string typed = v.get<std::string>();
-                if (ImGui::InputText("##typed", &typed, ImGuiInputTextFlags_EnterReturnsTrue)) {
+                if (ImGui::InputText("typed: blur:K", &typed,
+                                     ImGuiInputTextFlags_EnterReturnsTrue)) {
                     v = typed;
                     changed = true;
                 }
             }
             if (pattern.ends_with(".profile") && s != "none") {
                 tooltip(key);
-                ImGui::SameLine();
-                if (ImGui::SmallButton("as terms")) {
+                if (ImGui::SmallButton("the preset as terms")) {
                     // The preset's table as editable Gaussians (technique §2.7).
                     v = profileToJson(s == "gdc-2007" ? physics::gdc2007SkinProfile()
                                                       : physics::gpuGems3SkinProfile());
@@ -319,7 +330,7 @@ bool SceneEditor::drawValue(json& v, const SceneKeyDoc& key, const std::string& 
     } else {
         ImGui::Text("%s: %s", name.c_str(), v.dump().c_str());
     }
-    tooltip(key);
+    tooltip(key, &v);
     return changed;
 }
 
