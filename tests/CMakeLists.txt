@@ -84,6 +84,28 @@ if(DERMIS_BUILD_VIEWER)
         DISCOVERY_TIMEOUT 60)
 endif()
 
+# Every shell command of the docs' ```sh blocks, run shrunk (small sizes, 2 frames) in a
+# scratch copy of the checkout, so a doc command that stopped working fails (label "cli",
+# scripts/run-doc-commands --help has the rules); about 2 min on 2 cores, skipped (77)
+# without the head's assets. Its `dermis view` lines run under xvfb-run -a, hence the lock.
+# Not in the sanitizer build (scripts/test-sanitize runs label cli): there it would double
+# the time for commands the cli suite already covers; the self-test still runs.
+if(NOT DERMIS_SANITIZE)
+    set(doc_commands_args --dermis "$<TARGET_FILE:dermis>" --build-dir "${PROJECT_BINARY_DIR}")
+    if(NOT DERMIS_BUILD_VIEWER)
+        list(APPEND doc_commands_args --no-viewer)
+    endif()
+    add_test(NAME DocCommandsRun
+             COMMAND "${PROJECT_SOURCE_DIR}/scripts/run-doc-commands" ${doc_commands_args})
+    set_tests_properties(DocCommandsRun PROPERTIES LABELS cli TIMEOUT 600 RESOURCE_LOCK xvfb
+                         SKIP_RETURN_CODE 77)
+endif()
+# ... and that it can fail: a made-up page with good and bad commands (no assets needed).
+add_test(NAME DocCommandsSelfTest
+         COMMAND "${PROJECT_SOURCE_DIR}/scripts/run-doc-commands" --self-test
+                 --dermis "$<TARGET_FILE:dermis>")
+set_tests_properties(DocCommandsSelfTest PROPERTIES LABELS cli TIMEOUT 120)
+
 # Every public header compiles on its own (src/CMakeLists.txt, dermis_header_check).
 add_test(NAME PublicHeadersCompileOnTheirOwn
          COMMAND "${CMAKE_COMMAND}" --build "${PROJECT_BINARY_DIR}" --target dermis_header_check)
