@@ -42,6 +42,15 @@ int main(int argc, char** argv) {
         // --help and --version: CLI11 prints them and the exit status is 0.
         if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::Success)) return root.exit(e);
         // A usage error is a bad input like any other: one line, exit 1 (README §Commands).
+        // A first word that names no command: say so (CLI11 says "A subcommand is required").
+        if (root.get_subcommands().empty() && argc > 1 && argv[1][0] != '-') {
+            std::string names;
+            for (const CLI::App* sub : root.get_subcommands({}))
+                names += (names.empty() ? "" : ", ") + sub->get_name();
+            std::fprintf(stderr, "dermis: unknown command %s (commands: %s; see dermis --help)\n",
+                         base::quotedInput(argv[1]).c_str(), names.c_str());
+            return 1;
+        }
         std::string command = "dermis";
         for (const CLI::App* app = &root; !app->get_subcommands().empty();) {
             app = app->get_subcommands().front();

@@ -635,6 +635,8 @@ TEST(CliUsage, BadOptionValues) {
                      "bench " + q(scene) + " --frames 0 --json " + q(dir / "b.json"), "--frames",
                      dir / "b.json");
     expectUsageError(dir, "no subcommand", "", "", out);
+    // CLI11 said "A subcommand is required" for a misspelt one.
+    expectUsageError(dir, "unknown command", "rendr " + q(scene), "unknown command 'rendr'", out);
     expectUsageError(dir, "--fps nan", render(scene, dir / "f%d.png", "--frames 2 --fps nan"),
                      "--fps", dir / "f0.png");
     expectUsageError(dir, "--time nan", render(scene, out, "--time nan"), "--time", out);
