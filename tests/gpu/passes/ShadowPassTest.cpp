@@ -186,6 +186,19 @@ double shadowEdgeYmm(const nlohmann::json& lightOverrides, const gl::ShaderLibra
     return n ? sum / n : 0.0;
 }
 
+// The penumbra's width in mm: rows of the middle column whose shadow factor lies strictly
+// between 0.05 and 0.95.
+double penumbraWidthMm(double radius, const gl::ShaderLibrary& lib) {
+    const auto [on, off] = renderOnOff(occluderScene({{"shadow_pcf_radius_texels", radius}}), lib);
+    int rows = 0;
+    const int x = on.width / 2;
+    for (int y = 0; y < on.height; ++y) {
+        const double q = red(on, x, y) / red(off, x, y);
+        rows += q > 0.05 && q < 0.95;
+    }
+    return rows * 60.0 / on.width;
+}
+
 // The shadow map spans the scene's bounding sphere (x -30..30, y -30..55, z -1..11 mm):
 // one texel is its diameter over shadow_size.
 double occluderSceneTexelMm() {
@@ -222,20 +235,8 @@ TEST_F(Shadow, BiasKeyMovesTheEdgeByItsNormalOffset) {
 // shadow_pcf_radius_texels: 0 is a hard edge (one bilinear tap), 3 a penumbra about six
 // texels wide; the edge itself stays put.
 TEST_F(Shadow, PcfRadiusWidensThePenumbraAroundTheSameEdge) {
-    auto width = [&](double radius) {
-        const auto [on, off] =
-            renderOnOff(occluderScene({{"shadow_pcf_radius_texels", radius}}), library());
-        // Rows in the middle column whose factor lies strictly between 0.05 and 0.95.
-        int rows = 0;
-        const int x = on.width / 2;
-        for (int y = 0; y < on.height; ++y) {
-            const double q = red(on, x, y) / red(off, x, y);
-            rows += q > 0.05 && q < 0.95;
-        }
-        return rows * 60.0 / on.width;
-    };
     const double texelMm = occluderSceneTexelMm();
-    const double hard = width(0.0), soft = width(3.0);
+    const double hard = penumbraWidthMm(0.0, library()), soft = penumbraWidthMm(3.0, library());
     std::printf(
         "[ measure  ] penumbra width: pcf radius 0 → %.3f mm, radius 3 → %.3f mm "
         "(texel %.3f mm)\n",
@@ -243,6 +244,29 @@ TEST_F(Shadow, PcfRadiusWidensThePenumbraAroundTheSameEdge) {
     EXPECT_LE(hard, 2.0 * texelMm);
     EXPECT_GE(soft, 3.5 * texelMm);
     EXPECT_NEAR(shadowEdgeYmm({{"shadow_pcf_radius_texels", 3.0}}, library()), 25.0, 1.5 * texelMm);
+}
+
+// The keys' range ends and a fractional value: PCF radius 4 (the 9 × 9 grid, the most) is
+// wider than 3 and 1.5 lies between 1 and 2 (the taps spread over the radius, so the
+// width follows it without steps); the largest bias, 16 texels, still moves the edge by
+// its normal offset, and the edge stays put at radius 4.
+TEST_F(Shadow, ShadowKeysHoldAtTheirRangeEnds) {
+    const double texelMm = occluderSceneTexelMm();
+    const double w1 = penumbraWidthMm(1.0, library()), w15 = penumbraWidthMm(1.5, library()),
+                 w2 = penumbraWidthMm(2.0, library()), w3 = penumbraWidthMm(3.0, library()),
+                 w4 = penumbraWidthMm(4.0, library());
+    const double lo = shadowEdgeYmm({{"shadow_bias_texels", 0.0}}, library()),
+                 hi = shadowEdgeYmm({{"shadow_bias_texels", 16.0}}, library());
+    const double want = 16.0 * texelMm * std::sqrt(0.5);
+    std::printf(
+        "[ measure  ] penumbra width at pcf radius 1, 1.5, 2, 3, 4: %.3f %.3f %.3f %.3f %.3f mm; "
+        "shadow_bias_texels 0 → 16: edge moved %.3f mm (want %.3f)\n",
+        w1, w15, w2, w3, w4, hi - lo, want);
+    EXPECT_LE(w1, w15);
+    EXPECT_LE(w15, w2);
+    EXPECT_GT(w4, w3);
+    EXPECT_NEAR(hi - lo, want, 0.5 * texelMm);
+    EXPECT_NEAR(shadowEdgeYmm({{"shadow_pcf_radius_texels", 4.0}}, library()), 25.0, 1.5 * texelMm);
 }
 
 // The floor lit 80° off its normal, an occluder 0.4 mm (two shadow texels) above it and
