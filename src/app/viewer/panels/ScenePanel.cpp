@@ -114,7 +114,7 @@ void drawScenePanel(ViewerState& state) {
             const RenderDesc& r = state.renderer->scene().render;
             const int w = edited["render"]["width"].get<int>();
             const int h = edited["render"]["height"].get<int>();
-            if (w != r.width || h != r.height) glfwSetWindowSize(state.window->handle(), w, h);
+            if (w != r.width || h != r.height) resizeWindowTo(state, w, h, Wait::No, "edit");
             state.doc = edited;
             // A failed parse keeps the edit in the panel (so it can be corrected) and the
             // previous scene on screen.

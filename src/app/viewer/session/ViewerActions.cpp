@@ -64,21 +64,25 @@ void setKey(ViewerState& state, const std::string& assignment) {
     // resizes the window, as the panel's edit does, and waits for it, so that the steps
     // after it see the new size.
     const RenderDesc& r = state.renderer->scene().render;
-    const int w = r.width, h = r.height;
-    int fbW = 0, fbH = 0;
+    resizeWindowTo(state, r.width, r.height, Wait::ForTheResize, "set " + assignment);
+}
+
+void resizeWindowTo(ViewerState& state, int width, int height, Wait wait, const std::string& what) {
     if (!state.window) return;
     GLFWwindow* win = state.window->handle();
+    int fbW = 0, fbH = 0;
     glfwGetFramebufferSize(win, &fbW, &fbH);
-    if (fbW == w && fbH == h) return;
-    glfwSetWindowSize(win, w, h);
-    for (int i = 0; i < 200 && (fbW != w || fbH != h); ++i) {
+    if (fbW == width && fbH == height) return;
+    glfwSetWindowSize(win, width, height);
+    if (wait == Wait::No) return;
+    for (int i = 0; i < 200 && (fbW != width || fbH != height); ++i) {
         glfwWaitEventsTimeout(0.01);
         glfwGetFramebufferSize(win, &fbW, &fbH);
     }
-    if (fbW != w || fbH != h)
-        reportError(state, fmt::format("set {}: the window could not be resized to {}x{} (it is "
+    if (fbW != width || fbH != height)
+        reportError(state, fmt::format("{}: the window could not be resized to {}x{} (it is "
                                        "{}x{}); the image follows the window",
-                                       assignment, w, h, fbW, fbH));
+                                       what, width, height, fbW, fbH));
 }
 
 void setView(ViewerState& state, const std::string& view) {

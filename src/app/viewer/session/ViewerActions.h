@@ -19,6 +19,12 @@ void reportError(ViewerState& state, const std::string& message);
 bool applyDoc(ViewerState& state, const std::string& what, bool fatalInScript = false);
 // A `key.path=value` assignment, as --set takes it (a script's "set" step).
 void setKey(ViewerState& state, const std::string& assignment);
+// The image renders at the window's size: an edited render.width/height resizes the
+// window. ForTheResize waits for the framebuffer to take the size (a script's steps after
+// it must see it) and reports, naming `what`, when the window manager refuses it; the
+// panel does not wait (the next frames follow the window).
+enum class Wait { No, ForTheResize };
+void resizeWindowTo(ViewerState& state, int width, int height, Wait wait, const std::string& what);
 void setView(ViewerState& state, const std::string& view);
 void loadSceneFile(ViewerState& state, const std::filesystem::path& file,
                    const std::vector<std::string>& overrides);
