@@ -2,7 +2,7 @@
 # optional: without them the microbenchmark, or the suite's smoke test, is left out.
 
 # bench/run --quick (label "bench"): the whole benchmark suite at small sizes and 2 frames,
-# ~20 s on llvmpipe; skipped (77) without the head's assets. Python 3 (standard library) runs
+# about 3 min on llvmpipe (173 s on 2 cores under ctest -j2); skipped (77) without the head's assets. Python 3 (standard library) runs
 # the script; a machine without it (a bare Debian) just does not get the test.
 find_package(Python3 COMPONENTS Interpreter QUIET)
 if(DERMIS_BUILD_TESTS AND Python3_Interpreter_FOUND)
