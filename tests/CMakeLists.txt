@@ -84,7 +84,7 @@ if(DERMIS_BUILD_VIEWER)
         DISCOVERY_TIMEOUT 60)
 endif()
 
-# Every shell command of the docs' ```sh blocks, run shrunk (small sizes, 2 frames) in a
+# Every shell command of the docs' ```sh blocks (and complete inline ones), run shrunk (small sizes, 2 frames) in a
 # scratch copy of the checkout, so a doc command that stopped working fails (label "cli",
 # scripts/run-doc-commands --help has the rules); about 2 min on 2 cores, skipped (77)
 # without the head's assets. Its `dermis view` lines run under xvfb-run -a, hence the lock.
