@@ -167,7 +167,7 @@ void Renderer::allocateUvTargets() {
     checkView();
     // Once per layout (deforming meshes posed first): coverage, stretch level 0 (dilated past
     // the borders with seams = "dilate") and the blurred stretch chain (technique §3.4).
-    deformObjects(false);
+    deformObjects(Deform::All);
     for (size_t i = 0; i < mGpu.objects.size(); ++i)
         for (size_t k = 0; k < mUv[i].lods.size(); ++k)
             runStretchChain(i, int(k), StretchChain::Layout);
@@ -261,7 +261,7 @@ void Renderer::apply(const scene::ChangeSet& changes) {
     } else {
         checkView();
         if (deformChanged) {
-            deformObjects(false);
+            deformObjects(Deform::All);
             for (size_t i = 0; i < mGpu.objects.size(); ++i)
                 if (mDeform[i].rig && !mStretchFrozen)
                     for (size_t k = 0; k < mUv[i].lods.size(); ++k)
@@ -331,10 +331,10 @@ void Renderer::resolveDeformations() {
     }
 }
 
-void Renderer::deformObjects(bool animatedOnly) {
+void Renderer::deformObjects(Deform which) {
     for (size_t i = 0; i < mGpu.objects.size(); ++i) {
         const ObjectDeformation& d = mDeform[i];
-        if (!d.rig || (animatedOnly && !d.animated())) continue;
+        if (!d.rig || (which == Deform::AnimatedOnly && !d.animated())) continue;
         mDeformPass.run(mGpu.objects[i].mesh, frameAt(d, mTime));
     }
     mDeformedTime = mTime;
@@ -347,9 +347,12 @@ void Renderer::runStretchChain(size_t i, int lod, StretchChain kind) {
     uv->stretchStale = false;
     const bool dilate = mScene.render.seams == SeamMode::Dilate;
     const StretchPass::LayoutReadback readback =
-        mStretchPass.run(mGpu.objects[i], mScene.unitsMm, dilate, *uv, layout);
+        mStretchPass.run(mGpu.objects[i], mScene.unitsMm,
+                         dilate ? StretchPass::Seams::Dilated : StretchPass::Seams::AsDrawn, *uv,
+                         layout ? StretchPass::Redraw::Layout : StretchPass::Redraw::Level0Only);
     if (dilate) mSeamDilatePass.run(uv->stretchScratch, *uv, uv->stretchFb[0]);
-    mBlurChain.runStretchChain(*uv, !dilate);
+    mBlurChain.runStretchChain(*uv, dilate ? BlurChainPass::OutsideCharts::Filled
+                                           : BlurChainPass::OutsideCharts::Rejected);
     if (!layout) {
         // A deforming mesh's per-frame chain takes the masked kernel everywhere rather than
         // read its stretch back every frame; its culling reach stays the layout's.
@@ -429,7 +432,7 @@ void Renderer::render(PassTimer* timer) {
     if (plan.deform) {
         {
             ScopedPassTime t(timer, "deform");
-            deformObjects(true);
+            deformObjects(Deform::AnimatedOnly);
         }
         if (plan.deformStretch) {
             ScopedPassTime t(timer, "stretch");

@@ -167,7 +167,8 @@ void BlurChainPass::prepareInterior(UvTargets& t, const std::vector<float>& cove
     t.interiorPasses = passes;
 }
 
-void BlurChainPass::runStretchChain(UvTargets& t, bool masked) {
+void BlurChainPass::runStretchChain(UvTargets& t, OutsideCharts outside) {
+    const bool masked = outside == OutsideCharts::Rejected;
     gl::DebugGroup group("stretch chain");
     for (const auto& pass : t.plan.passes) {
         Step in;

@@ -83,9 +83,11 @@ StretchPass::StretchPass(const gl::ShaderLibrary& library)
                          .vertex = "irradiance/uv_space.vert",
                          .fragment = "stretch/stretch.frag"}) {}
 
-StretchPass::LayoutReadback StretchPass::run(const GpuObject& object, double unitsMm, bool dilated,
-                                             UvTargets& t, bool layout) {
+StretchPass::LayoutReadback StretchPass::run(const GpuObject& object, double unitsMm, Seams seams,
+                                             UvTargets& t, Redraw redraw) {
     gl::DebugGroup group("stretch");
+    const bool dilated = seams == Seams::Dilated;
+    const bool layout = redraw == Redraw::Layout;
     const int size = t.sizeTexels;
     const gl::Texture& stretch0 = dilated ? t.stretchScratch : t.stretch[0];
     t.stretchAndCoverageFb.bind();

@@ -150,7 +150,10 @@ private:
     // (StretchChain::Layout: also its coverage, nearest-covered map and mean:
     // StretchPass::run, then the culling's tile reach and the blur chain's interior split).
     void resolveDeformations();
-    void deformObjects(bool animatedOnly);
+    // All: every rigged object at mTime (a new scene or time); AnimatedOnly: those whose
+    // pose changes with time (the per-frame rerun).
+    enum class Deform { All, AnimatedOnly };
+    void deformObjects(Deform which);
     enum class StretchChain {
         Layout,    // once per layout: also the coverage, readbacks, cull reach, interior split
         PerFrame,  // a deforming mesh's chain: the masked kernel everywhere, no readback

@@ -25,9 +25,11 @@ public:
     // Per layout, after runStretchChain: the stencil bits of the interior split (Targets.h),
     // from the coverage (StretchPass::LayoutReadback) and every stretch level (read back).
     void prepareInterior(UvTargets& targets, const std::vector<float>& coverage);
-    // Stretch levels 1..k from stretch level 0; level k is spaced by S_(k−1). `masked`:
-    // texels outside the charts hold no stretch (no dilation) and are rejected.
-    void runStretchChain(UvTargets& targets, bool masked);
+    // Stretch levels 1..k from stretch level 0; level k is spaced by S_(k−1).
+    // OutsideCharts::Rejected: texels outside the charts hold no stretch (no dilation) and
+    // the taps there are rejected; Filled: the seam dilation filled them.
+    enum class OutsideCharts { Rejected, Filled };
+    void runStretchChain(UvTargets& targets, OutsideCharts outside);
 
     struct Step {
         const gl::Texture* source;

@@ -24,12 +24,16 @@ public:
         std::vector<float> coverage;
         std::vector<float> stretch;
     };
-    // `layout` false (a deforming mesh's per-frame rerun): only stretch level 0 is redrawn;
-    // coverage, the nearest-covered map and the mean stretch stay those of the layout (the
-    // UVs do not move), which also keeps render() free of this pass's readbacks and errors;
-    // the readback returned is then empty.
-    LayoutReadback run(const GpuObject& object, double unitsMm, bool dilated, UvTargets& targets,
-                       bool layout = true);
+    // Seams::Dilated: stretch level 0 is drawn into the scratch target, for the seam
+    // dilation to fill into level 0; Seams::AsDrawn: into level 0 itself.
+    enum class Seams { AsDrawn, Dilated };
+    // Redraw::Level0Only (a deforming mesh's per-frame rerun): only stretch level 0 is
+    // redrawn; coverage, the nearest-covered map and the mean stretch stay those of the
+    // layout (the UVs do not move), which also keeps render() free of this pass's
+    // readbacks and errors; the readback returned is then empty.
+    enum class Redraw { Layout, Level0Only };
+    LayoutReadback run(const GpuObject& object, double unitsMm, Seams seams, UvTargets& targets,
+                       Redraw redraw = Redraw::Layout);
 
 private:
     gl::Program mStretch;
