@@ -112,7 +112,8 @@ void Viewer::drawPanels() {
     detail::drawProfilePanel(mState);
     detail::drawFilesPanel(mState);
     // How far each panel's widest item passes its right edge this frame (a label cut at
-    // the edge); the stats report the most seen, the viewer tests require 0.
+    // the edge); the stats report the most seen, the viewer test allows 2 px (ImGui clips
+    // items 4 px past the work area).
     for (const char* name : {"Scene", "Views", "Timings", "Profile", "Files"}) {
         const ImGuiWindow* w = ImGui::FindWindowByName(name);
         if (!w || w->Collapsed || w->Hidden) continue;

@@ -39,8 +39,8 @@ void Renderer::loadEnvironment() {
     mEnvironmentSh = {};
     if (mScene.environment.empty()) return;
     const ImageF& map = mAssets.environments.at(mScene.environment);
-    // RGB, or RGBA with the alpha unused; a grey map (Y, or Y and A, as an embedder's
-    // SceneAssets may hold it) lights in grey.
+    // RGB, or RGBA with the alpha unused; a grey map (Y, or Y and A: OpenEXR) lights in
+    // grey. The one place that handles the channel count (SceneAssets keeps the file's).
     std::vector<float> rgb(size_t(map.width) * map.height * 3);
     for (size_t i = 0; i < size_t(map.width) * map.height; ++i)
         for (int c = 0; c < 3; ++c)

@@ -126,11 +126,13 @@ const SceneKeyDoc* SceneEditor::find(const std::string& pattern) const {
 bool SceneEditor::draw(json& doc) {
     // The widgets leave room on their right for the longest key name the table has
     // ("shadow_pcf_radius_texels"), so no label is cut at the panel's edge; tree nodes
-    // indent from the left, so the labels stay in one column.
-    float longest = 0.0f;
-    for (const auto& [pattern, key] : mByPattern)
-        longest = std::max(longest, ImGui::CalcTextSize(lastSegment(pattern).c_str()).x);
-    ImGui::PushItemWidth(-(longest + ImGui::GetStyle().ItemInnerSpacing.x));
+    // indent from the left, so the labels stay in one column. Measured once: the table
+    // and the font do not change.
+    if (mLabelColumnPx <= 0.0f)
+        for (const auto& [pattern, key] : mByPattern)
+            mLabelColumnPx =
+                std::max(mLabelColumnPx, ImGui::CalcTextSize(lastSegment(pattern).c_str()).x);
+    ImGui::PushItemWidth(-(mLabelColumnPx + ImGui::GetStyle().ItemInnerSpacing.x));
     const bool changed = drawObject(doc, "", "");
     ImGui::PopItemWidth();
     return changed;
@@ -249,12 +251,15 @@ bool SceneEditor::drawValue(json& v, const SceneKeyDoc& key, const std::string& 
             v = x;
             changed = true;
         }
-    } else if (v.is_number() && key.type == "integer" && !choices(key.range).empty()) {
+    } else if (const std::vector<std::string> allowed = v.is_number() && key.type == "integer"
+                                                            ? choices(key.range)
+                                                            : std::vector<std::string>{};
+               !allowed.empty()) {
         // Integers with a list of allowed values (render.msaa: 1, 2, 4, 8, 16): a list, so
         // the panel never offers a value the parser refuses.
         const std::string s = std::to_string(v.get<int>());
         if (ImGui::BeginCombo(name.c_str(), s.c_str())) {
-            for (const auto& o : choices(key.range)) {
+            for (const auto& o : allowed) {
                 if (ImGui::Selectable(o.c_str(), o == s) && o != s) {
                     v = std::stoi(o);
                     changed = true;

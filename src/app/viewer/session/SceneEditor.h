@@ -41,6 +41,7 @@ private:
     // An integer being dragged, by path: the document is rebuilt every frame and the value
     // is applied only on release, so the drag must carry its own value between frames.
     std::map<std::string, int> mDraggedInt;
+    float mLabelColumnPx = 0.0f;  // the widest key name, in pixels (measured on first draw)
 };
 
 }  // namespace dermis::viewer

@@ -37,18 +37,9 @@ void completeSceneAssets(const Scene& scene, SceneAssets& assets) {
             if (!map->empty() && !assets.images.contains(*map))
                 assets.images.emplace(*map, io::loadImage8(*map));
     if (!scene.environment.empty() && !assets.environments.contains(scene.environment)) {
-        ImageF env = io::loadImageF(scene.environment);
-        if (env.channels < 3) {  // a grey OpenEXR (Y, or Y and A): lights in grey
-            ImageF rgb;
-            rgb.width = env.width;
-            rgb.height = env.height;
-            rgb.channels = 3;
-            rgb.pixels.resize(size_t(env.width) * env.height * 3);
-            for (size_t i = 0; i < size_t(env.width) * env.height; ++i)
-                for (int c = 0; c < 3; ++c) rgb.pixels[i * 3 + c] = env.pixels[i * env.channels];
-            env = std::move(rgb);
-        }
-        assets.environments.emplace(scene.environment, std::move(env));
+        // Any channel count the reader gives: the renderer reads a grey map (Y, or Y and
+        // A: OpenEXR) as grey and ignores an alpha (Renderer::loadEnvironment).
+        assets.environments.emplace(scene.environment, io::loadImageF(scene.environment));
     }
 }
 
