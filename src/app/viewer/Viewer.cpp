@@ -91,7 +91,7 @@ Viewer::Viewer(const ViewerOptions& o) : mState(o) {
     app::withSceneContext(
         loaded, [&] { mState.renderer = std::make_unique<Renderer>(scene, mState.library); });
     mState.timer = std::make_unique<PassTimer>(PassTimer::Mode::Ring);
-    mState.doc = sceneToJson(mState.renderer->scene());
+    mState.doc = sceneDocument(mState);
     mState.homeCamera = mState.doc["camera"];
     if (!mState.sceneFile.empty()) mState.sceneMtime = fs::last_write_time(mState.sceneFile);
 }

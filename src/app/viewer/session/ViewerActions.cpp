@@ -25,6 +25,11 @@ namespace dermis::viewer::detail {
 namespace fs = std::filesystem;
 using json = nlohmann::json;
 
+json sceneDocument(const ViewerState& state) {
+    return sceneToJson(state.renderer->scene(),
+                       state.sceneFile.empty() ? fs::path{} : state.sceneFile.parent_path());
+}
+
 void reportError(ViewerState& state, const std::string& message) {
     state.error = message;
     state.errorLog.push_back(message);
@@ -100,7 +105,7 @@ void loadSceneFile(ViewerState& state, const fs::path& file,
         state.renderer->setScene(scene);
         state.sceneFile = fs::absolute(file);
         state.overrides = overrides;
-        state.doc = sceneToJson(state.renderer->scene());
+        state.doc = sceneDocument(state);
         state.homeCamera = state.doc["camera"];
         state.sceneMtime = fs::last_write_time(state.sceneFile);
         state.error.clear();

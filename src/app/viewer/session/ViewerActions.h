@@ -4,6 +4,7 @@
 // render` parses a file; files are opened, reloaded and saved; errors are reported in the
 // GUI and on stderr.
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,9 @@ struct ViewerState;
 
 // Shows `message` in the Error window, keeps it for the stats (the last 20) and prints it.
 void reportError(ViewerState& state, const std::string& message);
+// The renderer's scene as the editor's document, its file names as the scene file would
+// write them (relative to its folder or to DERMIS_ASSET_PATH; absolute without a file).
+nlohmann::json sceneDocument(const ViewerState& state);
 // Parses the document and hands the scene to the renderer; on an error reports it (naming
 // `what`) and returns false, the previous scene still rendering. With fatalInScript, a
 // script's run throws the message instead (printed once, by the caller's caller: exit 1).

@@ -153,6 +153,9 @@ const Schema<MaterialDesc>& materialSchema() {
         albedo.changes = [](const MaterialDesc& a, const MaterialDesc& b, Invalidates tag) {
             return a.albedoMap == b.albedoMap && a.albedo == b.albedo ? Invalidates::None : tag;
         };
+        albedo.resolve = [](const ParseContext& c, const std::string& p, MaterialDesc& d) {
+            d.albedoMap = resolveAssetName(c, p, d.albedoMap);
+        };
         m.fields.push_back(std::move(albedo));
         m.fields.push_back(
             tagged(Invalidates::Upload,

@@ -77,6 +77,10 @@ const Schema<Scene>& sceneSchema() {
             for (const auto& [name, what] : materialChanges(a, b)) out |= what;
             return out;
         };
+        materials.resolve = [](const ParseContext& c, const std::string& p, Scene& d) {
+            for (auto& [name, m] : d.materials)
+                resolveObject(c, joinKey(p, name), materialSchema(), m);
+        };
         sc.fields.push_back(std::move(materials));
         sc.fields.push_back(object("render", &Scene::render, &renderSchema, "dermis",
                                    "Output and technique switches."));
@@ -126,6 +130,10 @@ Scene readScene(const json& doc, const ParseContext& ctx) {
     Scene scene;
     readObject(ctx, doc, "", sceneSchema(), scene);
     return scene;
+}
+
+void resolveScene(const ParseContext& ctx, Scene& scene) {
+    resolveObject(ctx, "", sceneSchema(), scene);
 }
 
 json writeScene(const Scene& scene, const std::filesystem::path& relativeTo) {

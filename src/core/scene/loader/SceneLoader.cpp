@@ -74,22 +74,54 @@ struct DuplicateKeyFinder {
 
 }  // namespace scene_detail
 
-Scene parseScene(const json& doc, const fs::path& sourceFile,
-                 const std::vector<std::string>& overrides) {
+namespace {
+
+scene_detail::ParseContext contextFor(const fs::path& sourceFile) {
     scene_detail::ParseContext ctx;
     ctx.fileLabel = sourceFile.empty() ? "built-in scene" : sourceFile.string();
     if (!sourceFile.empty()) ctx.sceneDir = scene_detail::absoluteNormal(sourceFile).parent_path();
+    return ctx;
+}
+
+enum class Assets { Resolve, AsWritten };
+
+Scene parse(const json& doc, const fs::path& sourceFile, const std::vector<std::string>& overrides,
+            Assets assets) {
+    scene_detail::ParseContext ctx = contextFor(sourceFile);
     try {
         json d = doc;
         for (const auto& o : overrides)
             ctx.overrides.emplace_back(scene_detail::applyOverrideTracked(d, o, "--set"), o);
         Scene scene = scene_detail::readScene(d, ctx);
         scene.sourcePath = sourceFile;
+        // The second step: the files, once every key is known to be well formed.
+        if (assets == Assets::Resolve) scene_detail::resolveScene(ctx, scene);
         return scene;
     } catch (const json::exception& e) {
         // The readers check types before they convert, so this is a bug; still a message,
         // not a crash.
         throw Error("{}: {}", ctx.fileLabel, e.what());
+    } catch (const fs::filesystem_error& e) {
+        throw Error("{}: {}", ctx.fileLabel, e.what());
+    }
+}
+
+}  // namespace
+
+Scene parseScene(const json& doc, const fs::path& sourceFile,
+                 const std::vector<std::string>& overrides) {
+    return parse(doc, sourceFile, overrides, Assets::Resolve);
+}
+
+Scene parseSceneUnresolved(const json& doc, const fs::path& sourceFile,
+                           const std::vector<std::string>& overrides) {
+    return parse(doc, sourceFile, overrides, Assets::AsWritten);
+}
+
+void resolveSceneAssets(Scene& scene) {
+    const scene_detail::ParseContext ctx = contextFor(scene.sourcePath);
+    try {
+        scene_detail::resolveScene(ctx, scene);
     } catch (const fs::filesystem_error& e) {
         throw Error("{}: {}", ctx.fileLabel, e.what());
     }

@@ -243,6 +243,12 @@ std::string readAsset(const ParseContext& ctx, const json& j, const std::string&
             ctx.fail(path, fmt::format("expected a {} file, got {}", allowed, quoted(name)));
         }
     }
+    return name;
+}
+
+std::string resolveAssetName(const ParseContext& ctx, const std::string& path,
+                             const std::string& name) {
+    if (name.empty() || name.starts_with("builtin:")) return name;
     std::vector<std::filesystem::path> looked;
     const auto found = findAsset(name, ctx.sceneDir, looked);
     if (!found) ctx.fail(path, assetNotFoundMessage(name, looked));
@@ -251,8 +257,23 @@ std::string readAsset(const ParseContext& ctx, const json& j, const std::string&
 
 std::string writeAsset(const std::string& stored, const WriteOptions& opts) {
     if (stored.empty() || stored.starts_with("builtin:") || opts.relativeTo.empty()) return stored;
-    const auto rel = std::filesystem::path(stored).lexically_relative(opts.relativeTo);
-    return rel.empty() ? stored : rel.generic_string();
+    // The shortest name that finds the same file again from `relativeTo`: under that folder,
+    // then under a DERMIS_ASSET_PATH folder (as the shipped scenes name their assets), then
+    // relative with "..". Each is kept only if the search finds `stored` with it.
+    const std::filesystem::path file(stored);
+    std::vector<std::string> candidates;
+    auto under = [&](const std::filesystem::path& dir) {
+        const auto rel = file.lexically_relative(dir);
+        if (!rel.empty() && *rel.begin() != "..") candidates.push_back(rel.generic_string());
+    };
+    under(opts.relativeTo);
+    for (const auto& dir : assetSearchPath()) under(dir);
+    if (const auto rel = file.lexically_relative(opts.relativeTo); !rel.empty())
+        candidates.push_back(rel.generic_string());
+    std::vector<std::filesystem::path> looked;
+    for (const auto& name : candidates)
+        if (findAsset(name, opts.relativeTo, looked) == file) return name;
+    return stored;
 }
 
 }  // namespace dermis::scene_detail

@@ -143,8 +143,15 @@ struct AssetRule {
     std::vector<std::string> extensions{};  // allowed extensions, lower case; empty: any
 };
 
+// A file key's value as written: its type, emptiness, "builtin:" and extension are checked
+// here; whether the file exists is not (parsing never touches the filesystem).
 std::string readAsset(const ParseContext& ctx, const json& j, const std::string& path,
                       const AssetRule& rule);
+// The second step, after the whole document parsed (resolveObject below): `name` looked up
+// in the scene's folder, then along DERMIS_ASSET_PATH; "" and "builtin:NAME" come back as
+// they are. Not found: ctx.fail(path, "'NAME' not found (looked in: …)").
+std::string resolveAssetName(const ParseContext& ctx, const std::string& path,
+                             const std::string& name);
 
 // ---------------------------------------------------------------------------------------
 // The table machinery
@@ -172,6 +179,9 @@ struct Field {
     // What differs from a to b under this key, given its tag: set by the factories (the
     // member compared; objects and arrays recurse). Without it the written values compare.
     std::function<Invalidates(const T& a, const T& b, Invalidates tag)> changes;
+    // For keys that name files, or hold keys that do: looks the files up once the whole
+    // document parsed (resolveAssetName), failing with this key's path.
+    std::function<void(const ParseContext&, const std::string&, T&)> resolve;
 };
 
 template <class T>
@@ -246,6 +256,14 @@ void readObject(const ParseContext& ctx, const json& j, const std::string& path,
             ctx.fail(joinKey(path, f.key), "required key is missing");
     }
     if (schema.check) schema.check(ctx, j, path, out);
+}
+
+// The asset step: every file key under `path` resolved (the fields' resolve functions).
+template <class T>
+void resolveObject(const ParseContext& ctx, const std::string& path, const Schema<T>& schema,
+                   T& value) {
+    for (const auto& f : schema.fields)
+        if (f.resolve) f.resolve(ctx, joinKey(path, f.key), value);
 }
 
 template <class T>
@@ -394,6 +412,9 @@ Field<T> asset(std::string key, std::string T::*member, AssetRule rule, std::str
         return writeAsset(o.*member, w);
     };
     f.changes = memberChanges<T>(member);
+    f.resolve = [member](const ParseContext& c, const std::string& p, T& o) {
+        o.*member = resolveAssetName(c, p, o.*member);
+    };
     return f;
 }
 
@@ -416,6 +437,9 @@ Field<T> object(std::string key, U T::*member, const Schema<U>& (*schema)(), std
     };
     f.changes = [member, schema](const T& a, const T& b, Invalidates) {
         return changesOf(schema(), a.*member, b.*member);
+    };
+    f.resolve = [member, schema](const ParseContext& c, const std::string& p, T& o) {
+        resolveObject(c, p, schema(), o.*member);
     };
     return f;
 }
@@ -455,6 +479,11 @@ Field<T> array(std::string key, std::vector<U> T::*member, const Schema<U>& (*sc
         Invalidates out = Invalidates::None;
         for (size_t i = 0; i < va.size(); ++i) out |= changesOf(schema(), va[i], vb[i]);
         return out;
+    };
+    f.resolve = [member, schema](const ParseContext& c, const std::string& p, T& o) {
+        std::vector<U>& items = o.*member;
+        for (size_t i = 0; i < items.size(); ++i)
+            resolveObject(c, indexKey(p, i), schema(), items[i]);
     };
     return f;
 }

@@ -4,9 +4,11 @@
 //   Scene s = loadScene("scenes/head.json", {"materials.skin.mix=1", "render.width=512"});
 //
 // The order is fixed: read the file, apply the `--set` overrides to the JSON, then parse
-// and validate (so an override is checked exactly like the file), then resolve asset
-// paths. Every failure is a dermis::Error whose message is one line naming the file and
-// the key path, e.g. "head.json: materials.skin.mix: must be in [0, 1], got 1.5".
+// and validate every key (so an override is checked exactly like the file), then, as a
+// step of its own, resolve the asset files the keys name (parseSceneUnresolved and
+// resolveSceneAssets below are the two steps apart). Every failure is a dermis::Error whose message
+// is one line naming the file and the key path, e.g. "head.json: materials.skin.mix: must be in [0,
+// 1], got 1.5".
 //
 // One table of keys (core/scene/keys/) drives parsing, validation, the "did you mean"
 // suggestions, sceneToJson(), describeSceneKeys() and the key table in
@@ -34,6 +36,17 @@ Scene loadScene(const std::filesystem::path& file, const std::vector<std::string
 // say "built-in scene" and assets are searched along DERMIS_ASSET_PATH only).
 Scene parseScene(const nlohmann::json& doc, const std::filesystem::path& sourceFile,
                  const std::vector<std::string>& overrides = {});
+
+// The two steps of parseScene apart. parseSceneUnresolved reads and validates every key
+// without touching the filesystem: file keys (objects[].mesh, the material maps,
+// environment) keep their names as written, and scene.sourcePath is `sourceFile`.
+// resolveSceneAssets then looks each file up as resolveAsset does, from the folder of
+// scene.sourcePath; a missing one is "<file>: materials.skin.normal_map: 'n.png' not found
+// (looked in: …)". parseScene(d, f, o) is parseSceneUnresolved(d, f, o), then
+// resolveSceneAssets (with "(from --set …)" on a file an override named).
+Scene parseSceneUnresolved(const nlohmann::json& doc, const std::filesystem::path& sourceFile,
+                           const std::vector<std::string>& overrides = {});
+void resolveSceneAssets(Scene& scene);
 
 // As loadScene, for scene-file text already in memory (e.g. a scene compiled into the
 // binary): comments allowed, duplicate keys refused, "<file>: not valid JSON: …".
