@@ -13,7 +13,7 @@
 #include "dermis/base/JsonDepth.h"
 #include "dermis/base/MessageText.h"
 
-namespace dermis::app {
+namespace dermis::tools {
 
 using json = nlohmann::json;
 using namespace dermis::physics;
@@ -149,4 +149,4 @@ ModelParams parseParamsText(const std::string& text, const std::string& path) {
     return p;
 }
 
-}  // namespace dermis::app
+}  // namespace dermis::tools

@@ -8,7 +8,7 @@
 #include "dermis/base/Error.h"
 #include "dermis/tools/PlotFigure.h"
 
-namespace dermis::app {
+namespace dermis::tools {
 
 namespace {
 
@@ -132,4 +132,4 @@ void writeFitPlot(const std::filesystem::path& path, const FitPlotData& data) {
     plot::writeFigure(path, buildFigure(data), "--plot");
 }
 
-}  // namespace dermis::app
+}  // namespace dermis::tools

@@ -11,7 +11,7 @@
 #include "XmlEscape.h"
 #include "dermis/base/Error.h"
 
-namespace dermis::app::gallery {
+namespace dermis::tools::gallery {
 
 namespace {
 
@@ -686,4 +686,4 @@ Image8 contactSheet(const std::vector<RowResult>& results, const std::vector<con
     return sheet;
 }
 
-}  // namespace dermis::app::gallery
+}  // namespace dermis::tools::gallery

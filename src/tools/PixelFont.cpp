@@ -1,6 +1,6 @@
 #include "PixelFont.h"
 
-namespace dermis::app {
+namespace dermis::tools {
 
 namespace {
 
@@ -128,4 +128,4 @@ void drawPixelText(Image8& image, int left, int top, std::string_view text, int 
     }
 }
 
-}  // namespace dermis::app
+}  // namespace dermis::tools

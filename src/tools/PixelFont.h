@@ -8,7 +8,7 @@
 
 #include "dermis/io/image/ImageFile.h"
 
-namespace dermis::app {
+namespace dermis::tools {
 
 // Rows of the glyph, top first: '#' = ink, '.' = background; 5 columns each.
 const std::array<const char*, 7>& pixelGlyph(char c);
@@ -23,4 +23,4 @@ constexpr int pixelTextWidth(std::string_view text, int scale) {
 void drawPixelText(Image8& image, int left, int top, std::string_view text, int scale,
                    std::array<uint8_t, 3> colour);
 
-}  // namespace dermis::app
+}  // namespace dermis::tools

@@ -12,7 +12,7 @@
 #include "dermis/base/Error.h"
 #include "dermis/base/FileIo.h"
 
-namespace dermis::app::plot {
+namespace dermis::tools::plot {
 
 double niceStep(double span, int count) {
     const double raw = span / count;
@@ -201,4 +201,4 @@ void writeFigure(const std::filesystem::path& path, const Figure& f, const std::
     }
 }
 
-}  // namespace dermis::app::plot
+}  // namespace dermis::tools::plot

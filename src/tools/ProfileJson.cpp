@@ -4,7 +4,7 @@
 
 #include <string>
 
-namespace dermis::app {
+namespace dermis::tools {
 
 double roundSignificant(double v, int digits) {
     return std::stod(fmt::format("{:.{}g}", v, digits));
@@ -22,4 +22,4 @@ nlohmann::json profileJson(const physics::GaussianSum& sum) {
     return nlohmann::json{{"gaussians", terms}};
 }
 
-}  // namespace dermis::app
+}  // namespace dermis::tools

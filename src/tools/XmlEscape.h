@@ -3,7 +3,7 @@
 // gallery's page): & < > " become entities.
 #include <string>
 
-namespace dermis::app {
+namespace dermis::tools {
 
 inline std::string xmlEscape(const std::string& s) {
     std::string out;
@@ -29,4 +29,4 @@ inline std::string xmlEscape(const std::string& s) {
     return out;
 }
 
-}  // namespace dermis::app
+}  // namespace dermis::tools

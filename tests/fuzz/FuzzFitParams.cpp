@@ -1,4 +1,4 @@
-// The `dermis fit --params` file: dermis::app::parseParamsText (src/tools/FitParams.cpp,
+// The `dermis fit --params` file: dermis::tools::parseParamsText (src/tools/FitParams.cpp,
 // the code FitCommand runs after reading the file).
 #include <cstddef>
 #include <cstdint>
@@ -9,8 +9,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     try {
-        (void)dermis::app::parseParamsText(std::string(reinterpret_cast<const char*>(data), size),
-                                           "params.json");
+        (void)dermis::tools::parseParamsText(std::string(reinterpret_cast<const char*>(data), size),
+                                             "params.json");
     } catch (const dermis::Error&) {
     }
     return 0;

@@ -13,6 +13,6 @@ using dermis::test::hostile::readFile;
 
 TEST(FuzzRegression, FitParamsInputsParseOrThrowError) {
     expectLoadsOrError("fitparams", "params.json", [](const fs::path& p, size_t) {
-        (void)app::parseParamsText(readFile(p), "params.json");
+        (void)tools::parseParamsText(readFile(p), "params.json");
     });
 }

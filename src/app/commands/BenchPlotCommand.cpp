@@ -27,9 +27,9 @@ namespace dermis::app {
 
 namespace {
 
-using plot::Figure;
-using plot::Panel;
-using plot::Rgb;
+using tools::plot::Figure;
+using tools::plot::Panel;
+using tools::plot::Rgb;
 
 constexpr Rgb kInk{30, 30, 30}, kGrid{225, 225, 225}, kAxis{90, 90, 90};
 constexpr Rgb kSeriesColours[] = {{205, 35, 35},  {35, 70, 210},  {25, 145, 45}, {230, 140, 20},
@@ -147,7 +147,7 @@ std::string shortNumber(double v) {
     const double a = std::abs(v);
     if (a >= 1e6) return fmt::format("{:g}M", v / 1e6);
     if (a >= 1e4) return fmt::format("{:g}k", v / 1e3);
-    return plot::tickText(v);
+    return tools::plot::tickText(v);
 }
 
 void addPanel(Figure& f, const PanelSpec& s, int cellX, int cellY) {
@@ -187,7 +187,7 @@ void addPanel(Figure& f, const PanelSpec& s, int cellX, int cellY) {
             for (double v : logTicks(std::pow(10.0, x0), std::pow(10.0, x1)))
                 xt.emplace_back(v, shortNumber(v));
         } else {
-            const double step = plot::niceStep(x1 - x0, 5);
+            const double step = tools::plot::niceStep(x1 - x0, 5);
             for (double v = std::ceil(x0 / step) * step; v <= x1 + 1e-9 * step; v += step)
                 xt.emplace_back(v, shortNumber(v));
         }
@@ -202,7 +202,7 @@ void addPanel(Figure& f, const PanelSpec& s, int cellX, int cellY) {
     if (s.logY) {
         yt = logTicks(std::pow(10.0, y0), std::pow(10.0, y1));
     } else {
-        const double step = plot::niceStep(y1 - y0, 5);
+        const double step = tools::plot::niceStep(y1 - y0, 5);
         for (double v = std::ceil(y0 / step) * step; v <= y1 + 1e-9 * step; v += step)
             yt.push_back(v);
     }
@@ -223,7 +223,7 @@ void addPanel(Figure& f, const PanelSpec& s, int cellX, int cellY) {
     for (size_t k = 0; k < s.series.size(); ++k) {
         const Series& ser = s.series[k];
         const Rgb c = kSeriesColours[k % std::size(kSeriesColours)];
-        plot::Polyline line{{}, c, 2.5, ser.dashed};
+        tools::plot::Polyline line{{}, c, 2.5, ser.dashed};
         for (const auto& v : ser.points) {
             const glm::dvec2 px{p.px(toX(v.x)), p.py(toY(v.y))};
             line.points.push_back(px);
@@ -268,7 +268,7 @@ int runBenchPlot(const BenchPlotOptions& o) {
     } catch (const nlohmann::json::exception& e) {  // parse_error, and out_of_range for 1e999
         throw Error("{}: not valid JSON ({})", o.spec, e.what());
     }
-    plot::writeFigure(o.out, benchPlotFigure(doc, o.spec), "--out");
+    tools::plot::writeFigure(o.out, benchPlotFigure(doc, o.spec), "--out");
     return 0;
 }
 

@@ -35,6 +35,12 @@ namespace {
 
 using json = nlohmann::json;
 using namespace dermis::physics;
+using tools::FitPlotData;
+using tools::ModelParams;
+using tools::parseModel;
+using tools::profileJson;
+using tools::readParamsFile;
+using tools::writeFitPlot;
 
 struct FitCliOptions {
     std::string preset, model, params;

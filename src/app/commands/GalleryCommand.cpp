@@ -34,7 +34,10 @@ namespace dermis::app {
 namespace {
 
 namespace fs = std::filesystem;
-using namespace gallery;
+using namespace tools::gallery;
+using tools::FitPlotData;
+using tools::fitPlotImage;
+using tools::profileJson;
 
 struct GalleryOptions {
     std::string out = "gallery";

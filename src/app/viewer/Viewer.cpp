@@ -59,7 +59,7 @@ private:
 
 Viewer::Viewer(const ViewerOptions& o) : mState(o) {
     if (!o.script.empty()) {
-        mScript = detail::ScriptRunner(loadScript(o.script));
+        mScript = detail::ScriptRunner(tools::viewer::loadScript(o.script));
         mState.scripted = true;
     }
     mState.overrides = o.overrides;

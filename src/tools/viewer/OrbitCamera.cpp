@@ -6,7 +6,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtx/quaternion.hpp>
 
-namespace dermis::viewer {
+namespace dermis::tools::viewer {
 
 namespace {
 glm::vec3 rightAxis(const CameraDesc& c) {
@@ -60,4 +60,4 @@ glm::vec3 turnDirection(const CameraDesc& camera, glm::vec3 dir, float yawDeg, f
     return glm::normalize(dir);
 }
 
-}  // namespace dermis::viewer
+}  // namespace dermis::tools::viewer

@@ -9,7 +9,7 @@
 #include "dermis/base/FileIo.h"
 #include "dermis/base/MessageText.h"
 
-namespace dermis::viewer {
+namespace dermis::tools::viewer {
 
 using json = nlohmann::json;
 
@@ -144,4 +144,4 @@ std::vector<ScriptStep> loadScript(const std::filesystem::path& file) {
     return parseScript(std::string(bytes.begin(), bytes.end()), file.string());
 }
 
-}  // namespace dermis::viewer
+}  // namespace dermis::tools::viewer

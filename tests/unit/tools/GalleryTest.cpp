@@ -9,7 +9,7 @@
 #include "dermis/scene/SceneLoader.h"
 #include "dermis/tools/Gallery.h"
 
-namespace dermis::app::gallery {
+namespace dermis::tools::gallery {
 namespace {
 
 Image8 solid(int w, int h, uint8_t r, uint8_t g, uint8_t b, int channels = 3) {
@@ -235,4 +235,4 @@ TEST(GalleryPage, ReferencesEveryImageAndListsPendingRows) {
 }
 
 }  // namespace
-}  // namespace dermis::app::gallery
+}  // namespace dermis::tools::gallery

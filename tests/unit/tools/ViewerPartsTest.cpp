@@ -12,7 +12,7 @@
 #include "dermis/tools/viewer/OrbitCamera.h"
 #include "dermis/tools/viewer/ViewerScript.h"
 
-namespace dermis::viewer {
+namespace dermis::tools::viewer {
 namespace {
 
 TEST(OrbitCamera, OrbitKeepsTargetAndDistance) {
@@ -132,4 +132,4 @@ TEST(ViewerScript, ReadsOnlyRegularFilesOfDocumentSize) {
 }
 
 }  // namespace
-}  // namespace dermis::viewer
+}  // namespace dermis::tools::viewer

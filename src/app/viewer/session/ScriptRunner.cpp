@@ -23,6 +23,9 @@
 
 namespace dermis::viewer::detail {
 
+using tools::viewer::orbit;
+using tools::viewer::turnDirection;
+
 ScriptRunner::ScriptRunner(std::vector<ScriptStep> steps)
     : mScript(std::move(steps)), mTty(isatty(fileno(stderr)) != 0) {}
 

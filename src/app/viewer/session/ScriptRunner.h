@@ -9,6 +9,8 @@
 
 namespace dermis::viewer::detail {
 
+using tools::viewer::ScriptStep;
+
 struct ViewerState;
 
 class ScriptRunner {

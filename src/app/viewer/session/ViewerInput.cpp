@@ -22,6 +22,10 @@
 namespace dermis::viewer::detail {
 
 using json = nlohmann::json;
+using tools::viewer::orbit;
+using tools::viewer::pan;
+using tools::viewer::turnDirection;
+using tools::viewer::zoom;
 
 void handleInput(ViewerState& state) {
     ImGuiIO& io = ImGui::GetIO();

@@ -10,7 +10,7 @@
 #include "dermis/physics/Layered.h"
 #include "dermis/physics/MaterialPresets.h"
 
-namespace dermis::app {
+namespace dermis::tools {
 
 // What a parameters file gives; every field is optional (command-line options override).
 struct ModelParams {
@@ -34,4 +34,4 @@ ModelParams readParamsFile(const std::string& fileName);
 // keys, wrong types and inconsistent models.
 ModelParams parseParamsText(const std::string& text, const std::string& path);
 
-}  // namespace dermis::app
+}  // namespace dermis::tools

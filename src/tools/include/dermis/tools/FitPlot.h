@@ -10,7 +10,7 @@
 
 #include "dermis/asset/Image.h"
 
-namespace dermis::app {
+namespace dermis::tools {
 
 struct FitPlotData {
     std::string title;               // one line above the panels
@@ -27,4 +27,4 @@ Image8 fitPlotImage(const FitPlotData& data);
 // dermis::Error for another extension or a failed write.
 void writeFitPlot(const std::filesystem::path& path, const FitPlotData& data);
 
-}  // namespace dermis::app
+}  // namespace dermis::tools

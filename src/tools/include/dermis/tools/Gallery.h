@@ -12,7 +12,7 @@
 
 #include "dermis/asset/Image.h"
 
-namespace dermis::app::gallery {
+namespace dermis::tools::gallery {
 
 // The measured figure a row reports besides the difference of A and B.
 enum class Figure {
@@ -145,4 +145,4 @@ std::string indexHtml(const PageInfo& info, const std::vector<RowResult>& result
 Image8 contactSheet(const std::vector<RowResult>& results, const std::vector<const Row*>& pending,
                     int thumbSide);
 
-}  // namespace dermis::app::gallery
+}  // namespace dermis::tools::gallery

@@ -10,7 +10,7 @@
 
 #include "dermis/asset/Image.h"
 
-namespace dermis::app::plot {
+namespace dermis::tools::plot {
 
 struct Rgb {
     uint8_t r, g, b;
@@ -57,4 +57,4 @@ Image8 figureImage(const Figure& f);
 // `option` for another extension (e.g. "--plot must end in .png or .svg").
 void writeFigure(const std::filesystem::path& path, const Figure& f, const std::string& option);
 
-}  // namespace dermis::app::plot
+}  // namespace dermis::tools::plot

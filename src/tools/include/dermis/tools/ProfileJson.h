@@ -6,7 +6,7 @@
 
 #include "dermis/physics/GaussianSum.h"
 
-namespace dermis::app {
+namespace dermis::tools {
 
 // {"gaussians": [{"variance_mm2": v, "weights": [r, g, b]}, ...]}
 nlohmann::json profileJson(const physics::GaussianSum& sum);
@@ -14,4 +14,4 @@ nlohmann::json profileJson(const physics::GaussianSum& sum);
 // v rounded to `digits` significant digits (as printed with %.{digits}g).
 double roundSignificant(double v, int digits);
 
-}  // namespace dermis::app
+}  // namespace dermis::tools

@@ -5,7 +5,7 @@
 
 #include "dermis/scene/SceneDesc.h"
 
-namespace dermis::viewer {
+namespace dermis::tools::viewer {
 
 // Turns the eye about the target: yaw about camera.up, pitch about the camera's right axis.
 // Pitch stops 1° short of the up axis so eye - target never becomes parallel to up (the
@@ -22,4 +22,4 @@ void zoom(CameraDesc& camera, float steps);
 // axis (a light's to_light dragged in the viewport). Returns a unit vector.
 glm::vec3 turnDirection(const CameraDesc& camera, glm::vec3 dir, float yawDeg, float pitchDeg);
 
-}  // namespace dermis::viewer
+}  // namespace dermis::tools::viewer

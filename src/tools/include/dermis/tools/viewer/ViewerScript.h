@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-namespace dermis::viewer {
+namespace dermis::tools::viewer {
 
 struct ScriptStep {
     enum class Kind {
@@ -51,4 +51,4 @@ struct ScriptStep {
 std::vector<ScriptStep> loadScript(const std::filesystem::path& file);
 std::vector<ScriptStep> parseScript(const std::string& text, const std::string& fileLabel);
 
-}  // namespace dermis::viewer
+}  // namespace dermis::tools::viewer
