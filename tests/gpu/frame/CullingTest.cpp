@@ -1,12 +1,11 @@
 // Texture-space culling and LOD (docs/architecture.md "Culling and LOD"):
-//  - the culling's reach: the share of the diffusion beyond it is the tolerance, the tile
-//    radii follow the stretch locally;
 //  - culled and LOD renders of the head stay within the golden tolerance of the full
 //    render, from the default view and from the side at a quarter of the screen height,
 //    while shading a fraction of the texels at a fraction of the resolution;
 //  - a camera-only frame runs no UV-space pass while the levels hold what it reads, and
 //    computes the union when it does not.
-// The diffusion physics at every LOD is EdgeResponse (gpu/passes/BlurChainPassTest.cpp).
+// The diffusion physics at every LOD is EdgeResponse (gpu/passes/BlurChainPassTest.cpp); the
+// culling's reach and tile radii (CPU) are unit/render/UvLayoutTest.cpp.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,63 +18,6 @@ namespace {
 
 using test::GpuTest;
 using Culling = GpuTest;
-
-// ---- the reach (CPU) ----------------------------------------------------------------
-
-UvPlan planOf(const physics::GaussianSum& profile, double texelsPerMm) {
-    UvPlan p;
-    p.plan = physics::planLevels(profile, 0.0);
-    p.passes = physics::scheduleBlurPasses(p.plan, texelsPerMm);
-    const auto white = profile.normalizedToWhite();
-    p.levelWeights.assign(p.plan.steps.size(), glm::vec3(0.0f));
-    for (size_t i = 0; i < white.terms.size(); ++i)
-        p.levelWeights[p.plan.termLevel[i]] += glm::vec3(white.terms[i].weightsRgb);
-    return p;
-}
-
-TEST(CullReach, LeavesTheToleranceOfASingleGaussianOutside) {
-    // One Gaussian of σ = 2 mm: the square of half-width R holds erf(R/(σ√2))² of it.
-    const UvPlan p = planOf(physics::GaussianSum{{{4.0, {1.0, 1.0, 1.0}}}}, 4.0);
-    const double r = chainReachMm(p);
-    const double inside = std::erf(r / (2.0 * std::sqrt(2.0)));
-    EXPECT_NEAR(1.0 - inside * inside, kCullTolerance, 1e-6);
-    EXPECT_GT(r, 3.0 * 2.0);
-    EXPECT_LT(r, 4.0 * 2.0);
-}
-
-TEST(CullReach, BookProfileIsDominatedByItsWidestRedTerm) {
-    // GPU Gems 3's widest term (7.41 mm², red weight 0.078) sets the reach: between 2σ
-    // and 3σ of it, far short of the passes' support (every 3-spacing added up).
-    const UvPlan p = planOf(physics::gpuGems3SkinProfile(), 3.3);
-    const double sigma = std::sqrt(7.41);
-    const double r = chainReachMm(p);
-    EXPECT_GT(r, 2.0 * sigma);
-    EXPECT_LT(r, 3.0 * sigma);
-    double support = 0.0;
-    for (const auto& pass : p.passes)
-        support += 3.0 * pass.deltaSigmaMm * physics::kSpacingCompensation;
-    EXPECT_LT(r, 0.7 * support);
-}
-
-TEST(CullTiles, RadiusFollowsTheLocalStretch) {
-    // 64² texels in 16² tiles of 4; stretch 2 texels/mm everywhere but one 4 × 4 spot of
-    // 20 in the corner tile (0, 0). Reach 4 mm, no extra texels.
-    const int size = 64, tiles = 16;
-    std::vector<float> coverage(size_t(size) * size, 1.0f), stretch(2 * coverage.size(), 2.0f);
-    for (int y = 0; y < 4; ++y)
-        for (int x = 0; x < 4; ++x) stretch[2 * (size_t(y) * size + x)] = 20.0f;
-    const CullTiles c = computeCullTiles(coverage, stretch, size, tiles, 4.0, 0.0);
-    auto radius = [&](int x, int y) { return int(c.reachTiles[size_t(y) * tiles + x]); };
-    // 4 mm × 2 texels/mm = 8 texels = 2 tiles, + 1 for the texel's place in its tile.
-    EXPECT_EQ(radius(8, 8), 3);
-    EXPECT_EQ(radius(15, 15), 3);
-    // The stretched spot and its neighbours: 4 mm × 20 = 80 texels = 20 tiles, + 1.
-    EXPECT_EQ(radius(0, 0), 21);
-    EXPECT_EQ(radius(1, 1), 21);
-    EXPECT_EQ(radius(2, 2), 3) << "the spot widens only its 3 × 3 neighbourhood";
-    EXPECT_EQ(c.maxReachTiles, 21);
-    EXPECT_EQ(c.coveredTexels[0], 16u);
-}
 
 // ---- renders ----------------------------------------------------------------------
 

@@ -6,7 +6,7 @@
 
 #include "dermis/gl/Debug.h"
 #include "dermis/physics/BlurKernel.h"
-#include "dermis/render/passes/StretchPass.h"
+#include "dermis/render/layout/InteriorSplit.h"
 #include "dermis/scene/Limits.h"
 
 namespace dermis {
@@ -132,13 +132,8 @@ void BlurChainPass::runIrradianceChain(UvTargets& t, const RenderDesc& render) {
 }
 
 void BlurChainPass::prepareInterior(UvTargets& t, const std::vector<float>& coverage) {
-    // Texels from each covered texel to the nearest uncovered one (0 outside), and per
-    // texel the largest stretch any setting can space a pass by: every level (blurred
+    // The largest stretch any setting can space a pass by, per texel: every level (blurred
     // stretch, or S₀ with render.blurred_stretch off) and the mean (stretch correction off).
-    const int size = t.sizeTexels;
-    std::vector<float> uncovered(coverage.size());
-    for (size_t i = 0; i < coverage.size(); ++i) uncovered[i] = coverage[i] > 0.5f ? 0.0f : 1.0f;
-    const std::vector<float> toUncovered = computeNearestCovered(uncovered, size, 0.0);
     const float mean = std::max(t.meanStretchTexelsPerMm.x, t.meanStretchTexelsPerMm.y);
     std::vector<float> widest(coverage.size(), mean);
     for (const auto& level : t.stretch) {
@@ -146,25 +141,11 @@ void BlurChainPass::prepareInterior(UvTargets& t, const std::vector<float>& cove
         for (size_t i = 0; i < widest.size(); ++i)
             widest[i] = std::max(widest[i], std::max(s[2 * i], s[2 * i + 1]));
     }
-    const int passes = std::min(int(t.plan.passes.size()), 7);
-    std::vector<uint8_t> bits(coverage.size(), 0);
-    for (size_t i = 0; i < bits.size(); ++i) {
-        if (coverage[i] <= 0.5f) continue;
-        const bool none = toUncovered[i * 4 + 0] == 0.0f && toUncovered[i * 4 + 1] == 0.0f;
-        const double interior = none ? 1e30 : double(toUncovered[i * 4 + 3]);
-        for (int p = 0; p < passes; ++p) {
-            // The outermost taps sit 3 spacings away; their bilinear footprints reach one
-            // texel further along each axis (√2 across the diagonal).
-            const double extent = 3.0 * t.plan.passes[size_t(p)].deltaSigmaMm *
-                                      physics::kSpacingCompensation * widest[i] +
-                                  1.5;
-            if (interior > extent) bits[i] |= uint8_t(2u << p);
-        }
-    }
+    const InteriorSplit split = computeInteriorSplit(coverage, widest, t.sizeTexels, t.plan);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTextureSubImage2D(t.stencil.id(), 0, 0, 0, size, size, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE,
-                        bits.data());
-    t.interiorPasses = passes;
+    glTextureSubImage2D(t.stencil.id(), 0, 0, 0, t.sizeTexels, t.sizeTexels, GL_STENCIL_INDEX,
+                        GL_UNSIGNED_BYTE, split.stencilBits.data());
+    t.interiorPasses = split.passes;
 }
 
 void BlurChainPass::runStretchChain(UvTargets& t, OutsideCharts outside) {

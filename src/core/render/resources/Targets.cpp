@@ -4,6 +4,7 @@
 #include <string>
 
 #include "dermis/base/Error.h"
+#include "dermis/render/layout/CullTiles.h"
 
 namespace dermis {
 
@@ -23,10 +24,6 @@ uint64_t UvTargets::bytesFor(int size, int levelCount, bool dilate) {
     const uint64_t perTexel = 1 + 8 + 4 * (uint64_t(levelCount) + 1) +
                               8 * (uint64_t(levelCount) + 2 + (dilate ? 1 : 0)) + 1;
     return texels * perTexel;
-}
-
-int cullTilesPerSide(int sizeTexels) {
-    return std::max(1, std::min(128, sizeTexels / 4));
 }
 
 namespace {

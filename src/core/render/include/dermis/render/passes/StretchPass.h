@@ -39,10 +39,4 @@ private:
     gl::Program mStretch;
 };
 
-// Nearest covered texel for every texel of a coverage mask (exact Euclidean distance
-// transform, Felzenszwalb & Huttenlocher), as RGBA: uv of that texel's centre, b = 1 when
-// it lies within `reachTexels`. Row 0 = GL's bottom row. Exposed for tests.
-std::vector<float> computeNearestCovered(const std::vector<float>& coverage, int size,
-                                         double reachTexels);
-
 }  // namespace dermis

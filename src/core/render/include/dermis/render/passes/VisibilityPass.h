@@ -13,6 +13,7 @@
 
 #include "dermis/gl/Buffer.h"
 #include "dermis/gl/Program.h"
+#include "dermis/render/layout/CullTiles.h"
 #include "dermis/render/resources/Camera.h"
 #include "dermis/render/resources/Fullscreen.h"
 #include "dermis/render/resources/GpuScene.h"
@@ -21,32 +22,10 @@
 
 namespace dermis {
 
-// The share of a texel's diffusion that may come from beyond the culling's reach (from texels
-// not computed this frame): 1/512, half a step of 8-bit output.
-inline constexpr double kCullTolerance = 1.0 / 512.0;
-
-// The tile reach of one UV target (CPU, once per layout), from its coverage (R, size²) and
-// level-0 stretch (RG texels/mm, size²): per tile the Chebyshev radius in tiles that the
-// chain carries light over, `chainReachMm` [mm] at the largest mean stretch of the tile's
-// 3 × 3 neighbourhood plus `extraTexels`, rounded up to tiles, + 1 (the texel's place in
-// its tile).
-struct CullTiles {
-    std::vector<uint8_t> reachTiles;      // tilesPerSide², row 0 = v = 0
-    std::vector<uint32_t> coveredTexels;  // per tile
-    int maxReachTiles = 0;
-};
-CullTiles computeCullTiles(const std::vector<float>& coverage, const std::vector<float>& stretch,
-                           int sizeTexels, int tilesPerSide, double chainReachMm,
-                           double extraTexels);
 // computeCullTiles for `t`'s plan, uploaded into t.tileReach (per layout, from the stretch
 // pass's readback: StretchPass::LayoutReadback).
 void prepareCullTiles(UvTargets& t, const std::vector<float>& coverage,
                       const std::vector<float>& stretch);
-// The plan's chain reach in mm: the radius outside which kCullTolerance of the diffusion
-// lies (at most the passes' support), and the texels added regardless of stretch.
-double chainReachMm(const UvPlan& plan);
-double chainReachExtraTexels(const UvPlan& plan);
-
 class VisibilityPass {
 public:
     explicit VisibilityPass(const gl::ShaderLibrary& library);

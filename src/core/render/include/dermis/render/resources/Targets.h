@@ -11,30 +11,9 @@
 #include "dermis/gl/Buffer.h"
 #include "dermis/gl/Framebuffer.h"
 #include "dermis/gl/Texture.h"
-#include "dermis/physics/BlurSchedule.h"
+#include "dermis/render/layout/UvPlan.h"
 
 namespace dermis {
-
-// What the level hierarchy of one object needs: from its profile and texel size.
-struct UvPlan {
-    physics::LevelPlan plan;                // which level each profile term reads
-    std::vector<physics::BlurPass> passes;  // the separable passes that build levels 1..k
-    // Per level, the sum of the profile weights w_i/Σw (per channel, technique §4.3 step 2)
-    // of the terms that read it: what the level adds to the diffusion.
-    std::vector<glm::vec3> levelWeights;
-    double dilationReachMm = 0.0;  // 3σ of the widest term (seams = "dilate")
-    // The terms that carry light through thin parts (physics/Transmission.h): each is
-    // fetched at the light-facing point's uv from its level, faded by the thickness that
-    // the level below it blurred (technique §6.4: G4 with level 3's alpha, and so on).
-    struct TransmitTerm {
-        int level = 0;           // the level holding this term's convolved irradiance
-        int thicknessLevel = 0;  // the level whose alpha gives its thickness
-        glm::vec3 weight{0.0f};  // w_i/Σw per channel (the white-normalised weight)
-        float varianceMm2 = 0.0f;
-    };
-    std::vector<TransmitTerm> transmitTerms;
-    int levelCount() const { return static_cast<int>(plan.steps.size()); }  // steps[0] = level 0
-};
 
 // Per object: its UV-space targets (texture-space diffusion is per character).
 struct UvTargets {
@@ -71,7 +50,7 @@ struct UvTargets {
     // STENCIL_INDEX8. Bit 0: the culling (1 where tileNeeded), tested by every UV-space draw.
     // Bit 1 + p (p < interiorPasses): every tap of irradiance-chain pass p lands inside the
     // charts, so with seams = "mask" that texel takes the unmasked kernel (per layout,
-    // BlurChainPass::prepareInterior).
+    // layout/InteriorSplit.h).
     gl::Texture stencil;
     int interiorPasses = 0;
     gl::Framebuffer stencilFb;
@@ -96,10 +75,6 @@ struct UvTargets {
     static uint64_t bytesFor(int size, int levelCount, bool dilate);
     void allocate(int size, const UvPlan& plan, bool dilate);
 };
-
-// Tiles per side of the culling masks: a tile is ≥ 4 texels and there are at most 128 per
-// side (8 texels at 1024², 16 at 2048²).
-int cullTilesPerSide(int sizeTexels);
 
 // The shadow maps: one DEPTH32F layer per shadowed light, a framebuffer per layer. With
 // transmission, each layer's framebuffer also writes that light's modified translucent
