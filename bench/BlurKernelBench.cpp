@@ -206,7 +206,7 @@ private:
 template <typename F>
 double timeLevel(PassTimer& timer, F&& level) {
     timer.newFrame();
-    timer.begin("level");
+    timer.begin(PassId::BlurChain);  // one level of it
     level();
     timer.end();
     return timer.frame().front().ms();

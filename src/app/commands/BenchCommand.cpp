@@ -101,14 +101,15 @@ int runBench(const BenchOptions& o) {
         renderer.render(&timer);
         double total = 0.0;
         for (const auto& s : timer.frame()) {
+            const std::string name(passName(s.pass));
             // A pass first seen now took 0 ms in the frames before (it was reused).
-            if (!samples.count(s.pass)) {
-                order.push_back(s.pass);
-                samples[s.pass].assign(size_t(f), 0.0);
-                cpuSamples[s.pass].assign(size_t(f), 0.0);
+            if (!samples.count(name)) {
+                order.push_back(name);
+                samples[name].assign(size_t(f), 0.0);
+                cpuSamples[name].assign(size_t(f), 0.0);
             }
-            samples[s.pass].push_back(s.ms());
-            cpuSamples[s.pass].push_back(s.cpuMs);
+            samples[name].push_back(s.ms());
+            cpuSamples[name].push_back(s.cpuMs);
             total += s.ms();
         }
         // A pass that did not run this frame (--camera-only reuses the view-independent

@@ -6,12 +6,11 @@ namespace dermis {
 
 PassTimer::PassTimer(Mode mode) : mMode(mode), mQuery(GL_TIME_ELAPSED, "pass timer") {}
 
-bool PassTimer::ran(const std::string& pass) const {
+bool PassTimer::ran(PassId pass) const {
     return std::find(mRan.begin(), mRan.end(), pass) != mRan.end();
 }
 
-void PassTimer::addSample(std::vector<Sample>& into, const std::string& pass, double gpuMs,
-                          double cpuMs) {
+void PassTimer::addSample(std::vector<Sample>& into, PassId pass, double gpuMs, double cpuMs) {
     for (auto& s : into) {
         if (s.pass == pass) {
             s.gpuMs += gpuMs;
@@ -66,7 +65,7 @@ void PassTimer::collect(Slot& slot, bool wait) {
     mFrame = std::move(frame);
 }
 
-void PassTimer::begin(const std::string& pass) {
+void PassTimer::begin(PassId pass) {
     if (std::find(mRan.begin(), mRan.end(), pass) == mRan.end()) mRan.push_back(pass);
     mCurrent = pass;
     if (stalling()) {

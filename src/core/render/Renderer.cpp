@@ -146,10 +146,16 @@ void Renderer::allocateUvTargets() {
     checkView();
     // Once per layout (deforming meshes posed first): coverage, stretch level 0 (dilated past
     // the borders with seams = "dilate") and the blurred stretch chain (technique §3.4).
-    deformObjects(Deform::All);
-    for (size_t i = 0; i < mGpu.objects.size(); ++i)
-        for (size_t k = 0; k < mUv[i].lods.size(); ++k)
-            runStretchChain(i, int(k), StretchChain::Layout);
+    {
+        const PassScope pass(nullptr, PassId::Deform);
+        deformObjects(Deform::All);
+    }
+    {
+        const PassScope pass(nullptr, PassId::Stretch);
+        for (size_t i = 0; i < mGpu.objects.size(); ++i)
+            for (size_t k = 0; k < mUv[i].lods.size(); ++k)
+                runStretchChain(i, int(k), StretchChain::Layout);
+    }
     glFinish();
     mLayoutMs =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -240,7 +246,11 @@ void Renderer::apply(const scene::ChangeSet& changes) {
     } else {
         checkView();
         if (deformChanged) {
-            deformObjects(Deform::All);
+            {
+                const PassScope pass(nullptr, PassId::Deform);
+                deformObjects(Deform::All);
+            }
+            const PassScope pass(nullptr, PassId::Stretch);
             for (size_t i = 0; i < mGpu.objects.size(); ++i)
                 if (mDeform[i].rig && !mStretchFrozen)
                     for (size_t k = 0; k < mUv[i].lods.size(); ++k)
@@ -410,11 +420,11 @@ void Renderer::render(PassTimer* timer) {
     // use now; the others are redone when a later frame picks them.
     if (plan.deform) {
         {
-            ScopedPassTime t(timer, "deform");
+            const PassScope pass(timer, PassId::Deform);
             deformObjects(Deform::AnimatedOnly);
         }
         if (plan.deformStretch) {
-            ScopedPassTime t(timer, "stretch");
+            const PassScope pass(timer, PassId::Stretch);
             for (size_t i = 0; i < mGpu.objects.size(); ++i) {
                 if (!plan.objects[i].deformStretch) continue;
                 for (auto& set : mUv[i].lods) set->stretchStale = true;
@@ -432,7 +442,7 @@ void Renderer::render(PassTimer* timer) {
         mScene.lights.begin(), mScene.lights.end(), [](const LightDesc& l) { return l.shadow; }));
     if (shadowed > 0) {
         if (plan.uvDirty) {
-            ScopedPassTime t(timer, "shadow");  // with the translucent shadow maps when on
+            const PassScope pass(timer, PassId::Shadow);  // with the translucent shadow maps when on
             mShadows.ensure(render.shadowSize, shadowed, render.transmission);
             mShadowViews = mShadowPass.run(mScene, mGpu, mShadows);
         }
@@ -453,7 +463,7 @@ void Renderer::render(PassTimer* timer) {
         if (mUv[i].lods.empty()) continue;
         mUv[i].active = p.lod;
         if (p.staleStretch) {
-            ScopedPassTime t(timer, "stretch");
+            const PassScope pass(timer, PassId::Stretch);
             runStretchChain(i, p.lod, StretchChain::PerFrame);
         }
     }
@@ -467,7 +477,7 @@ void Renderer::render(PassTimer* timer) {
                !mUv[i].current()->plan.transmitTerms.empty();
     };
     if (plan.cull) {
-        ScopedPassTime t(timer, "visibility");
+        const PassScope pass(timer, PassId::Visibility);
         mVisibility.depthPrepass(mGpu, camera, mScreen);
         for (size_t i = 0; i < mGpu.objects.size(); ++i) {
             UvTargets* uv = mUv[i].current();
@@ -513,14 +523,14 @@ void Renderer::render(PassTimer* timer) {
                 mVisibility.writeStencilAll(*uv);
             const ScopedCullStencil stencil;
             {
-                ScopedPassTime t(timer, "irradiance");
+                const PassScope pass(timer, PassId::Irradiance);
                 mIrradiancePass.run(obj, static_cast<int>(i + 1), gpuMaterial, material, lighting,
                                     mTables, render, clear, *uv);
                 if (render.seams == SeamMode::Dilate)
                     mSeamDilatePass.run(uv->irradianceRaw, *uv, uv->irradianceFb[0]);
             }
             {
-                ScopedPassTime t(timer, "blur chain");
+                const PassScope pass(timer, PassId::BlurChain);
                 mBlurChain.runIrradianceChain(*uv, render);
             }
             continue;
@@ -532,7 +542,7 @@ void Renderer::render(PassTimer* timer) {
     // 4 Composite (or a UV-space texture for the intermediate views; checkView made sure
     // it exists).
     {
-        ScopedPassTime t(timer, "composite");
+        const PassScope pass(timer, PassId::Composite);
         if (plan.uvView) {
             const UvTargets& uv = *mUv[0].lods[0];
             if (mView.kind == View::Kind::Stretch) {
@@ -563,7 +573,7 @@ void Renderer::render(PassTimer* timer) {
 
     // 5 Output.
     {
-        ScopedPassTime t(timer, "output");
+        const PassScope pass(timer, PassId::Output);
         mOutputPass.run(
             render, mScreen,
             plan.uvView ? OutputPass::Source::Resolved : OutputPass::Source::CompositeSamples);

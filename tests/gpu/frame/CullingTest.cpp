@@ -182,7 +182,7 @@ TEST_F(Culling, CameraOnlyFramesRunUvPassesOnlyForTilesNotYetComputed) {
     Renderer r(scene, library());
     PassTimer timer;
     r.render(&timer);
-    EXPECT_TRUE(timer.ran("irradiance"));
+    EXPECT_TRUE(timer.ran(PassId::Irradiance));
     const double first = r.cullStats(0).shadedFraction;
     EXPECT_LT(first, 0.9) << "the far side of the sphere is culled";
     auto orbit = [&](double degrees) {
@@ -195,15 +195,15 @@ TEST_F(Culling, CameraOnlyFramesRunUvPassesOnlyForTilesNotYetComputed) {
         r.render(&timer);
     };
     orbit(1.0);  // within the margin: nothing new to compute
-    EXPECT_FALSE(timer.ran("irradiance"));
-    EXPECT_FALSE(timer.ran("blur chain"));
-    EXPECT_TRUE(timer.ran("visibility"));
-    EXPECT_TRUE(timer.ran("composite"));
+    EXPECT_FALSE(timer.ran(PassId::Irradiance));
+    EXPECT_FALSE(timer.ran(PassId::BlurChain));
+    EXPECT_TRUE(timer.ran(PassId::Visibility));
+    EXPECT_TRUE(timer.ran(PassId::Composite));
     orbit(150.0);  // the far side comes into view: the union is computed
-    EXPECT_TRUE(timer.ran("irradiance"));
+    EXPECT_TRUE(timer.ran(PassId::Irradiance));
     EXPECT_GT(r.cullStats(0).shadedFraction, first);
     orbit(-151.0);  // back where it started: every tile it reads is computed
-    EXPECT_FALSE(timer.ran("irradiance"));
+    EXPECT_FALSE(timer.ran(PassId::Irradiance));
     // And the image is the fresh renderer's, within the golden tolerance.
     Renderer fresh(r.scene(), library());
     fresh.render();

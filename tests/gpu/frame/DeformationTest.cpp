@@ -74,8 +74,8 @@ TEST_F(Deformation, StretchFollowsDeformation) {
     }
     bool timedStretch = false, timedDeform = false;
     for (const auto& s : timer.frame()) {
-        timedStretch |= s.pass == "stretch";
-        timedDeform |= s.pass == "deform";
+        timedStretch |= s.pass == PassId::Stretch;
+        timedDeform |= s.pass == PassId::Deform;
     }
     EXPECT_TRUE(timedStretch && timedDeform) << "the per-frame stretch and deform are timed";
     // Frozen: the stretch chain stays the flat (weight 0) one while the mesh stretches.

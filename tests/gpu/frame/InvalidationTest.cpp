@@ -36,10 +36,11 @@ TEST_P(RenderInvalidation, RunsOnlyWhatTheEditNeeds) {
     Renderer r(parseScene(doc, {}), library());
     PassTimer timer;
     r.render(&timer);
-    EXPECT_EQ(timer.ran(), (std::vector<std::string>{"shadow", "irradiance", "blur chain",
-                                                     "composite", "output"}));
+    EXPECT_EQ(timer.ran(),
+              (std::vector<PassId>{PassId::Shadow, PassId::Irradiance, PassId::BlurChain,
+                                   PassId::Composite, PassId::Output}));
     r.render(&timer);  // nothing changed
-    EXPECT_EQ(timer.ran(), (std::vector<std::string>{"composite", "output"}));
+    EXPECT_EQ(timer.ran(), (std::vector<PassId>{PassId::Composite, PassId::Output}));
 
     doc[nlohmann::json::json_pointer(e.key)] = e.value;
     const Scene scene = parseScene(doc, {});
@@ -47,10 +48,10 @@ TEST_P(RenderInvalidation, RunsOnlyWhatTheEditNeeds) {
     EXPECT_EQ(Renderer::isViewOnlyChange(before, scene), e.viewOnly);
     r.setScene(scene);
     r.render(&timer);
-    EXPECT_EQ(timer.ran("irradiance"), !e.viewOnly);
-    EXPECT_EQ(timer.ran("blur chain"), !e.viewOnly);
-    EXPECT_EQ(timer.ran("shadow"), !e.viewOnly);
-    EXPECT_TRUE(timer.ran("output"));
+    EXPECT_EQ(timer.ran(PassId::Irradiance), !e.viewOnly);
+    EXPECT_EQ(timer.ran(PassId::BlurChain), !e.viewOnly);
+    EXPECT_EQ(timer.ran(PassId::Shadow), !e.viewOnly);
+    EXPECT_TRUE(timer.ran(PassId::Output));
 
     Renderer fresh(scene, library());
     fresh.render();
@@ -82,11 +83,11 @@ TEST_F(Invalidation, InvalidateForcesAFullFrame) {
     PassTimer timer;
     r.render(&timer);
     r.render(&timer);
-    EXPECT_FALSE(timer.ran("irradiance"));
+    EXPECT_FALSE(timer.ran(PassId::Irradiance));
     r.invalidate();
     r.render(&timer);
-    EXPECT_TRUE(timer.ran("irradiance"));
-    EXPECT_TRUE(timer.ran("shadow"));
+    EXPECT_TRUE(timer.ran(PassId::Irradiance));
+    EXPECT_TRUE(timer.ran(PassId::Shadow));
 }
 
 }  // namespace
@@ -109,9 +110,9 @@ TEST_F(Invalidation, RingTimerReportsEveryPassOfAnEarlierFrame) {
     r.invalidate();
     r.render(&timer);
     ASSERT_EQ(timer.frame().size(), 5u);
-    for (const auto& s : timer.frame()) EXPECT_GT(s.ms(), 0.0) << s.pass;
+    for (const auto& s : timer.frame()) EXPECT_GT(s.ms(), 0.0) << passName(s.pass);
     r.render(&timer);  // camera-only from here: the record says so at once
-    EXPECT_EQ(timer.ran(), (std::vector<std::string>{"composite", "output"}));
+    EXPECT_EQ(timer.ran(), (std::vector<PassId>{PassId::Composite, PassId::Output}));
 }
 
 }  // namespace

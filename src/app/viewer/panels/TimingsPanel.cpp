@@ -35,18 +35,16 @@ void drawTimingsPanel(const PassTimer& timer, const Renderer& renderer, const Fr
         ImGui::TableHeadersRow();
         // The passes every full frame runs, and those only some frames need (animated
         // meshes, culling) when they ran.
-        for (const char* pass : {"deform", "stretch", "shadow", "visibility", "irradiance",
-                                 "blur chain", "composite", "output"}) {
+        for (const PassId pass : kPassIds) {
             const auto& frame = timer.frame();
             const auto it =
                 std::find_if(frame.begin(), frame.end(),
                              [&](const PassTimer::Sample& s) { return s.pass == pass; });
-            const std::string_view name = pass;
-            if ((name == "deform" || name == "stretch" || name == "visibility") && !timer.ran(pass))
-                continue;
+            if (passIsOccasional(pass) && !timer.ran(pass)) continue;
+            const std::string_view name = passName(pass);
             ImGui::TableNextRow();
             ImGui::TableNextColumn();
-            ImGui::TextUnformatted(pass);
+            ImGui::TextUnformatted(name.data(), name.data() + name.size());
             ImGui::TableNextColumn();
             if (it != frame.end()) {
                 ImGui::Text("%.2f", it->ms());

@@ -75,7 +75,7 @@ void recordFrame(FrameStats& stats, const PassTimer& timer, double renderMs, dou
                  const std::string& step, bool scripted) {
     FrameRecord rec;
     rec.index = stats.frameIndex++;
-    rec.passes = timer.ran();
+    for (const PassId pass : timer.ran()) rec.passes.emplace_back(passName(pass));
     rec.renderMs = renderMs;
     rec.frameMs = rec.index == 0 ? 0.0 : frameMs;
     rec.liveObjects = gl::liveObjectCount();

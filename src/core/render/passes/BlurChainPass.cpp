@@ -96,7 +96,6 @@ void BlurChainPass::blurStep(const Step& in, const gl::Framebuffer& scratch,
 }
 
 void BlurChainPass::runIrradianceChain(UvTargets& t, const RenderDesc& render) {
-    gl::DebugGroup group("blur chain");
     // The diffusion starts as level 0's share (the terms narrower than half a texel).
     glDisable(GL_BLEND);
     glDisable(GL_DEPTH_TEST);

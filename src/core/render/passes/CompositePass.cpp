@@ -1,7 +1,6 @@
 #include "dermis/render/passes/CompositePass.h"
 
 #include "dermis/base/Error.h"
-#include "dermis/gl/Debug.h"
 #include "dermis/scene/Limits.h"
 
 namespace dermis {
@@ -41,7 +40,6 @@ void CompositePass::setTransmission(const ObjectInputs& o, int objectId,
 void CompositePass::run(const std::vector<ObjectInputs>& objects, const CameraMatrices& camera,
                         const FrameLighting& lighting, const LookupTables& tables,
                         const RenderDesc& render, CompositeView view, ScreenTargets& screen) {
-    gl::DebugGroup group("composite");
     const gl::Framebuffer& target = screen.compositeFb();
     target.bind();
     glEnable(GL_DEPTH_TEST);

@@ -1,7 +1,6 @@
 #include "dermis/render/passes/DeformPass.h"
 
 #include "dermis/base/Error.h"
-#include "dermis/gl/Debug.h"
 
 namespace dermis {
 
@@ -12,7 +11,6 @@ void DeformPass::run(GpuMesh& mesh, const RigFrame& frame) {
     GpuDeform& d = mesh.deform;
     DERMIS_ASSERT(d.rig && frame.jointMatrices.size() == d.rig->palette.size() &&
                   int(frame.morphWeights.size()) == d.morphCount);
-    gl::DebugGroup group("deform");
     if (!frame.jointMatrices.empty())
         d.jointMatrices.update(0, frame.jointMatrices.size() * sizeof(glm::mat4),
                                frame.jointMatrices.data());

@@ -1,7 +1,5 @@
 #include "dermis/render/passes/IrradiancePass.h"
 
-#include "dermis/gl/Debug.h"
-
 namespace dermis {
 
 IrradiancePass::IrradiancePass(const gl::ShaderLibrary& library)
@@ -14,7 +12,6 @@ void IrradiancePass::run(const GpuObject& object, int objectId, const GpuMateria
                          const MaterialDesc& material, const FrameLighting& lighting,
                          const LookupTables& tables, const RenderDesc& render,
                          const glm::vec3& clearColor, UvTargets& t) {
-    gl::DebugGroup group("irradiance");
     const bool dilate = render.seams == SeamMode::Dilate;
     const gl::Framebuffer& target = dilate ? t.irradianceRawFb : t.irradianceFb[0];
     target.bind();

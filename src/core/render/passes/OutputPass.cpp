@@ -53,7 +53,6 @@ void OutputPass::prepareVariant(int samples) {
 }
 
 void OutputPass::run(const RenderDesc& render, ScreenTargets& screen, Source source) {
-    gl::DebugGroup group("output");
     screen.outputFb.bind();
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_BLEND);

@@ -4,8 +4,6 @@
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "dermis/gl/Debug.h"
-
 namespace dermis {
 
 ShadowPass::ShadowPass(const gl::ShaderLibrary& library)
@@ -14,7 +12,6 @@ ShadowPass::ShadowPass(const gl::ShaderLibrary& library)
 
 std::vector<ShadowView> ShadowPass::run(const Scene& scene, const GpuScene& gpu,
                                         const ShadowTargets& targets) {
-    gl::DebugGroup group("shadow");
     std::vector<ShadowView> views(scene.lights.size());
     const glm::vec3 centre = 0.5f * (gpu.boundsMinWorld + gpu.boundsMaxWorld);
     const float radius =

@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "dermis/base/Error.h"
-#include "dermis/gl/Debug.h"
 #include "dermis/render/layout/NearestCovered.h"
 
 namespace dermis {
@@ -16,7 +15,6 @@ StretchPass::StretchPass(const gl::ShaderLibrary& library)
 
 StretchPass::LayoutReadback StretchPass::run(const GpuObject& object, double unitsMm, Seams seams,
                                              UvTargets& t, Redraw redraw) {
-    gl::DebugGroup group("stretch");
     const bool dilated = seams == Seams::Dilated;
     const bool layout = redraw == Redraw::Layout;
     const int size = t.sizeTexels;

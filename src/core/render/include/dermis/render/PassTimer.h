@@ -18,7 +18,9 @@
 #include <string>
 #include <vector>
 
+#include "dermis/gl/Debug.h"
 #include "dermis/gl/Query.h"
+#include "dermis/render/PassId.h"
 
 namespace dermis {
 
@@ -28,12 +30,12 @@ public:
     static constexpr int kRingFrames = 4;
 
     explicit PassTimer(Mode mode = Mode::Stall);
-    void begin(const std::string& pass);
+    void begin(PassId pass);
     void end();
     // Times of the passes of one frame, in first-seen order; a pass run several times in a
     // frame (one per object) is summed.
     struct Sample {
-        std::string pass;
+        PassId pass = PassId::Output;
         double gpuMs = 0.0;
         double cpuMs = 0.0;
         double ms() const { return gpuMs > 0.0 ? gpuMs : cpuMs; }
@@ -41,8 +43,8 @@ public:
     void newFrame();
     const std::vector<Sample>& frame() const { return mFrame; }
     // The passes begun since the last newFrame(), in order, each once.
-    const std::vector<std::string>& ran() const { return mRan; }
-    bool ran(const std::string& pass) const;
+    const std::vector<PassId>& ran() const { return mRan; }
+    bool ran(PassId pass) const;
     bool gpuTimersWork() const { return mGpuTimersWork; }
     // Ring mode only: the timer has fallen back to CPU times around glFinish.
     bool stalling() const { return mMode == Mode::Stall || mCpuFallback; }
@@ -50,39 +52,42 @@ public:
 private:
     struct Slot {
         std::vector<gl::Query> queries;
-        std::vector<std::string> passes;  // one per query used this frame
-        std::vector<double> cpuMs;        // CPU time of the submission (no wait)
+        std::vector<PassId> passes;  // one per query used this frame
+        std::vector<double> cpuMs;   // CPU time of the submission (no wait)
         int used = 0;
         bool pending = false;
     };
     void collect(Slot& slot, bool wait);
-    void addSample(std::vector<Sample>& into, const std::string& pass, double gpuMs, double cpuMs);
+    void addSample(std::vector<Sample>& into, PassId pass, double gpuMs, double cpuMs);
 
     Mode mMode;
     bool mCpuFallback = false;
     gl::Query mQuery;
-    std::string mCurrent;
+    PassId mCurrent = PassId::Output;
     std::chrono::steady_clock::time_point mStart;
     std::vector<Sample> mFrame;
-    std::vector<std::string> mRan;
+    std::vector<PassId> mRan;
     bool mGpuTimersWork = false;
     std::array<Slot, kRingFrames> mSlots;
     int mSlot = 0;
 };
 
-// RAII begin/end around one pass; a null timer times nothing.
-class ScopedPassTime {
+// One pass of the frame, for its lifetime: a debug group named after it (what a GL debugger
+// such as RenderDoc shows; the passes open finer groups inside) and, with a timer, its
+// timing. A null timer times nothing.
+class PassScope {
 public:
-    ScopedPassTime(PassTimer* timer, const std::string& pass) : mTimer(timer) {
+    PassScope(PassTimer* timer, PassId pass) : mGroup(passName(pass)), mTimer(timer) {
         if (mTimer) mTimer->begin(pass);
     }
-    ~ScopedPassTime() {
+    ~PassScope() {
         if (mTimer) mTimer->end();
     }
-    ScopedPassTime(const ScopedPassTime&) = delete;
-    ScopedPassTime& operator=(const ScopedPassTime&) = delete;
+    PassScope(const PassScope&) = delete;
+    PassScope& operator=(const PassScope&) = delete;
 
 private:
+    gl::DebugGroup mGroup;
     PassTimer* mTimer;
 };
 
