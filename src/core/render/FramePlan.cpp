@@ -47,7 +47,7 @@ FramePlan planFrame(const std::vector<FrameObject>& objects, const FrameState& s
         if (!state.uvView && o.diffusing()) p.lod = chooseLod(o, *state.camera, *state.render);
         if (o.diffusing()) {
             anyDiffusing = true;
-            // SPEC §1.2: a deforming mesh's stretch chain is redone at the LOD in use now;
+            // Technique §1.2: a deforming mesh's stretch chain is redone at the LOD in use now;
             // the others when a later frame picks them.
             p.deformStretch = plan.deformStretch && o.animated;
             p.staleStretch = !p.deformStretch && o.lodStretchStale.at(size_t(p.lod));

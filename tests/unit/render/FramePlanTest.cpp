@@ -1,6 +1,8 @@
 // planFrame and chooseLod: what a frame runs, decided on the CPU before any pass (no GL).
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "dermis/render/FramePlan.h"
 
 using namespace dermis;
@@ -138,4 +140,62 @@ TEST(PlanFrame, AnimatedMeshesDeformAndRestretchWhenTheTimeChanged) {
     EXPECT_TRUE(p.deform);
     EXPECT_FALSE(p.deformStretch);
     EXPECT_FALSE(p.objects[0].deformStretch);
+}
+
+TEST(ChooseLod, AtTheEndsOfTheKeysRanges) {
+    Inputs s;  // one scene unit over 256 pixels, LODs of 256, 128 and 64 texels
+    // render.lod_texels_per_pixel in [0.25, 16]: a quarter texel per pixel wants 64 texels
+    // (the coarsest set); 16 per pixel wants 4096, more than any set: the full resolution.
+    s.render.lodTexelsPerPixel = 0.25;
+    EXPECT_EQ(chooseLod(diffusing(), s.camera, s.render), 2);
+    s.render.lodTexelsPerPixel = 16.0;
+    EXPECT_EQ(chooseLod(diffusing(), s.camera, s.render), 0);
+    // render.height in [1, 16384]: one pixel wants one texel; 16384 want 16384.
+    s.render.lodTexelsPerPixel = 1.0;
+    s.render.height = 1;
+    EXPECT_EQ(chooseLod(diffusing(), s.camera, s.render), 2);
+    s.render.height = 16384;
+    EXPECT_EQ(chooseLod(diffusing(), s.camera, s.render), 0);
+    // camera.fov_y_deg in (0, 180), seen from 10 units: nearly 180° puts the object in a
+    // pixel; a hundredth of a degree spreads it over every pixel.
+    s.render.height = 256;
+    s.camera.projection = Projection::Perspective;
+    s.camera.eye = glm::vec3(0.0f, 0.0f, 10.0f);
+    s.camera.fovYDeg = 179.99f;
+    EXPECT_EQ(chooseLod(diffusing(), s.camera, s.render), 2);
+    s.camera.fovYDeg = 0.01f;
+    EXPECT_EQ(chooseLod(diffusing(), s.camera, s.render), 0);
+}
+
+TEST(ChooseLod, DegenerateInputsGiveTheFullResolution) {
+    Inputs s;
+    s.camera.orthoHeight = 8.0f;  // would be LOD 2
+    FrameObject one = diffusing();
+    one.lodSizes = {256};  // render.lod false: one set
+    one.lodStretchStale = {false};
+    EXPECT_EQ(chooseLod(one, s.camera, s.render), 0);
+    FrameObject noUvs = diffusing();
+    noUvs.uvTexelsPerUnit = 0.0;  // every triangle degenerate in UV: no density to go by
+    EXPECT_EQ(chooseLod(noUvs, s.camera, s.render), 0);
+    // The eye on the bounding sphere (distance = radius), and a point-sized object seen
+    // from its own centre.
+    s.camera.projection = Projection::Perspective;
+    s.camera.eye = glm::vec3(0.0f, 0.0f, 0.5f * std::sqrt(3.0f));
+    EXPECT_EQ(chooseLod(diffusing(), s.camera, s.render), 0);
+    FrameObject point = diffusing();
+    point.boundsMinWorld = point.boundsMaxWorld = glm::vec3(0.0f);
+    s.camera.eye = glm::vec3(0.0f);
+    s.camera.target = glm::vec3(0.0f, 0.0f, -1.0f);
+    EXPECT_EQ(chooseLod(point, s.camera, s.render), 0);
+}
+
+TEST(PlanFrame, NoObjectsPlansNothing) {
+    Inputs s;
+    s.state.uvDirty = true;
+    s.state.timeChanged = true;
+    const FramePlan p = planFrame({}, s.state);
+    EXPECT_TRUE(p.objects.empty());
+    EXPECT_FALSE(p.deform);
+    EXPECT_FALSE(p.cull);
+    EXPECT_TRUE(p.uvDirty);
 }
