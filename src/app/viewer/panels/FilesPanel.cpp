@@ -3,12 +3,30 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include <filesystem>
+#include <string>
+
 #include "viewer/panels/Panels.h"
 #include "viewer/session/Screenshot.h"
 #include "viewer/session/ViewerActions.h"
 #include "viewer/session/ViewerState.h"
 
 namespace dermis::viewer::detail {
+
+namespace {
+
+// The scene file as the panel shows it: relative to the current folder when it lies under
+// it (as it was most likely typed), else absolute; "built-in" without a file.
+std::string sceneLabel(const std::filesystem::path& file) {
+    if (file.empty()) return "built-in";
+    std::error_code ec;
+    const std::filesystem::path cwd = std::filesystem::current_path(ec);
+    if (ec) return file.string();
+    const std::filesystem::path rel = file.lexically_relative(cwd);
+    return rel.empty() || *rel.begin() == ".." ? file.string() : rel.string();
+}
+
+}  // namespace
 
 void drawFilesPanel(ViewerState& state) {
     ImGuiIO& io = ImGui::GetIO();
@@ -18,8 +36,7 @@ void drawFilesPanel(ViewerState& state) {
         ImGui::End();
         return;
     }
-    ImGui::TextWrapped("scene: %s",
-                       state.sceneFile.empty() ? "built-in" : state.sceneFile.string().c_str());
+    ImGui::TextWrapped("scene: %s", sceneLabel(state.sceneFile).c_str());
     ImGui::Checkbox("reload when the file changes", &state.watch);
     // The path fields leave the widest button's width on their right (buttons aligned).
     const ImGuiStyle& style = ImGui::GetStyle();
