@@ -442,7 +442,8 @@ void Renderer::render(PassTimer* timer) {
         mScene.lights.begin(), mScene.lights.end(), [](const LightDesc& l) { return l.shadow; }));
     if (shadowed > 0) {
         if (plan.uvDirty) {
-            const PassScope pass(timer, PassId::Shadow);  // with the translucent shadow maps when on
+            // With the translucent shadow maps when transmission is on.
+            const PassScope pass(timer, PassId::Shadow);
             mShadows.ensure(render.shadowSize, shadowed, render.transmission);
             mShadowViews = mShadowPass.run(mScene, mGpu, mShadows);
         }

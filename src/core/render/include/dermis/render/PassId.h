@@ -17,9 +17,8 @@ enum class PassId {
     Output,      // 5  exposure, tone map, gamma
 };
 
-inline constexpr std::array kPassIds = {PassId::Deform,     PassId::Stretch,
-                                        PassId::Shadow,     PassId::Visibility,
-                                        PassId::Irradiance, PassId::BlurChain,
+inline constexpr std::array kPassIds = {PassId::Deform,     PassId::Stretch,    PassId::Shadow,
+                                        PassId::Visibility, PassId::Irradiance, PassId::BlurChain,
                                         PassId::Composite,  PassId::Output};
 
 // "deform", "stretch", "shadow", "visibility", "irradiance", "blur chain", "composite",
