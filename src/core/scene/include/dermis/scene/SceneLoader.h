@@ -77,7 +77,10 @@ std::vector<std::filesystem::path> assetSearchPath();
 
 // The scene as a complete scene-file document (every key, defaults included), such that
 // parseScene(sceneToJson(s), file) == s. Asset paths are written as stored (absolute after
-// loading), or relative to `relativeTo` when it is given (the folder the file is saved in).
+// loading), or, when `relativeTo` is given (the folder the file is saved in), as the
+// shortest name that finds the same file from there: under that folder, else under a
+// DERMIS_ASSET_PATH folder, else relative with ".." (docs/scene-format.md "Writing scenes
+// back").
 nlohmann::json sceneToJson(const Scene& scene, const std::filesystem::path& relativeTo = {});
 
 // One documented key, e.g. {"materials.NAME.mix", "number", "—", "[0, 1]", "0.5",
