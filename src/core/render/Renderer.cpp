@@ -7,9 +7,7 @@
 #include <cmath>
 
 #include "dermis/base/Error.h"
-#include "dermis/gl/Debug.h"
 #include "dermis/physics/SphericalHarmonics.h"
-#include "dermis/physics/Transmission.h"
 #include "dermis/render/resources/Camera.h"
 #include "dermis/scene/SceneLoader.h"
 

@@ -257,9 +257,9 @@ std::string resolveAssetName(const ParseContext& ctx, const std::string& path,
 
 std::string writeAsset(const std::string& stored, const WriteOptions& opts) {
     if (stored.empty() || stored.starts_with("builtin:") || opts.relativeTo.empty()) return stored;
-    // The shortest name that finds the same file again from `relativeTo`: under that folder,
-    // then under a DERMIS_ASSET_PATH folder (as the shipped scenes name their assets), then
-    // relative with "..". Each is kept only if the search finds `stored` with it.
+    // The first of these names that finds the same file again from `relativeTo`: under that
+    // folder, then under a DERMIS_ASSET_PATH folder (as the shipped scenes name their
+    // assets), then relative with "..". Each is kept only if the search finds `stored` with it.
     const std::filesystem::path file(stored);
     std::vector<std::string> candidates;
     auto under = [&](const std::filesystem::path& dir) {
@@ -268,7 +268,9 @@ std::string writeAsset(const std::string& stored, const WriteOptions& opts) {
     };
     under(opts.relativeTo);
     for (const auto& dir : assetSearchPath()) under(dir);
-    if (const auto rel = file.lexically_relative(opts.relativeTo); !rel.empty())
+    // Outside all of them: the "..". path (under the folder it was the first candidate).
+    if (const auto rel = file.lexically_relative(opts.relativeTo);
+        !rel.empty() && *rel.begin() == "..")
         candidates.push_back(rel.generic_string());
     std::vector<std::filesystem::path> looked;
     for (const auto& name : candidates)
