@@ -78,7 +78,7 @@ std::vector<std::filesystem::path> assetSearchPath();
 // The scene as a complete scene-file document (every key, defaults included), such that
 // parseScene(sceneToJson(s), file) == s. Asset paths are written as stored (absolute after
 // loading), or, when `relativeTo` is given (the folder the file is saved in), as the
-// shortest name that finds the same file from there: under that folder, else under a
+// first of these names that finds the same file from there: under that folder, else under a
 // DERMIS_ASSET_PATH folder, else relative with ".." (docs/scene-format.md "Writing scenes
 // back").
 nlohmann::json sceneToJson(const Scene& scene, const std::filesystem::path& relativeTo = {});
