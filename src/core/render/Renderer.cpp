@@ -331,25 +331,30 @@ void Renderer::runStretchChain(size_t i, int lod, StretchChain kind) {
     const bool layout = kind == StretchChain::Layout;
     if (mUv[i].lods.empty()) return;
     UvTargets* uv = mUv[i].lods.at(lod).get();
-    uv->stretchStale = false;
+    uv->layout.stretchStale = false;
     const bool dilate = mScene.render.seams == SeamMode::Dilate;
-    const StretchPass::LayoutReadback readback =
-        mStretchPass.run(mGpu.objects[i], mScene.unitsMm,
-                         dilate ? StretchPass::Seams::Dilated : StretchPass::Seams::AsDrawn, *uv,
-                         layout ? StretchPass::Redraw::Layout : StretchPass::Redraw::Level0Only);
-    if (dilate) mSeamDilatePass.run(uv->stretchScratch, *uv, uv->stretchFb[0]);
-    mBlurChain.runStretchChain(*uv, dilate ? BlurChainPass::OutsideCharts::Filled
-                                           : BlurChainPass::OutsideCharts::Rejected);
+    const StretchPass::LayoutReadback readback = mStretchPass.run(
+        {.object = mGpu.objects[i],
+         .unitsMm = mScene.unitsMm,
+         .plan = uv->plan,
+         .seams = dilate ? StretchPass::Seams::Dilated : StretchPass::Seams::AsDrawn,
+         .redraw = layout ? StretchPass::Redraw::Layout : StretchPass::Redraw::Level0Only},
+        uv->layout);
+    if (dilate) mSeamDilatePass.run(uv->layout.stretchScratch, uv->layout, uv->layout.stretchFb[0]);
+    mBlurChain.runStretchChain(
+        uv->plan,
+        dilate ? BlurChainPass::OutsideCharts::Filled : BlurChainPass::OutsideCharts::Rejected,
+        uv->layout);
     if (!layout) {
         // A deforming mesh's per-frame chain takes the masked kernel everywhere rather than
         // read its stretch back every frame; its culling reach stays the layout's.
-        uv->interiorPasses = 0;
+        uv->layout.interiorPasses = 0;
         return;
     }
     // Per layout, from the stretch pass's readback: the culling's per-tile reach of the blur
     // chain and the chain's interior split (which also needs the blurred stretch levels).
-    prepareCullTiles(*uv, readback.coverage, readback.stretch);
-    mBlurChain.prepareInterior(*uv, readback.coverage);
+    prepareCullTiles(uv->plan, uv->sizeTexels, readback.coverage, readback.stretch, uv->cull);
+    mBlurChain.prepareInterior(uv->plan, readback.coverage, uv->layout, uv->cull);
 }
 
 const UvTargets* Renderer::uvTargets(size_t object) const {
@@ -374,7 +379,7 @@ FrameObject Renderer::frameObject(size_t i) const {
     FrameObject f;
     for (const auto& t : o.lods) {
         f.lodSizes.push_back(t->sizeTexels);
-        f.lodStretchStale.push_back(t->stretchStale);
+        f.lodStretchStale.push_back(t->layout.stretchStale);
     }
     f.activeLod = o.active;
     f.animated = mDeform.at(i).animated();
@@ -395,7 +400,7 @@ Renderer::CullStats Renderer::cullStats(size_t object) const {
     if (!t) return s;
     s.lodSizeTexels = t->sizeTexels;
     if (o.shadedFraction < 0.0)
-        o.shadedFraction = t->computedAll ? 1.0 : VisibilityPass::shadedFraction(*t);
+        o.shadedFraction = t->cull.computedAll ? 1.0 : VisibilityPass::shadedFraction(t->cull);
     s.shadedFraction = o.shadedFraction;
     return s;
 }
@@ -425,7 +430,7 @@ void Renderer::render(PassTimer* timer) {
             const PassScope pass(timer, PassId::Stretch);
             for (size_t i = 0; i < mGpu.objects.size(); ++i) {
                 if (!plan.objects[i].deformStretch) continue;
-                for (auto& set : mUv[i].lods) set->stretchStale = true;
+                for (auto& set : mUv[i].lods) set->layout.stretchStale = true;
                 runStretchChain(i, plan.objects[i].lod, StretchChain::PerFrame);
             }
         }
@@ -481,18 +486,25 @@ void Renderer::render(PassTimer* timer) {
         for (size_t i = 0; i < mGpu.objects.size(); ++i) {
             UvTargets* uv = mUv[i].current();
             if (!uv || !plan.objects[i].cull) continue;
-            mVisibility.mark(mGpu.objects[i], int(i + 1), lighting, camera, transmits(i), *uv,
-                             mScreen);
-            mVisibility.dilate(*uv, false);
+            mVisibility.mark({.object = mGpu.objects[i],
+                              .objectId = int(i + 1),
+                              .lighting = lighting,
+                              .camera = camera,
+                              .transmits = transmits(i),
+                              .layout = uv->layout,
+                              .screen = mScreen},
+                             uv->cull);
+            mVisibility.dilate(VisibilityPass::Needed::MarksOnly, uv->cull);
         }
         for (size_t i = 0; i < mGpu.objects.size(); ++i) {
             UvTargets* uv = mUv[i].current();
-            if (!uv || !plan.objects[i].cull || runObject[i] || uv->computedAll) continue;
-            if (mVisibility.missingTiles(*uv) == 0) continue;
+            if (!uv || !plan.objects[i].cull || runObject[i] || uv->cull.computedAll) continue;
+            if (mVisibility.missingTiles(uv->cull) == 0) continue;
             runObject[i] = 1;
             // With a guard band of 1/16 of the texture, so the next few frames of a camera
             // move find their tiles computed.
-            mVisibility.dilate(*uv, true, std::max(2, uv->tilesPerSide / 16));
+            mVisibility.dilate(VisibilityPass::Needed::WithComputed, uv->cull,
+                               std::max(2, uv->cull.tilesPerSide / 16));
         }
     }
 
@@ -517,20 +529,30 @@ void Renderer::render(PassTimer* timer) {
             const glm::vec3 clear =
                 typical * glm::pow(gpuMaterial.meanAlbedo, glm::vec3(material.mix));
             if (plan.objects[i].cull)
-                mVisibility.writeStencil(*uv);
+                mVisibility.writeStencil(uv->cull);
             else
-                mVisibility.writeStencilAll(*uv);
+                mVisibility.writeStencilAll(uv->cull);
             const ScopedCullStencil stencil;
             {
                 const PassScope pass(timer, PassId::Irradiance);
-                mIrradiancePass.run(obj, static_cast<int>(i + 1), gpuMaterial, material, lighting,
-                                    mTables, render, clear, *uv);
+                mIrradiancePass.run({.object = obj,
+                                     .objectId = static_cast<int>(i + 1),
+                                     .gpuMaterial = gpuMaterial,
+                                     .material = material,
+                                     .lighting = lighting,
+                                     .tables = mTables,
+                                     .render = render,
+                                     .clearColor = clear,
+                                     .plan = uv->plan,
+                                     .layout = uv->layout},
+                                    uv->levels);
                 if (render.seams == SeamMode::Dilate)
-                    mSeamDilatePass.run(uv->irradianceRaw, *uv, uv->irradianceFb[0]);
+                    mSeamDilatePass.run(uv->levels.irradianceRaw, uv->layout,
+                                        uv->levels.irradianceFb[0]);
             }
             {
                 const PassScope pass(timer, PassId::BlurChain);
-                mBlurChain.runIrradianceChain(*uv, render);
+                mBlurChain.runIrradianceChain(uv->plan, uv->layout, render, uv->levels);
             }
             continue;
         }
@@ -546,14 +568,13 @@ void Renderer::render(PassTimer* timer) {
             const UvTargets& uv = *mUv[0].lods[0];
             if (mView.kind == View::Kind::Stretch) {
                 // Raw texels/mm in the EXR; scaled so the mean shows mid-grey in the PNG.
-                const float s =
-                    0.18f /
-                    std::max(0.5f * (uv.meanStretchTexelsPerMm.x + uv.meanStretchTexelsPerMm.y),
-                             1e-6f);
-                mOutputPass.showTexture(uv.stretch[0], glm::vec4(s, s, 0, 1), mScreen);
+                const float s = 0.18f / std::max(0.5f * (uv.layout.meanStretchTexelsPerMm.x +
+                                                         uv.layout.meanStretchTexelsPerMm.y),
+                                                 1e-6f);
+                mOutputPass.showTexture(uv.layout.stretch[0], glm::vec4(s, s, 0, 1), mScreen);
             } else {
-                mOutputPass.showTexture(uv.irradiance[mView.irradianceLevel()], glm::vec4(1.0f),
-                                        mScreen);
+                mOutputPass.showTexture(uv.levels.irradiance[mView.irradianceLevel()],
+                                        glm::vec4(1.0f), mScreen);
             }
         } else {
             static constexpr CompositeView kViews[] = {CompositeView::Final,

@@ -122,8 +122,8 @@ TEST_P(CulledSphere, MatchesTheFullRenderAtAnUnevenTileSize) {
                        cull ? "render.culling=true" : "render.culling=false"});
         Renderer r(scene, library());
         r.render();
-        EXPECT_EQ(r.uvTargets(0)->tilesPerSide, 128);
-        EXPECT_EQ(r.uvTargets(0)->tileTexels, 5);
+        EXPECT_EQ(r.uvTargets(0)->cull.tilesPerSide, 128);
+        EXPECT_EQ(r.uvTargets(0)->cull.tileTexels, 5);
         return std::make_pair(r.readOutput8(), r.cullStats(0).shadedFraction);
     };
     const auto [culled, shaded] = sphere(true);

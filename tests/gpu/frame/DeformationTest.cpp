@@ -33,7 +33,7 @@ std::filesystem::path writeStep(const std::filesystem::path& dir, int size) {
 // (a line response), with world x = (u − 0.5) · 100 mm · (1 + weight).
 double stepSigmaMm(const Renderer& r, int size, double weight) {
     const UvTargets* uv = r.uvTargets(0);
-    const auto level = uv->irradiance.back().readFloat(4);
+    const auto level = uv->levels.irradiance.back().readFloat(4);
     const int row = size / 2, x0 = size / 2;
     const double mmPerU = 100.0 * (1.0 + weight);
     double sum = 0, mean = 0, m2 = 0;
@@ -215,7 +215,8 @@ TEST_F(Deformation, PoseEditsInSetSceneMatchAFreshRenderer) {
     const UvTargets* a = edited.uvTargets(0);
     const UvTargets* b = fresh.uvTargets(0);
     ASSERT_TRUE(a && b);
-    ASSERT_EQ(a->stretch.size(), b->stretch.size());
-    for (size_t k = 0; k < a->stretch.size(); ++k)
-        EXPECT_EQ(a->stretch[k].readFloat(2), b->stretch[k].readFloat(2)) << "stretch level " << k;
+    ASSERT_EQ(a->layout.stretch.size(), b->layout.stretch.size());
+    for (size_t k = 0; k < a->layout.stretch.size(); ++k)
+        EXPECT_EQ(a->layout.stretch[k].readFloat(2), b->layout.stretch[k].readFloat(2))
+            << "stretch level " << k;
 }

@@ -61,7 +61,7 @@ std::vector<glm::vec3> combinedRow(const Renderer& r, const physics::GaussianSum
     const UvTargets* uv = r.uvTargets(0);
     const int n = uv->sizeTexels;
     std::vector<std::vector<float>> levels;
-    for (const auto& t : uv->irradiance) levels.push_back(t.readFloat(4));
+    for (const auto& t : uv->levels.irradiance) levels.push_back(t.readFloat(4));
     const auto normalized = profile.normalizedToWhite();
     std::vector<glm::vec3> out(n, glm::vec3(0.0f));
     for (size_t i = 0; i < normalized.terms.size(); ++i) {
@@ -288,7 +288,7 @@ TEST_F(BlurChain, ProfileOfMaximumTermCountRenders) {
     Renderer r(parseScene(doc, {}), library());
     r.render();
     ASSERT_NE(r.uvTargets(0), nullptr);
-    EXPECT_EQ(r.uvTargets(0)->irradiance.size(), size_t(kMaxProfileGaussians) + 1);
+    EXPECT_EQ(r.uvTargets(0)->levels.irradiance.size(), size_t(kMaxProfileGaussians) + 1);
     const ImageF img = r.readRadiance();
     const size_t centre = (size_t(16) * img.width + 16) * 4;
     for (int ch = 0; ch < 3; ++ch)

@@ -75,7 +75,7 @@ Spread measureSpread(gl::ShaderLibrary& lib, bool stretchCorrection, const std::
     Renderer r(parseScene(doc, {}), lib);
     r.render();
     const UvTargets* uv = r.uvTargets(0);
-    const auto level = uv->irradiance.back().readFloat(4);
+    const auto level = uv->levels.irradiance.back().readFloat(4);
     const int row = size / 2;
     Spread s;
     for (double u0 : us) {
@@ -142,7 +142,7 @@ TEST_F(StretchChain, SplitStretchStepReadsNoTextureItWrites) {
     for (const auto& p : uv->plan.passes) passesOfLevel1 += p.level == 1;
     ASSERT_GE(passesOfLevel1, 2) << "the schedule no longer splits this step; widen the Gaussian";
     EXPECT_NO_THROW(r.render());
-    const auto s = uv->stretch.back().readFloat(2);
+    const auto s = uv->layout.stretch.back().readFloat(2);
     const double expected = 256.0 / 100.0;
     EXPECT_NEAR(s[(128 * 256 + 128) * 2], expected, expected * 2e-3);
     EXPECT_NEAR(s[(128 * 256 + 128) * 2 + 1], expected, expected * 2e-3);

@@ -275,14 +275,15 @@ TEST_F(Translucency, BacklitHeadThicknessHasNoSpeckleAndTransmitsRed) {
     r.render();
     const UvTargets& uv = *r.uvTargets(0);
     const int n = uv.sizeTexels;
-    const std::vector<float> coverage = uv.coverage.readFloat(1);
+    const std::vector<float> coverage = uv.layout.coverage.readFloat(1);
     Image8 map;
-    const SpeckCount raw = countSpecks(uv.irradiance[0].readFloat(4), coverage, n, &map);
+    const SpeckCount raw = countSpecks(uv.levels.irradiance[0].readFloat(4), coverage, n, &map);
     const auto out = test::scratchDir("BacklitHeadThickness") / "thickness-uv.png";
     io::writePng(out, map);
     ASSERT_FALSE(uv.plan.transmitTerms.empty());
     const int faded = uv.plan.transmitTerms.front().thicknessLevel;
-    const SpeckCount blurred = countSpecks(uv.irradiance[faded].readFloat(4), coverage, n, nullptr);
+    const SpeckCount blurred =
+        countSpecks(uv.levels.irradiance[faded].readFloat(4), coverage, n, nullptr);
     std::printf(
         "[ measure  ] backlit head thickness, UV %d²: level 0 (raw) %d isolated specks among %d "
         "transmitting texels; level %d (fades the narrowest transmitting term) %d among %d "

@@ -95,71 +95,76 @@ void BlurChainPass::blurStep(const Step& in, const gl::Framebuffer& scratch,
     glDisablei(GL_BLEND, 1);
 }
 
-void BlurChainPass::runIrradianceChain(UvTargets& t, const RenderDesc& render) {
+void BlurChainPass::runIrradianceChain(const UvPlan& plan, const UvLayout& layout,
+                                       const RenderDesc& render, UvLevels& levels) {
     // The diffusion starts as level 0's share (the terms narrower than half a texel).
     glDisable(GL_BLEND);
     glDisable(GL_DEPTH_TEST);
-    t.diffusionFb.checkNotSampling({&t.irradiance[0], &t.coverage});
+    levels.diffusionFb.checkNotSampling({&levels.irradiance[0], &layout.coverage});
     mAccumulate.use();
-    mAccumulate.set("uWeight", t.plan.levelWeights[0]);
-    glBindTextureUnit(DERMIS_UNIT_SOURCE, t.irradiance[0].id());
-    glBindTextureUnit(DERMIS_UNIT_BLUR_COVERAGE, t.coverage.id());
-    t.diffusionFb.bind();
+    mAccumulate.set("uWeight", plan.levelWeights[0]);
+    glBindTextureUnit(DERMIS_UNIT_SOURCE, levels.irradiance[0].id());
+    glBindTextureUnit(DERMIS_UNIT_BLUR_COVERAGE, layout.coverage.id());
+    levels.diffusionFb.bind();
     mTriangle.draw();
 
-    const auto& passes = t.plan.passes;
+    const auto& passes = plan.passes;
     for (size_t i = 0; i < passes.size(); ++i) {
         const physics::BlurPass& pass = passes[i];
         const bool lastOfLevel = i + 1 == passes.size() || passes[i + 1].level != pass.level;
         Step in;
         // The first pass of a level reads the level below; further passes (a wide step
         // split up, physics/BlurSchedule.h) refine the level in place through the scratch.
-        in.source = &t.irradiance[pass.firstOfLevel ? pass.level - 1 : pass.level];
+        in.source = &levels.irradiance[pass.firstOfLevel ? pass.level - 1 : pass.level];
         // Technique §3.4: the stretch map blurred like this level; raw S₀ only for the
         // comparison (render.blurred_stretch = false).
-        in.stretch =
-            render.stretchCorrection ? &t.stretch[render.blurredStretch ? pass.level : 0] : nullptr;
-        in.uniformStretchTexelsPerMm = t.meanStretchTexelsPerMm;
-        in.coverage = &t.coverage;
+        in.stretch = render.stretchCorrection
+                         ? &layout.stretch[render.blurredStretch ? pass.level : 0]
+                         : nullptr;
+        in.uniformStretchTexelsPerMm = layout.meanStretchTexelsPerMm;
+        in.coverage = &layout.coverage;
         in.useMask = render.seams == SeamMode::Mask;
-        in.interiorPass = int(i) < t.interiorPasses ? int(i) : -1;
+        in.interiorPass = int(i) < layout.interiorPasses ? int(i) : -1;
         in.deltaSigmaMm = pass.deltaSigmaMm;
-        if (lastOfLevel) in.accumulateWeight = t.plan.levelWeights[pass.level];
-        blurStep(in, t.scratchFb, t.scratch,
-                 lastOfLevel ? t.irradianceAndDiffusionFb[pass.level] : t.irradianceFb[pass.level]);
+        if (lastOfLevel) in.accumulateWeight = plan.levelWeights[pass.level];
+        blurStep(in, levels.scratchFb, levels.scratch,
+                 lastOfLevel ? levels.irradianceAndDiffusionFb[pass.level]
+                             : levels.irradianceFb[pass.level]);
     }
 }
 
-void BlurChainPass::prepareInterior(UvTargets& t, const std::vector<float>& coverage) {
+void BlurChainPass::prepareInterior(const UvPlan& plan, const std::vector<float>& coverage,
+                                    UvLayout& layout, UvCull& cull) {
     // The largest stretch any setting can space a pass by, per texel: every level (blurred
     // stretch, or S₀ with render.blurred_stretch off) and the mean (stretch correction off).
-    const float mean = std::max(t.meanStretchTexelsPerMm.x, t.meanStretchTexelsPerMm.y);
+    const float mean = std::max(layout.meanStretchTexelsPerMm.x, layout.meanStretchTexelsPerMm.y);
     std::vector<float> widest(coverage.size(), mean);
-    for (const auto& level : t.stretch) {
+    for (const auto& level : layout.stretch) {
         const std::vector<float> s = level.readFloat(2);
         for (size_t i = 0; i < widest.size(); ++i)
             widest[i] = std::max(widest[i], std::max(s[2 * i], s[2 * i + 1]));
     }
-    const InteriorSplit split = computeInteriorSplit(coverage, widest, t.sizeTexels, t.plan);
+    const int size = layout.coverage.width();
+    const InteriorSplit split = computeInteriorSplit(coverage, widest, size, plan);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTextureSubImage2D(t.stencil.id(), 0, 0, 0, t.sizeTexels, t.sizeTexels, GL_STENCIL_INDEX,
-                        GL_UNSIGNED_BYTE, split.stencilBits.data());
-    t.interiorPasses = split.passes;
+    glTextureSubImage2D(cull.stencil.id(), 0, 0, 0, size, size, GL_STENCIL_INDEX, GL_UNSIGNED_BYTE,
+                        split.stencilBits.data());
+    layout.interiorPasses = split.passes;
 }
 
-void BlurChainPass::runStretchChain(UvTargets& t, OutsideCharts outside) {
+void BlurChainPass::runStretchChain(const UvPlan& plan, OutsideCharts outside, UvLayout& layout) {
     const bool masked = outside == OutsideCharts::Rejected;
     gl::DebugGroup group("stretch chain");
-    for (const auto& pass : t.plan.passes) {
+    for (const auto& pass : plan.passes) {
         Step in;
         // Every pass of level k is spaced by S_(k−1) (the level below, complete): a split
         // step refines S_k in place, and S_k cannot space the draw that writes it.
-        in.source = &t.stretch[pass.firstOfLevel ? pass.level - 1 : pass.level];
-        in.stretch = &t.stretch[pass.level - 1];
-        in.coverage = &t.coverage;
+        in.source = &layout.stretch[pass.firstOfLevel ? pass.level - 1 : pass.level];
+        in.stretch = &layout.stretch[pass.level - 1];
+        in.coverage = &layout.coverage;
         in.useMask = masked;
         in.deltaSigmaMm = pass.deltaSigmaMm;
-        blurStep(in, t.stretchScratchFb, t.stretchScratch, t.stretchFb[pass.level]);
+        blurStep(in, layout.stretchScratchFb, layout.stretchScratch, layout.stretchFb[pass.level]);
     }
 }
 

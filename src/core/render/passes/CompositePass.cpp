@@ -72,11 +72,11 @@ void CompositePass::run(const std::vector<ObjectInputs>& objects, const CameraMa
         mComposite.set("uDiffusion", o.uv ? 1 : 0);
         setTransmission(o, static_cast<int>(i + 1), lighting);
         if (o.uv) {
-            glBindTextureUnit(DERMIS_UNIT_DIFFUSION, o.uv->diffusion.id());
-            glBindTextureUnit(DERMIS_UNIT_NEAREST_COVERED, o.uv->nearestCovered.id());
-            glBindTextureUnit(DERMIS_UNIT_IRRADIANCE_LEVELS, o.uv->irradianceLevels.id());
-            glBindTextureUnit(DERMIS_UNIT_COVERAGE, o.uv->coverage.id());
-            glBindTextureUnit(DERMIS_UNIT_TSM_STRETCH, o.uv->stretch.back().id());
+            glBindTextureUnit(DERMIS_UNIT_DIFFUSION, o.uv->levels.diffusion.id());
+            glBindTextureUnit(DERMIS_UNIT_NEAREST_COVERED, o.uv->layout.nearestCovered.id());
+            glBindTextureUnit(DERMIS_UNIT_IRRADIANCE_LEVELS, o.uv->levels.irradianceLevels.id());
+            glBindTextureUnit(DERMIS_UNIT_COVERAGE, o.uv->layout.coverage.id());
+            glBindTextureUnit(DERMIS_UNIT_TSM_STRETCH, o.uv->layout.stretch.back().id());
         }
         o.object->mesh.draw();
     }

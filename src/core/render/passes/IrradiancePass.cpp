@@ -8,32 +8,33 @@ IrradiancePass::IrradiancePass(const gl::ShaderLibrary& library)
                             .fragment = "irradiance/irradiance.frag"}),
       mMaterialSampler(GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, GL_REPEAT, "uv-space material") {}
 
-void IrradiancePass::run(const GpuObject& object, int objectId, const GpuMaterial& gpuMaterial,
-                         const MaterialDesc& material, const FrameLighting& lighting,
-                         const LookupTables& tables, const RenderDesc& render,
-                         const glm::vec3& clearColor, UvTargets& t) {
+void IrradiancePass::run(const Inputs& in, UvLevels& levels) {
+    const GpuObject& object = in.object;
+    const MaterialDesc& material = in.material;
+    const RenderDesc& render = in.render;
+    const UvLayout& layout = in.layout;
     const bool dilate = render.seams == SeamMode::Dilate;
-    const gl::Framebuffer& target = dilate ? t.irradianceRawFb : t.irradianceFb[0];
+    const gl::Framebuffer& target = dilate ? levels.irradianceRawFb : levels.irradianceFb[0];
     target.bind();
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_CULL_FACE);
     glDisable(GL_BLEND);
-    const glm::vec3 c = render.seams == SeamMode::ClearColor ? clearColor : glm::vec3(0.0f);
+    const glm::vec3 c = render.seams == SeamMode::ClearColor ? in.clearColor : glm::vec3(0.0f);
     const float clear[4] = {c.r, c.g, c.b, 0.0f};
     glClearNamedFramebufferfv(target.id(), GL_COLOR, 0, clear);
     mIrradiance.use();
     mIrradiance.set("uModel", object.model);
     mIrradiance.set("uNormalMatrix", object.normalMatrix);
-    applyMaterial(mIrradiance, gpuMaterial, material, tables, render);
-    lighting.apply(mIrradiance);
-    lighting.applyTransmission(mIrradiance);
+    applyMaterial(mIrradiance, in.gpuMaterial, material, in.tables, render);
+    in.lighting.apply(mIrradiance);
+    in.lighting.applyTransmission(mIrradiance);
     // Thickness only where the composite will use it (technique §6.3).
-    if (material.transmission <= 0.0f || t.plan.transmitTerms.empty())
+    if (material.transmission <= 0.0f || in.plan.transmitTerms.empty())
         mIrradiance.set("uTransmissionOn", 0);
-    mIrradiance.set("uTsmObjectId", objectId);
-    mIrradiance.set("uUvSizeTexels", static_cast<float>(t.sizeTexels));
-    target.checkNotSampling({&t.stretch[0]});
-    glBindTextureUnit(DERMIS_UNIT_TSM_STRETCH, t.stretch[0].id());
+    mIrradiance.set("uTsmObjectId", in.objectId);
+    mIrradiance.set("uUvSizeTexels", static_cast<float>(layout.coverage.width()));
+    target.checkNotSampling({&layout.stretch[0]});
+    glBindTextureUnit(DERMIS_UNIT_TSM_STRETCH, layout.stretch[0].id());
     // One fragment per texel: an anisotropic footprint would blur the maps by up to a
     // texel before the diffusion even starts, so the material maps use an isotropic sampler.
     static constexpr GLuint kMaterialUnits[] = {DERMIS_UNIT_ALBEDO, DERMIS_UNIT_NORMAL,

@@ -10,7 +10,7 @@ SeamDilatePass::SeamDilatePass(const gl::ShaderLibrary& library)
                         .vertex = "common/fullscreen.vert",
                         .fragment = "blur/dilate.frag"}) {}
 
-void SeamDilatePass::run(const gl::Texture& source, const UvTargets& t,
+void SeamDilatePass::run(const gl::Texture& source, const UvLayout& t,
                          const gl::Framebuffer& destination) {
     gl::DebugGroup group("seam dilation");
     destination.checkNotSampling({&source, &t.nearestCovered, &t.coverage});

@@ -13,11 +13,11 @@ StretchPass::StretchPass(const gl::ShaderLibrary& library)
                          .vertex = "irradiance/uv_space.vert",
                          .fragment = "stretch/stretch.frag"}) {}
 
-StretchPass::LayoutReadback StretchPass::run(const GpuObject& object, double unitsMm, Seams seams,
-                                             UvTargets& t, Redraw redraw) {
-    const bool dilated = seams == Seams::Dilated;
-    const bool layout = redraw == Redraw::Layout;
-    const int size = t.sizeTexels;
+StretchPass::LayoutReadback StretchPass::run(const Inputs& in, UvLayout& t) {
+    const GpuObject& object = in.object;
+    const bool dilated = in.seams == Seams::Dilated;
+    const bool layout = in.redraw == Redraw::Layout;
+    const int size = t.coverage.width();
     const gl::Texture& stretch0 = dilated ? t.stretchScratch : t.stretch[0];
     t.stretchAndCoverageFb.bind();
     glDisable(GL_DEPTH_TEST);
@@ -29,7 +29,7 @@ StretchPass::LayoutReadback StretchPass::run(const GpuObject& object, double uni
     mStretch.use();
     mStretch.set("uModel", object.model);
     mStretch.set("uNormalMatrix", object.normalMatrix);
-    mStretch.set("uUnitsMm", static_cast<float>(unitsMm));
+    mStretch.set("uUnitsMm", static_cast<float>(in.unitsMm));
     object.mesh.draw();
     if (!layout) return {};
 
@@ -64,7 +64,7 @@ StretchPass::LayoutReadback StretchPass::run(const GpuObject& object, double uni
     // Nearest-covered map for the dilation, reach = the widest kernel in texels at the
     // 95th-percentile stretch (most of the texture is reached; outliers don't flood it).
     std::nth_element(covered.begin(), covered.begin() + covered.size() * 95 / 100, covered.end());
-    const double reachTexels = t.plan.dilationReachMm * covered[covered.size() * 95 / 100] + 2.0;
+    const double reachTexels = in.plan.dilationReachMm * covered[covered.size() * 95 / 100] + 2.0;
     const std::vector<float> nearest = computeNearestCovered(coverage, size, reachTexels);
     t.nearestCovered.upload(GL_RGBA, GL_FLOAT, nearest.data());
     return {std::move(coverage), std::move(s)};

@@ -10,10 +10,10 @@ namespace dermis {
 
 // ---- per layout: the CPU tiles (layout/CullTiles.h) uploaded ----------------
 
-void prepareCullTiles(UvTargets& t, const std::vector<float>& coverage,
-                      const std::vector<float>& stretch) {
-    const CullTiles c = computeCullTiles(coverage, stretch, t.sizeTexels, t.tilesPerSide,
-                                         chainReachMm(t.plan), chainReachExtraTexels(t.plan));
+void prepareCullTiles(const UvPlan& plan, int sizeTexels, const std::vector<float>& coverage,
+                      const std::vector<float>& stretch, UvCull& t) {
+    const CullTiles c = computeCullTiles(coverage, stretch, sizeTexels, t.tilesPerSide,
+                                         chainReachMm(plan), chainReachExtraTexels(plan));
     t.tileReach.upload(GL_RED_INTEGER, GL_UNSIGNED_BYTE, c.reachTiles.data());
     t.maxReachTiles = c.maxReachTiles;
     t.coveredTexelsPerTile = c.coveredTexels;
@@ -51,13 +51,14 @@ void VisibilityPass::depthPrepass(const GpuScene& scene, const CameraMatrices& c
     }
 }
 
-void VisibilityPass::mark(const GpuObject& object, int objectId, const FrameLighting& lighting,
-                          const CameraMatrices& camera, bool transmits, UvTargets& t,
-                          ScreenTargets& screen) {
+void VisibilityPass::mark(const MarkInputs& in, UvCull& t) {
+    const GpuObject& object = in.object;
+    const CameraMatrices& camera = in.camera;
+    const int sizeTexels = in.layout.coverage.width();
     gl::DebugGroup group("visibility marks");
     const uint8_t zero = 0;
     glClearTexImage(t.tileMarked.id(), 0, GL_RED_INTEGER, GL_UNSIGNED_BYTE, &zero);
-    screen.depthFb.bind();
+    in.screen.depthFb.bind();
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);  // the same program wrote the depth: the nearest surface passes
     glDepthMask(GL_FALSE);
@@ -66,17 +67,17 @@ void VisibilityPass::mark(const GpuObject& object, int objectId, const FrameLigh
     mMark.set("uViewProj", camera.proj * camera.view);
     mMark.set("uMark", 1);
     mMark.set("uTilesPerSide", t.tilesPerSide);
-    mMark.set("uSizeTexels", t.sizeTexels);
+    mMark.set("uSizeTexels", sizeTexels);
     mMark.set("uTileTexels", t.tileTexels);
     mMark.set("uModel", object.model);
     mMark.set("uNormalMatrix", object.normalMatrix);
-    mMark.set("uMarkTransmission", transmits ? 1 : 0);
-    if (transmits) {
-        lighting.apply(mMark);
-        lighting.applyTransmission(mMark);
-        mMark.set("uTsmObjectId", objectId);
-        mMark.set("uUvSizeTexels", static_cast<float>(t.sizeTexels));
-        glBindTextureUnit(DERMIS_UNIT_TSM_STRETCH, t.stretch.back().id());
+    mMark.set("uMarkTransmission", in.transmits ? 1 : 0);
+    if (in.transmits) {
+        in.lighting.apply(mMark);
+        in.lighting.applyTransmission(mMark);
+        mMark.set("uTsmObjectId", in.objectId);
+        mMark.set("uUvSizeTexels", static_cast<float>(sizeTexels));
+        glBindTextureUnit(DERMIS_UNIT_TSM_STRETCH, in.layout.stretch.back().id());
     }
     glBindImageTexture(0, t.tileMarked.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_R8UI);
     object.mesh.draw();
@@ -85,7 +86,7 @@ void VisibilityPass::mark(const GpuObject& object, int objectId, const FrameLigh
     glDisable(GL_DEPTH_TEST);
 }
 
-void VisibilityPass::dilate(UvTargets& t, bool unionComputed, int extraTiles) {
+void VisibilityPass::dilate(Needed needed, UvCull& t, int extraTiles) {
     gl::DebugGroup group("visibility dilation");
     glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
     const uint32_t zero = 0;
@@ -95,7 +96,7 @@ void VisibilityPass::dilate(UvTargets& t, bool unionComputed, int extraTiles) {
     // The radii are stored as 1 + r in R8UI: 254 at most.
     extraTiles = std::clamp(extraTiles, 0, 254 - t.maxReachTiles);
     mDilate.set("uMaxReach", t.maxReachTiles + extraTiles);
-    mDilate.set("uUnion", unionComputed ? 1 : 0);
+    mDilate.set("uUnion", needed == Needed::WithComputed ? 1 : 0);
     mDilate.set("uExtra", extraTiles);
     const GLuint groups = GLuint((t.tilesPerSide + 7) / 8);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, t.cullCounter.id());
@@ -119,13 +120,13 @@ void VisibilityPass::dilate(UvTargets& t, bool unionComputed, int extraTiles) {
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, 0);
 }
 
-uint32_t VisibilityPass::missingTiles(const UvTargets& t) const {
+uint32_t VisibilityPass::missingTiles(const UvCull& t) const {
     uint32_t count = 0;
     glGetNamedBufferSubData(t.cullCounter.id(), 0, sizeof(count), &count);
     return count;
 }
 
-void VisibilityPass::writeStencil(UvTargets& t) {
+void VisibilityPass::writeStencil(UvCull& t) {
     gl::DebugGroup group("visibility stencil");
     t.stencilFb.bind();
     const GLint zero = 0;
@@ -147,7 +148,7 @@ void VisibilityPass::writeStencil(UvTargets& t) {
     t.computedAll = false;
 }
 
-void VisibilityPass::writeStencilAll(UvTargets& t) {
+void VisibilityPass::writeStencilAll(UvCull& t) {
     const GLint one = 1;
     glStencilMask(0x01);
     glClearNamedFramebufferiv(t.stencilFb.id(), GL_STENCIL, 0, &one);
@@ -158,7 +159,7 @@ void VisibilityPass::writeStencilAll(UvTargets& t) {
     t.computedAll = true;
 }
 
-double VisibilityPass::shadedFraction(const UvTargets& t) {
+double VisibilityPass::shadedFraction(const UvCull& t) {
     const size_t n = size_t(t.tilesPerSide) * t.tilesPerSide;
     std::vector<uint8_t> computed(n, 0);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);

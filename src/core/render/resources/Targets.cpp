@@ -38,86 +38,88 @@ void UvTargets::allocate(int size, const UvPlan& p, bool dilate) {
     generation = nextGeneration();
     sizeTexels = size;
     plan = p;
-    const int levels = p.levelCount();
+    const int levelCount = p.levelCount();
     auto texture = [size](GLenum format, const std::string& label) {
         return gl::Texture({.internalFormat = format, .width = size, .height = size}, label);
     };
-    coverage = texture(GL_R8, "uv coverage");
-    nearestCovered = texture(GL_RGBA16F, "uv nearest covered");
-    nearestCovered.setFilter(GL_NEAREST, GL_NEAREST);
-    stretch.clear();
-    irradiance.clear();
-    irradianceLevels =
-        gl::Texture({.internalFormat = GL_RGBA16F, .width = size, .height = size, .layers = levels},
-                    "irradiance levels");
-    for (int i = 0; i < levels; ++i) {
-        stretch.push_back(texture(GL_RG16F, "stretch " + std::to_string(i)));
-        irradiance.push_back(
-            gl::Texture::layerView(irradianceLevels, i, "irradiance " + std::to_string(i)));
-    }
-    stretchScratch = texture(GL_RG16F, "stretch scratch");
-    scratch = texture(GL_RGBA16F, "blur scratch");
-    diffusion = texture(GL_RGBA16F, "diffusion");
-    irradianceRaw = dilate ? texture(GL_RGBA16F, "irradiance raw") : gl::Texture{};
-    stencil = texture(GL_STENCIL_INDEX8, "uv cull stencil");
-    tilesPerSide = cullTilesPerSide(size);
-    tileTexels = (size + tilesPerSide - 1) / tilesPerSide;
+
+    // The culling first: the levels' framebuffers attach its stencil.
+    cull = UvCull{};
+    cull.stencil = texture(GL_STENCIL_INDEX8, "uv cull stencil");
+    cull.stencilFb = gl::Framebuffer({{GL_STENCIL_ATTACHMENT, &cull.stencil}}, "uv cull stencil");
+    cull.tilesPerSide = cullTilesPerSide(size);
+    cull.tileTexels = (size + cull.tilesPerSide - 1) / cull.tilesPerSide;
     auto tiles = [this](const std::string& label) {
-        gl::Texture t({.internalFormat = GL_R8UI, .width = tilesPerSide, .height = tilesPerSide},
-                      label);
+        gl::Texture t(
+            {.internalFormat = GL_R8UI, .width = cull.tilesPerSide, .height = cull.tilesPerSide},
+            label);
         t.setFilter(GL_NEAREST, GL_NEAREST);  // integer: never filtered
         const uint8_t zero = 0;
         glClearTexImage(t.id(), 0, GL_RED_INTEGER, GL_UNSIGNED_BYTE, &zero);
         return t;
     };
-    tileMarked = tiles("uv tiles marked");
-    tileRowReach = tiles("uv tiles row reach");
-    tileNeeded = tiles("uv tiles needed");
-    tileComputed = tiles("uv tiles computed");
-    tileReach = tiles("uv tiles reach");
-    maxReachTiles = 0;
-    interiorPasses = 0;
-    computedAll = false;
-    stretchStale = false;
-    stencilFb = gl::Framebuffer({{GL_STENCIL_ATTACHMENT, &stencil}}, "uv cull stencil");
+    cull.tileMarked = tiles("uv tiles marked");
+    cull.tileRowReach = tiles("uv tiles row reach");
+    cull.tileNeeded = tiles("uv tiles needed");
+    cull.tileComputed = tiles("uv tiles computed");
+    cull.tileReach = tiles("uv tiles reach");
     const uint32_t zeroCount = 0;
-    cullCounter =
+    cull.cullCounter =
         gl::Buffer(sizeof(uint32_t), &zeroCount, GL_DYNAMIC_STORAGE_BIT, "uv cull counter");
 
-    stretchAndCoverageFb =
-        gl::Framebuffer({{GL_COLOR_ATTACHMENT0, dilate ? &stretchScratch : &stretch[0]},
-                         {GL_COLOR_ATTACHMENT1, &coverage}},
-                        "stretch + coverage");
-    stretchFb.clear();
-    irradianceFb.clear();
-    irradianceAndDiffusionFb.clear();
-    for (int i = 0; i < levels; ++i) {
-        const std::string n = std::to_string(i);
-        stretchFb.emplace_back(
-            std::initializer_list<gl::Attachment>{{GL_COLOR_ATTACHMENT0, &stretch[i]}},
-            "stretch " + n);
-        irradianceFb.emplace_back(
-            std::initializer_list<gl::Attachment>{{GL_COLOR_ATTACHMENT0, &irradiance[i]},
-                                                  {GL_STENCIL_ATTACHMENT, &stencil}},
-            "irradiance " + n);
-        irradianceAndDiffusionFb.emplace_back(
-            std::initializer_list<gl::Attachment>{{GL_COLOR_ATTACHMENT0, &irradiance[i]},
-                                                  {GL_COLOR_ATTACHMENT1, &diffusion},
-                                                  {GL_STENCIL_ATTACHMENT, &stencil}},
-            "irradiance " + n + " + diffusion");
-    }
-    stretchScratchFb =
-        gl::Framebuffer({{GL_COLOR_ATTACHMENT0, &stretchScratch}}, "stretch scratch");
+    layout = UvLayout{};
+    layout.coverage = texture(GL_R8, "uv coverage");
+    layout.nearestCovered = texture(GL_RGBA16F, "uv nearest covered");
+    layout.nearestCovered.setFilter(GL_NEAREST, GL_NEAREST);
+    for (int i = 0; i < levelCount; ++i)
+        layout.stretch.push_back(texture(GL_RG16F, "stretch " + std::to_string(i)));
+    layout.stretchScratch = texture(GL_RG16F, "stretch scratch");
+    layout.stretchAndCoverageFb = gl::Framebuffer(
+        {{GL_COLOR_ATTACHMENT0, dilate ? &layout.stretchScratch : &layout.stretch[0]},
+         {GL_COLOR_ATTACHMENT1, &layout.coverage}},
+        "stretch + coverage");
+    for (int i = 0; i < levelCount; ++i)
+        layout.stretchFb.emplace_back(
+            std::initializer_list<gl::Attachment>{{GL_COLOR_ATTACHMENT0, &layout.stretch[i]}},
+            "stretch " + std::to_string(i));
+    layout.stretchScratchFb =
+        gl::Framebuffer({{GL_COLOR_ATTACHMENT0, &layout.stretchScratch}}, "stretch scratch");
+
     // The irradiance chain's framebuffers carry the culling stencil (its test is enabled
     // only while that chain runs); the stretch chain's do not.
-    scratchFb = gl::Framebuffer(
-        {{GL_COLOR_ATTACHMENT0, &scratch}, {GL_STENCIL_ATTACHMENT, &stencil}}, "blur scratch");
-    diffusionFb = gl::Framebuffer(
-        {{GL_COLOR_ATTACHMENT0, &diffusion}, {GL_STENCIL_ATTACHMENT, &stencil}}, "diffusion");
-    irradianceRawFb = dilate ? gl::Framebuffer({{GL_COLOR_ATTACHMENT0, &irradianceRaw},
-                                                {GL_STENCIL_ATTACHMENT, &stencil}},
-                                               "irradiance raw")
-                             : gl::Framebuffer{};
+    levels = UvLevels{};
+    const gl::Texture* stencil = &cull.stencil;
+    levels.irradianceLevels = gl::Texture(
+        {.internalFormat = GL_RGBA16F, .width = size, .height = size, .layers = levelCount},
+        "irradiance levels");
+    for (int i = 0; i < levelCount; ++i)
+        levels.irradiance.push_back(
+            gl::Texture::layerView(levels.irradianceLevels, i, "irradiance " + std::to_string(i)));
+    levels.scratch = texture(GL_RGBA16F, "blur scratch");
+    levels.diffusion = texture(GL_RGBA16F, "diffusion");
+    levels.irradianceRaw = dilate ? texture(GL_RGBA16F, "irradiance raw") : gl::Texture{};
+    for (int i = 0; i < levelCount; ++i) {
+        const std::string n = std::to_string(i);
+        levels.irradianceFb.emplace_back(
+            std::initializer_list<gl::Attachment>{{GL_COLOR_ATTACHMENT0, &levels.irradiance[i]},
+                                                  {GL_STENCIL_ATTACHMENT, stencil}},
+            "irradiance " + n);
+        levels.irradianceAndDiffusionFb.emplace_back(
+            std::initializer_list<gl::Attachment>{{GL_COLOR_ATTACHMENT0, &levels.irradiance[i]},
+                                                  {GL_COLOR_ATTACHMENT1, &levels.diffusion},
+                                                  {GL_STENCIL_ATTACHMENT, stencil}},
+            "irradiance " + n + " + diffusion");
+    }
+    levels.scratchFb =
+        gl::Framebuffer({{GL_COLOR_ATTACHMENT0, &levels.scratch}, {GL_STENCIL_ATTACHMENT, stencil}},
+                        "blur scratch");
+    levels.diffusionFb = gl::Framebuffer(
+        {{GL_COLOR_ATTACHMENT0, &levels.diffusion}, {GL_STENCIL_ATTACHMENT, stencil}}, "diffusion");
+    levels.irradianceRawFb = dilate
+                                 ? gl::Framebuffer({{GL_COLOR_ATTACHMENT0, &levels.irradianceRaw},
+                                                    {GL_STENCIL_ATTACHMENT, stencil}},
+                                                   "irradiance raw")
+                                 : gl::Framebuffer{};
 }
 
 uint64_t ShadowTargets::bytesFor(int size, int layers, bool withTranslucent) {

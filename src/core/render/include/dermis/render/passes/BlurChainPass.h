@@ -1,9 +1,11 @@
 #pragma once
 // Pass 3: the chain of stretch-corrected separable Gaussian blurs (technique §2.8, §3).
-//   in:  irradiance level 0, the stretch levels, coverage (UvTargets)
+//   in:  irradiance level 0 (UvLevels), the stretch levels and coverage (UvLayout), the
+//        plan's passes and weights (UvPlan)
 //   out: irradiance levels 1..k, and the diffusion Σ_levels weight ⊙ level that the
-//        composite reads (level 0's share seeded first, each level's added by its last pass)
-// The same kernel builds the stretch chain S_k = blur(S_(k−1)) once per layout.
+//        composite reads (UvLevels; level 0's share seeded first, each level's added by its
+//        last pass)
+// The same kernel builds the stretch chain S_k = blur(S_(k−1)) once per layout (UvLayout).
 #include <array>
 #include <glm/vec2.hpp>
 
@@ -21,15 +23,19 @@ public:
     // Irradiance levels 1..k from level 0 using the plan's passes; level i is spaced by
     // stretch level i (or the mean stretch when stretch correction is off). With
     // seams = "mask" taps outside the charts are rejected and the weights renormalised.
-    void runIrradianceChain(UvTargets& targets, const RenderDesc& render);
-    // Per layout, after runStretchChain: the stencil bits of the interior split (Targets.h),
-    // from the coverage (StretchPass::LayoutReadback) and every stretch level (read back).
-    void prepareInterior(UvTargets& targets, const std::vector<float>& coverage);
+    // Reads levels' irradiance level 0 and writes levels 1..k, the scratch and the diffusion.
+    void runIrradianceChain(const UvPlan& plan, const UvLayout& layout, const RenderDesc& render,
+                            UvLevels& levels);
+    // Per layout, after runStretchChain: the stencil bits 1.. of the interior split
+    // (UvCull::stencil) and layout.interiorPasses, from the coverage
+    // (StretchPass::LayoutReadback) and every stretch level (read back).
+    void prepareInterior(const UvPlan& plan, const std::vector<float>& coverage, UvLayout& layout,
+                         UvCull& cull);
     // Stretch levels 1..k from stretch level 0; level k is spaced by S_(k−1).
     // OutsideCharts::Rejected: texels outside the charts hold no stretch (no dilation) and
     // the taps there are rejected; Filled: the seam dilation filled them.
     enum class OutsideCharts { Rejected, Filled };
-    void runStretchChain(UvTargets& targets, OutsideCharts outside);
+    void runStretchChain(const UvPlan& plan, OutsideCharts outside, UvLayout& layout);
 
     struct Step {
         const gl::Texture* source;

@@ -1,9 +1,9 @@
 #pragma once
 // Pass 4: the composite (technique §4.3 final combination, §5), the mesh on screen:
-//   in:  per object its diffusion (Σ_levels weight ⊙ level, UV space), coverage and
-//        nearest-covered map (seam renormalisation), its material, the frame's lighting;
-//        with transmission its irradiance levels, widest stretch level and the frame's
-//        translucent shadow maps (technique §6.4)
+//   in:  per object its diffusion (Σ_levels weight ⊙ level, UV space; UvLevels), coverage
+//        and nearest-covered map (seam renormalisation; UvLayout), its material, the frame's
+//        lighting; with transmission its irradiance levels (UvLevels), widest stretch level
+//        (UvLayout) and the frame's translucent shadow maps (technique §6.4)
 //   out: (diffusion + transmitted) × albedo^(1−mix) × ρdt(N·V) + KSK specular + rim →
 //        linear HDR (RGBA16F) and depth; with profile "none" the dry baseline albedo·E
 #include <vector>

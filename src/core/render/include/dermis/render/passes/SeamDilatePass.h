@@ -13,8 +13,8 @@ namespace dermis {
 class SeamDilatePass {
 public:
     explicit SeamDilatePass(const gl::ShaderLibrary& library);
-    void run(const gl::Texture& source, const UvTargets& targets,
-             const gl::Framebuffer& destination);
+    // destination = source dilated by layout's nearest-covered map and coverage.
+    void run(const gl::Texture& source, const UvLayout& layout, const gl::Framebuffer& destination);
 
 private:
     gl::Program mDilate;

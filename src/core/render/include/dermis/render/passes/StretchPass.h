@@ -1,7 +1,7 @@
 #pragma once
 // The stretch pass (technique §3.3), once per rigid mesh and irradiance size:
 //   in:  the mesh rasterised at its UVs (GpuObject), units_mm
-//   out: stretch level 0, S = 1/|∂P/∂x_tex| in texels per mm along U and V (RG16F; into
+//   out: (UvLayout) stretch level 0, S = 1/|∂P/∂x_tex| in texels per mm along U and V (RG16F; into
 //        the stretch scratch when it is dilated afterwards), the chart coverage mask,
 //        the mean stretch over the charts (for the uniform-blur comparison) and the
 //        nearest-covered-texel map (seam dilation, the composite's sliver fallback)
@@ -32,8 +32,16 @@ public:
     // layout (the UVs do not move), which also keeps render() free of this pass's
     // readbacks and errors; the readback returned is then empty.
     enum class Redraw { Layout, Level0Only };
-    LayoutReadback run(const GpuObject& object, double unitsMm, Seams seams, UvTargets& targets,
-                       Redraw redraw = Redraw::Layout);
+    struct Inputs {
+        const GpuObject& object;
+        double unitsMm;
+        const UvPlan& plan;  // the dilation reach of the nearest-covered map
+        Seams seams = Seams::AsDrawn;
+        Redraw redraw = Redraw::Layout;
+    };
+    // Writes layout's stretch level 0 (or scratch), coverage, mean stretch and
+    // nearest-covered map (with Redraw::Level0Only the stretch alone).
+    LayoutReadback run(const Inputs& in, UvLayout& layout);
 
 private:
     gl::Program mStretch;

@@ -15,15 +15,37 @@
 
 namespace dermis {
 
-// Per object: its UV-space targets (texture-space diffusion is per character).
-struct UvTargets {
-    int sizeTexels = 0;
-    UvPlan plan;
-    gl::Texture coverage;              // R8: 1 inside the UV charts (static per layout)
+// Per object, its UV-space targets (texture-space diffusion is per character), in three
+// parts by lifetime. A pass names the parts it reads as const and the parts it writes as
+// mutable (passes/*.h), so its inputs and outputs show in its signature.
+
+// What the stretch pass and the stretch chain make once per layout (the mesh's UVs, its
+// units and the irradiance size; a deforming mesh redraws stretch level 0 and the chain
+// each frame it moves).
+struct UvLayout {
+    gl::Texture coverage;              // R8: 1 inside the UV charts
     gl::Texture nearestCovered;        // RGBA16F: uv of nearest covered texel, b = within reach
     std::vector<gl::Texture> stretch;  // RG16F per level: texels per mm along U, V
     gl::Texture stretchScratch;        // RG16F: U-pass output; undilated stretch with "dilate"
-    gl::Texture irradianceRaw;         // RGBA16F, only for seams = "dilate"
+    glm::vec2 meanStretchTexelsPerMm{0.0f};  // over covered texels (uniform-blur mode)
+    // The irradiance chain's first passes whose taps the interior split covers (the stencil's
+    // bits 1 + p, UvCull::stencil; layout/InteriorSplit.h); 0 while a deforming mesh's
+    // per-frame chain runs.
+    int interiorPasses = 0;
+    bool stretchStale = false;  // a deforming mesh moved since the stretch chain ran
+
+    // The stretch pass writes stretch (level 0, or the scratch when it is dilated
+    // afterwards) and coverage together.
+    gl::Framebuffer stretchAndCoverageFb;
+    std::vector<gl::Framebuffer> stretchFb;
+    gl::Framebuffer stretchScratchFb;
+};
+
+// What the irradiance pass and the blur chain make each frame the object's UV work runs.
+// Their framebuffers carry the culling stencil (UvCull::stencil), which every draw into
+// them tests while ScopedCullStencil is alive.
+struct UvLevels {
+    gl::Texture irradianceRaw;  // RGBA16F, only for seams = "dilate"
     // RGBA16F, one layer per level (0 = unblurred): rgb = subsurface irradiance, a = the
     // thickness encoding exp(−k·t) of technique §6.3 (0 without transmission). The
     // composite samples every level through this array (transmission, technique §6.4).
@@ -31,38 +53,7 @@ struct UvTargets {
     std::vector<gl::Texture> irradiance;  // per level: a 2D view of irradianceLevels' layer
     gl::Texture scratch;                  // RGBA16F, the U pass output
     gl::Texture diffusion;  // RGBA16F: Σ_levels weight ⊙ level, what the composite reads
-    glm::vec2 meanStretchTexelsPerMm{0.0f};  // over covered texels (uniform-blur mode)
-    uint64_t generation = 0;                 // distinct for every allocate() in the process
 
-    // Texture-space culling (VisibilityPass, docs/architecture.md "Culling and LOD"): the UV
-    // square in tilesPerSide² tiles of tileTexels² texels, R8UI one texel per tile.
-    int tilesPerSide = 0, tileTexels = 0;
-    gl::Texture tileMarked;  // 1: a visible pixel (or a light-facing point it transmits from) reads
-                             // this tile
-    gl::Texture tileRowReach;  // dilation, first pass: 1 + the reach of the row's nearest marks
-    gl::Texture
-        tileNeeded;  // 1: shaded and blurred this frame (the marks dilated by the chain's reach)
-    gl::Texture
-        tileComputed;       // 1: the levels hold this frame's light there (the last run's needed)
-    gl::Texture tileReach;  // static per layout: the chain's reach from the tile, in tiles
-    int maxReachTiles = 0;
-    std::vector<uint32_t> coveredTexelsPerTile;  // static per layout (shaded-fraction statistics)
-    // STENCIL_INDEX8. Bit 0: the culling (1 where tileNeeded), tested by every UV-space draw.
-    // Bit 1 + p (p < interiorPasses): every tap of irradiance-chain pass p lands inside the
-    // charts, so with seams = "mask" that texel takes the unmasked kernel (per layout,
-    // layout/InteriorSplit.h).
-    gl::Texture stencil;
-    int interiorPasses = 0;
-    gl::Framebuffer stencilFb;
-    gl::Buffer cullCounter;     // one uint: needed tiles not yet computed (VisibilityPass::dilate)
-    bool computedAll = false;   // the last run shaded every texel (culling off): nothing to add
-    bool stretchStale = false;  // a deforming mesh moved since this target's stretch chain ran
-
-    // One framebuffer per written texture. The stretch pass writes stretch (level 0, or the
-    // scratch when it is dilated afterwards) and coverage together.
-    gl::Framebuffer stretchAndCoverageFb;
-    std::vector<gl::Framebuffer> stretchFb;
-    gl::Framebuffer stretchScratchFb;
     gl::Framebuffer irradianceRawFb;
     std::vector<gl::Framebuffer> irradianceFb;
     // Level k (k ≥ 1) and, as a second draw buffer blended additively, the diffusion:
@@ -70,6 +61,42 @@ struct UvTargets {
     std::vector<gl::Framebuffer> irradianceAndDiffusionFb;
     gl::Framebuffer scratchFb;
     gl::Framebuffer diffusionFb;
+};
+
+// Texture-space culling (VisibilityPass, docs/architecture.md "Culling and LOD"): the UV
+// square in tilesPerSide² tiles of tileTexels² texels, R8UI one texel per tile. The reach
+// and the per-tile counts are per layout; the marks, the needed and computed tiles and the
+// stencil's bit 0 change every culled frame.
+struct UvCull {
+    int tilesPerSide = 0, tileTexels = 0;
+    gl::Texture tileMarked;    // 1: a visible pixel (or a light-facing point it transmits
+                               // from) reads this tile
+    gl::Texture tileRowReach;  // dilation, first pass: 1 + the reach of the row's nearest marks
+    gl::Texture tileNeeded;    // 1: shaded and blurred this frame (the marks dilated by the
+                               // chain's reach)
+    gl::Texture tileComputed;  // 1: the levels hold this frame's light there (the last run's
+                               // needed)
+    gl::Texture tileReach;     // per layout: the chain's reach from the tile, in tiles
+    int maxReachTiles = 0;     // per layout
+    std::vector<uint32_t> coveredTexelsPerTile;  // per layout (shaded-fraction statistics)
+    gl::Buffer cullCounter;    // one uint: needed tiles not yet computed (VisibilityPass::dilate)
+    bool computedAll = false;  // the last run shaded every texel (culling off): nothing to add
+    // STENCIL_INDEX8, one texture because a draw tests one stencil. Bit 0: the culling (1
+    // where tileNeeded), tested by every UV-space draw of UvLevels. Bit 1 + p
+    // (p < UvLayout::interiorPasses): every tap of irradiance-chain pass p lands inside the
+    // charts, so with seams = "mask" that texel takes the unmasked kernel (written per
+    // layout by BlurChainPass::prepareInterior).
+    gl::Texture stencil;
+    gl::Framebuffer stencilFb;
+};
+
+struct UvTargets {
+    int sizeTexels = 0;
+    UvPlan plan;
+    UvLayout layout;
+    UvLevels levels;
+    UvCull cull;
+    uint64_t generation = 0;  // distinct for every allocate() in the process
 
     // GPU bytes allocate() takes for this size, level count and seam mode.
     static uint64_t bytesFor(int size, int levelCount, bool dilate);
