@@ -16,15 +16,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const std::string text(reinterpret_cast<const char*>(data), size);
-    std::vector<std::string> overrides;
-    size_t pos = 0;
-    while (text.compare(pos, 6, "//set ") == 0 && overrides.size() < 16) {
-        const size_t end = text.find('\n', pos);
-        const size_t stop = end == std::string::npos ? text.size() : end;
-        overrides.push_back(text.substr(pos + 6, stop - pos - 6));
-        if (end == std::string::npos) break;
-        pos = end + 1;
-    }
+    const std::vector<std::string> overrides = dermis::fuzz::sceneOverrides(text);
     try {
         const dermis::Scene scene =
             dermis::parseSceneText(text, dermis::fuzz::workDir() / "scene.json", overrides);

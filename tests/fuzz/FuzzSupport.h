@@ -19,6 +19,7 @@
 #include <initializer_list>
 #include <string>
 #include <system_error>
+#include <vector>
 
 namespace dermis::fuzz {
 
@@ -67,6 +68,22 @@ inline const char* image8Name(const uint8_t* data, size_t size) {
     const bool signed_ = startsWith({0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'}) ||
                          startsWith({0xff, 0xd8, 0xff}) || startsWith({'B', 'M'});
     return signed_ ? "input.img" : "input.tga";
+}
+
+// The scene target's --set overrides: the input's leading "//set key=value" lines (16 at
+// most; the rest of the text, those lines included, is the scene document, where they are
+// comments). tests/hostile/SceneReaderTest.cpp replays the inputs the same way.
+inline std::vector<std::string> sceneOverrides(const std::string& text) {
+    std::vector<std::string> overrides;
+    size_t pos = 0;
+    while (text.compare(pos, 6, "//set ") == 0 && overrides.size() < 16) {
+        const size_t end = text.find('\n', pos);
+        const size_t stop = end == std::string::npos ? text.size() : end;
+        overrides.push_back(text.substr(pos + 6, stop - pos - 6));
+        if (end == std::string::npos) break;
+        pos = end + 1;
+    }
+    return overrides;
 }
 
 }  // namespace dermis::fuzz

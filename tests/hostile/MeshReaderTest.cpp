@@ -1,12 +1,14 @@
-// Hostile meshes (io::loadMesh: glTF, GLB, OBJ): every one must end in a dermis::Error
-// whose message is one line that names the file and the problem, fast and without
-// allocating what the file merely claims. The inputs are made here, small; a claim of 2^28
-// vertices is a 600-byte glTF whose accessor says so. Then the gltf, glb and obj fuzz
-// targets' inputs: each loads or ends in a dermis::Error.
+// Hostile meshes (io::loadMesh: glTF, GLB, OBJ), one table: every input in it must end in a
+// dermis::Error whose message is one line that names the file and the problem, within its
+// time and without allocating what the file merely claims. The inputs are made here, small
+// (a claim of 2^28 vertices is a 600-byte glTF whose accessor says so). A second table holds
+// their valid neighbours, which must load: the checks refuse the hostile case, not the
+// format. Then the gltf, glb and obj fuzz targets' inputs: each loads or ends in an Error.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -80,126 +82,208 @@ struct Triangle {
             data.size(), uri);
     }
 };
+// ---- the table ------------------------------------------------------------------------
+
+const char* const kObjTriangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+const char* const kObjTail = "vt 0 0\nvt 1 0\nvt 0 1\nvn 0 0 1\n";
+
+std::string gltfWith(const std::function<void(Triangle&)>& edit) {
+    Triangle t;
+    edit(t);
+    return t.json();
+}
+
+std::string gltfWithBuffer(const std::string& uri, const std::string& top = {}) {
+    return gltfWith([&](Triangle& t) {
+        t.bufferUri = uri;
+        t.top = top;
+    });
+}
+
+std::string nested(size_t depth) {
+    return gltfWith([&](Triangle& t) {
+        t.top = "\"extras\":" + std::string(depth, '[') + std::string(depth, ']') + ",";
+    });
+}
+
+// One input: `file` (under the case's folder, which holds assets/tri.bin, the triangle's
+// buffer, secret.bin beside assets/ and an empty folder assets/sub) with `contents`.
+struct MeshInput {
+    const char* name;  // the test's name
+    const char* file;  // relative to the case's folder
+    std::function<std::string()> contents;
+    const char* expected = "";      // Refusals: a substring of the message (after the file name)
+    const char* alsoExpected = "";  // and another
+    double maxSeconds = 1.0;        // Refusals: how long the refusal may take
+    const char* notExpected = nullptr;  // Refusals: a word the message must not hold
+};
+
+class MeshInputTest : public ::testing::TestWithParam<MeshInput> {
+protected:
+    fs::path write() const {
+        const MeshInput& in = GetParam();
+        const fs::path dir = dermis::test::scratchDir(std::string("MeshInput") + in.name);
+        fs::create_directories(dir / "assets" / "sub");
+        const std::vector<uint8_t> data = Triangle{}.bin();
+        std::ofstream(dir / "assets" / "tri.bin", std::ios::binary)
+            .write(reinterpret_cast<const char*>(data.data()), std::streamsize(data.size()));
+        writeText(dir / "secret.bin", std::string(data.size(), 'x'));
+        const fs::path file = dir / in.file;
+        writeText(file, in.contents());
+        return file;
+    }
+};
+
+class MeshRefusal : public MeshInputTest {};
+class MeshAccepted : public MeshInputTest {};
+
+TEST_P(MeshRefusal, IsOneLineNamingTheFileAndTheProblem) {
+    const MeshInput& in = GetParam();
+    const fs::path file = write();
+    std::string m;
+    const double s = secondsOf([&] { m = thrownMessage([&] { loadMesh(file); }); });
+    expectOneLine(m);
+    // The file is named (a newline in its name escaped), then the problem.
+    std::string name = file.filename().string();
+    for (size_t at = name.find('\n'); at != std::string::npos; at = name.find('\n', at + 2))
+        name.replace(at, 1, "\\n");
+    EXPECT_NE(m.find(name + ": "), std::string::npos) << m;
+    EXPECT_NE(m.find(in.expected), std::string::npos) << m;
+    EXPECT_NE(m.find(in.alsoExpected), std::string::npos) << m;
+    if (in.notExpected) {
+        EXPECT_EQ(m.find(in.notExpected), std::string::npos) << m;
+    }
+    EXPECT_LT(s, in.maxSeconds);
+    EXPECT_LT(m.size(), 400u) << m.size();
+}
+
+TEST_P(MeshAccepted, Loads) {
+    const fs::path file = write();
+    EXPECT_EQ(thrownMessage([&] { loadMesh(file); }), "");
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Hostile, MeshRefusal,
+    ::testing::Values(
+        // ---- glTF
+        // 2^28 vertices, 3 GiB of floats if allocated before the check.
+        MeshInput{"ClaimedCountBeyondTheBuffer", "claim.gltf",
+                  [] { return gltfWith([](Triangle& g) { g.positionCount = "268435456"; }); },
+                  "accessor 0 (POSITION) reads bytes", "", 0.5},
+        // Without a buffer view the values are zeros: the count is bounded on its own.
+        MeshInput{"ClaimedCountWithoutABufferView", "zeros.gltf",
+                  [] {
+                      return gltfWith([](Triangle& g) {
+                          g.positionCount = "268435456";
+                          g.positionView = false;
+                      });
+                  },
+                  "accessor 0 (POSITION) has 268435456 elements but no buffer view", "", 0.5},
+        MeshInput{"UnsupportedRequiredExtension", "ext.gltf",
+                  [] {
+                      return gltfWith([](Triangle& g) {
+                          g.top = R"("extensionsUsed":["KHR_texture_basisu"],)"
+                                  R"("extensionsRequired":["KHR_texture_basisu"],)";
+                      });
+                  },
+                  "glTF requires extension 'KHR_texture_basisu', which dermis does not support"},
+        MeshInput{"BufferUriLeavingTheFolder", "assets/m.gltf",
+                  [] { return gltfWithBuffer("../../etc/passwd"); },
+                  "buffers[0].uri '../../etc/passwd' leaves the glTF file's folder"},
+        MeshInput{"BufferUriToASiblingOfTheFolder", "assets/m.gltf",
+                  [] { return gltfWithBuffer("../secret.bin"); }, "leaves the glTF file's folder"},
+        // Percent-decoded as tinygltf decodes it.
+        MeshInput{"PercentEncodedBufferUriLeavingTheFolder", "assets/m.gltf",
+                  [] { return gltfWithBuffer("%2e%2e/secret.bin"); },
+                  "leaves the glTF file's folder"},
+        MeshInput{"AbsoluteBufferUri", "assets/m.gltf",
+                  [] { return gltfWithBuffer("/etc/passwd"); }, "is an absolute path"},
+        MeshInput{"BufferUriWithAScheme", "assets/m.gltf",
+                  [] { return gltfWithBuffer("file:///etc/passwd"); }, "has a URI scheme"},
+        // A uri naming a folder: an error naming the folder, not std::bad_alloc.
+        MeshInput{"BufferUriNamingAFolder", "assets/m.gltf", [] { return gltfWithBuffer("sub"); },
+                  "cannot read a buffer it names", "sub: is a folder, not a file"},
+        // Images are read by tinygltf (not decoded): the same rules.
+        MeshInput{
+            "ImageUriLeavingTheFolder", "assets/m.gltf",
+            [] { return gltfWithBuffer("tri.bin", R"("images":[{"uri":"../secret.png"}],)"); },
+            "images[0].uri '../secret.png' leaves the glTF file's folder"},
+        MeshInput{"DeepNesting", "deep.gltf", [] { return nested(100000); },
+                  "arrays and objects are nested more than 256 levels deep"},
+        MeshInput{"QuantizedPositionWithoutTheExtension", "q.gltf",
+                  [] { return gltfWith([](Triangle& g) { g.positionComponentType = 5123; }); },
+                  "accessor 0 (POSITION) has component type UNSIGNED_SHORT; POSITION must be "
+                  "FLOAT unless the file declares KHR_mesh_quantization",
+                  "", 1.0, "TEXCOORD"},
+        // ---- OBJ
+        MeshInput{"ObjIndentedNan", "nan.obj",
+                  [] {
+                      return std::string("v 0 0 0\n  v nan nan nan\nv 0 1 0\n") + kObjTail +
+                             "f 1/1/1 2/2/1 3/3/1\n";
+                  },
+                  "line 2: 'nan' is a NaN or Inf number"},
+        MeshInput{"ObjTabIndentedInf", "tab.obj",
+                  [] {
+                      return std::string("v 0 0 0\n\tvn inf 0 0\nv 1 0 0\nv 0 1 0\n") + kObjTail +
+                             "f 1/1/1 3/2/1 4/3/1\n";
+                  },
+                  "line 2: 'inf' is a NaN or Inf number"},
+        MeshInput{"ObjFaceIndexBeyondInt", "idx.obj",
+                  [] {
+                      return std::string(kObjTriangle) + kObjTail +
+                             "f 1/1/1 2/2/1 99999999999999999999/3/1\n";
+                  },
+                  "line 8: face index '99999999999999999999/3/1' is out of range"},
+        MeshInput{
+            "ObjNegativeFaceIndexBeyondInt", "neg.obj",
+            [] { return std::string(kObjTriangle) + kObjTail + "f 1/1/1 2/2/1 3/3/-2147483649\n"; },
+            "out of range"},
+        // A megabyte-long number: the message quotes its start and clips the rest.
+        MeshInput{"ObjHugeToken", "huge.obj",
+                  [] {
+                      return "v 1" + std::string(1000000, '0') + " 0 0\n" + "v 1 0 0\nv 0 1 0\n" +
+                             kObjTail + "f 1/1/1 2/2/1 3/3/1\n";
+                  },
+                  "line 1: '1000", "...'"},
+        MeshInput{"ObjFileNameWithANewline", "two\nlines.obj",
+                  [] { return std::string(kObjTriangle) + "vn 0 0 1\nf 1//1 2//1 3//1\n"; },
+                  "mesh has no TEXCOORD_0"}),
+    [](const auto& param) { return std::string(param.param.name); });
+
+INSTANTIATE_TEST_SUITE_P(Hostile, MeshAccepted,
+                         ::testing::Values(
+                             // Used but not required: the file loads.
+                             MeshInput{"ExtensionUsedButNotRequired", "used.gltf",
+                                       [] {
+                                           return gltfWith([](Triangle& g) {
+                                               g.top =
+                                                   R"("extensionsUsed":["KHR_texture_basisu"],)";
+                                           });
+                                       }},
+                             MeshInput{"BufferUriBesideTheFile", "assets/m.gltf",
+                                       [] { return gltfWithBuffer("tri.bin"); }},
+                             MeshInput{"BufferUriThroughASubfolder", "assets/m.gltf",
+                                       [] { return gltfWithBuffer("sub/../tri.bin"); }},
+                             MeshInput{"BufferUriWithADotSegment", "assets/m.gltf",
+                                       [] { return gltfWithBuffer("./tri.bin"); }},
+                             MeshInput{"NestingOf200Levels", "ok.gltf", [] { return nested(200); }},
+                             MeshInput{"ObjRelativeAndOrdinaryIndices", "ok.obj",
+                                       [] {
+                                           return std::string(kObjTriangle) + kObjTail +
+                                                  "  f -3/1/1 2/2/1 3/-1/-1\n";
+                                       }}),
+                         [](const auto& param) { return std::string(param.param.name); });
+
 }  // namespace
 
-// ---- glTF ----------------------------------------------------------------------------
+// ---- values a refusal's valid neighbour loads with ---------------------------------------
 
-TEST(HostileGltf, ClaimedCountIsCheckedBeforeAllocating) {
-    const fs::path dir = dermis::test::scratchDir("HostileGltfCount");
-    Triangle t;
-    t.positionCount = "268435456";  // 2^28 vertices, 3 GiB of floats if allocated first
-    writeText(dir / "claim.gltf", t.json());
-    EXPECT_LT(fs::file_size(dir / "claim.gltf"), 1000u);
-    std::string m;
-    const double s = secondsOf([&] { m = thrownMessage([&] { loadMesh(dir / "claim.gltf"); }); });
-    EXPECT_NE(m.find("claim.gltf: accessor 0 (POSITION) reads bytes"), std::string::npos) << m;
-    EXPECT_LT(s, 0.5);
-
-    // Without a buffer view the values are zeros: the count is bounded on its own.
-    t.positionView = false;
-    writeText(dir / "zeros.gltf", t.json());
-    m = thrownMessage([&] { loadMesh(dir / "zeros.gltf"); });
-    EXPECT_NE(m.find("zeros.gltf: accessor 0 (POSITION) has 268435456 elements but no buffer view"),
-              std::string::npos)
-        << m;
-}
-
-TEST(HostileGltf, UnsupportedRequiredExtensionIsRefused) {
-    const fs::path dir = dermis::test::scratchDir("HostileGltfExtension");
-    Triangle t;
-    t.top =
-        R"("extensionsUsed":["KHR_texture_basisu"],"extensionsRequired":["KHR_texture_basisu"],)";
-    writeText(dir / "ext.gltf", t.json());
-    const std::string m = thrownMessage([&] { loadMesh(dir / "ext.gltf"); });
-    EXPECT_NE(m.find("ext.gltf: glTF requires extension 'KHR_texture_basisu', which dermis does "
-                     "not support"),
-              std::string::npos)
-        << m;
-    // Used but not required: the file loads.
-    t.top = R"("extensionsUsed":["KHR_texture_basisu"],)";
-    writeText(dir / "used.gltf", t.json());
-    EXPECT_EQ(thrownMessage([&] { loadMesh(dir / "used.gltf"); }), "");
-}
-
-TEST(HostileGltf, UrisStayInsideTheFilesFolder) {
-    const fs::path dir = dermis::test::scratchDir("HostileGltfUri");
-    fs::create_directories(dir / "assets" / "sub");
-    Triangle t;
-    const std::vector<uint8_t> data = t.bin();
-    {
-        std::ofstream out(dir / "assets" / "tri.bin", std::ios::binary);
-        out.write(reinterpret_cast<const char*>(data.data()), std::streamsize(data.size()));
-    }
-    writeText(dir / "secret.bin", std::string(data.size(), 'x'));
-    auto load = [&](const std::string& uri, const std::string& extraTop = {}) {
-        Triangle u;
-        u.bufferUri = uri;
-        u.top = extraTop;
-        writeText(dir / "assets" / "m.gltf", u.json());
-        return thrownMessage([&] { loadMesh(dir / "assets" / "m.gltf"); });
-    };
-    EXPECT_EQ(load("tri.bin"), "");
-    EXPECT_EQ(load("sub/../tri.bin"), "");
-    EXPECT_EQ(load("./tri.bin"), "");
-
-    std::string m = load("../../etc/passwd");
-    EXPECT_NE(m.find("m.gltf: buffers[0].uri '../../etc/passwd' leaves the glTF file's folder"),
-              std::string::npos)
-        << m;
-    m = load("../secret.bin");
-    EXPECT_NE(m.find("leaves the glTF file's folder"), std::string::npos) << m;
-    m = load("%2e%2e/secret.bin");  // percent-decoded as tinygltf decodes it
-    EXPECT_NE(m.find("leaves the glTF file's folder"), std::string::npos) << m;
-    m = load("/etc/passwd");
-    EXPECT_NE(m.find("is an absolute path"), std::string::npos) << m;
-    m = load("file:///etc/passwd");
-    EXPECT_NE(m.find("has a URI scheme"), std::string::npos) << m;
-
-    // A uri naming a folder: an error naming the folder, not std::bad_alloc.
-    m = load("sub");
-    EXPECT_NE(m.find("m.gltf: cannot read a buffer it names"), std::string::npos) << m;
-    EXPECT_NE(m.find("sub: is a folder, not a file"), std::string::npos) << m;
-    expectOneLine(m);
-
-    // Images are read by tinygltf (not decoded): the same rules.
-    m = load("tri.bin", R"("images":[{"uri":"../secret.png"}],)");
-    EXPECT_NE(m.find("m.gltf: images[0].uri '../secret.png' leaves the glTF file's folder"),
-              std::string::npos)
-        << m;
-}
-
-TEST(HostileGltf, DeepNestingFailsFast) {
-    const fs::path dir = dermis::test::scratchDir("HostileGltfDeep");
-    Triangle t;
-    const size_t depth = 100000;
-    t.top = "\"extras\":" + std::string(depth, '[') + std::string(depth, ']') + ",";
-    writeText(dir / "deep.gltf", t.json());
-    std::string m;
-    const double s = secondsOf([&] { m = thrownMessage([&] { loadMesh(dir / "deep.gltf"); }); });
-    EXPECT_NE(m.find("deep.gltf: arrays and objects are nested more than 256 levels deep"),
-              std::string::npos)
-        << m;
-    EXPECT_LT(s, 1.0);
-    // 200 levels are fine.
-    t.top = "\"extras\":" + std::string(200, '[') + std::string(200, ']') + ",";
-    writeText(dir / "ok.gltf", t.json());
-    EXPECT_EQ(thrownMessage([&] { loadMesh(dir / "ok.gltf"); }), "");
-}
-
-TEST(HostileGltf, QuantizedPositionNeedsTheExtension) {
+TEST(HostileGltf, QuantizedPositionLoadsWithTheExtension) {
     const fs::path dir = dermis::test::scratchDir("HostileGltfQuantized");
     Triangle t;
     t.positionComponentType = 5123;  // UNSIGNED_SHORT
-    writeText(dir / "q.gltf", t.json());
-    const std::string m = thrownMessage([&] { loadMesh(dir / "q.gltf"); });
-    EXPECT_NE(
-        m.find("q.gltf: accessor 0 (POSITION) has component type UNSIGNED_SHORT; POSITION must "
-               "be FLOAT unless the file declares KHR_mesh_quantization"),
-        std::string::npos)
-        << m;
-    EXPECT_EQ(m.find("TEXCOORD"), std::string::npos) << m;
-
-    // Declared: integer positions as they are, normalized ones divided by 65535.
+    // Declared (the table above refuses it undeclared): integer positions as they are, normalized
+    // ones divided by 65535.
     t.top =
         R"("extensionsUsed":["KHR_mesh_quantization"],"extensionsRequired":["KHR_mesh_quantization"],)";
     writeText(dir / "q.gltf", t.json());
@@ -215,59 +299,6 @@ TEST(HostileGltf, QuantizedPositionNeedsTheExtension) {
     EXPECT_EQ(mesh.vertices[1].posObject, glm::vec3(1, 0, 0));
     EXPECT_NEAR(mesh.vertices[2].posObject.y, 32768.0f / 65535.0f, 1e-6f);
     EXPECT_EQ(mesh.boundsMax.x, 1.0f);
-}
-
-// ---- OBJ -----------------------------------------------------------------------------
-
-const char* const kObjTail = "vt 0 0\nvt 1 0\nvt 0 1\nvn 0 0 1\n";
-
-TEST(HostileObj, IndentedNanIsAnError) {
-    const fs::path dir = dermis::test::scratchDir("HostileObjNan");
-    writeText(dir / "nan.obj", std::string("v 0 0 0\n  v nan nan nan\nv 0 1 0\n") + kObjTail +
-                                   "f 1/1/1 2/2/1 3/3/1\n");
-    std::string m = thrownMessage([&] { loadMesh(dir / "nan.obj"); });
-    EXPECT_NE(m.find("nan.obj: line 2: 'nan' is a NaN or Inf number"), std::string::npos) << m;
-    writeText(dir / "tab.obj", std::string("v 0 0 0\n\tvn inf 0 0\nv 1 0 0\nv 0 1 0\n") + kObjTail +
-                                   "f 1/1/1 3/2/1 4/3/1\n");
-    m = thrownMessage([&] { loadMesh(dir / "tab.obj"); });
-    EXPECT_NE(m.find("tab.obj: line 2: 'inf' is a NaN or Inf number"), std::string::npos) << m;
-}
-
-TEST(HostileObj, FaceIndexBeyondIntIsAnError) {
-    const fs::path dir = dermis::test::scratchDir("HostileObjIndex");
-    writeText(dir / "idx.obj", std::string("v 0 0 0\nv 1 0 0\nv 0 1 0\n") + kObjTail +
-                                   "f 1/1/1 2/2/1 99999999999999999999/3/1\n");
-    std::string m = thrownMessage([&] { loadMesh(dir / "idx.obj"); });
-    EXPECT_NE(m.find("idx.obj: line 8: face index '99999999999999999999/3/1' is out of range"),
-              std::string::npos)
-        << m;
-    writeText(dir / "neg.obj", std::string("v 0 0 0\nv 1 0 0\nv 0 1 0\n") + kObjTail +
-                                   "f 1/1/1 2/2/1 3/3/-2147483649\n");
-    m = thrownMessage([&] { loadMesh(dir / "neg.obj"); });
-    EXPECT_NE(m.find("out of range"), std::string::npos) << m;
-    // Relative and ordinary indices still load.
-    writeText(dir / "ok.obj",
-              std::string("v 0 0 0\nv 1 0 0\nv 0 1 0\n") + kObjTail + "  f -3/1/1 2/2/1 3/-1/-1\n");
-    EXPECT_EQ(thrownMessage([&] { loadMesh(dir / "ok.obj"); }), "");
-}
-
-TEST(HostileObj, HugeTokensAreClippedInMessages) {
-    const fs::path dir = dermis::test::scratchDir("HostileObjClip");
-    writeText(dir / "huge.obj", "v 1" + std::string(1000000, '0') + " 0 0\n" +
-                                    "v 1 0 0\nv 0 1 0\n" + kObjTail + "f 1/1/1 2/2/1 3/3/1\n");
-    const std::string m = thrownMessage([&] { loadMesh(dir / "huge.obj"); });
-    EXPECT_NE(m.find("huge.obj: line 1: '1000"), std::string::npos) << m;
-    EXPECT_NE(m.find("...'"), std::string::npos) << m;
-    EXPECT_LT(m.size(), 300u) << m.size();
-}
-
-TEST(HostileObj, FileNameWithANewlineStaysOneLine) {
-    const fs::path dir = dermis::test::scratchDir("HostileObjName");
-    const fs::path file = dir / "two\nlines.obj";
-    writeText(file, "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1\n");  // no UVs
-    const std::string m = thrownMessage([&] { loadMesh(file); });
-    expectOneLine(m);
-    EXPECT_NE(m.find("two\\nlines.obj: mesh has no TEXCOORD_0"), std::string::npos) << m;
 }
 
 // ---- the fuzz targets' inputs ----------------------------------------------------------

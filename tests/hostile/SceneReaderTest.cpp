@@ -1,21 +1,22 @@
-// Hostile scene input (parseSceneText, loadScene, --set): nesting, numbers that overflow
-// a double, files that are not regular or too large, assets that are no file, and profiles
-// that cannot be renormalised. Each is one line that names the file (or --set) and the
-// key, and fails fast. Then the scene fuzz target's inputs: each parses or ends in a
-// dermis::Error (as in tests/fuzz/FuzzScene.cpp, leading "//set key=value" lines are also
-// --set overrides), and --set refuses values that are not UTF-8.
+// Hostile scene input (parseSceneText, loadScene, --set), one table: nesting, numbers that
+// overflow a double, files that are not regular or too large, assets that are no file, and
+// profiles that cannot be renormalised. Each must end in a dermis::Error whose message is
+// one line that names the file (or --set) and the key, within its time. Then the scene fuzz
+// target's inputs: each parses or ends in a dermis::Error (as in tests/fuzz/FuzzScene.cpp,
+// leading "//set key=value" lines are also --set overrides), and --set refuses values that
+// are not UTF-8.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "dermis/base/Error.h"
 #include "dermis/base/FileIo.h"
 #include "dermis/scene/SceneLoader.h"
+#include "fuzz/FuzzSupport.h"
 #include "hostile/HostileSupport.h"
 #include "support/TestSupport.h"
 #include "unit/scene/SceneTestSupport.h"
@@ -25,6 +26,7 @@ namespace fs = std::filesystem;
 
 using dermis::test::errorOf;
 using dermis::test::parseError;
+using dermis::test::hostile::expectOneLine;
 using dermis::test::hostile::secondsOf;
 
 namespace {
@@ -33,129 +35,156 @@ std::string nested(size_t depth) {
     return std::string(depth, '[') + std::string(depth, ']');
 }
 
-}  // namespace
+// One hostile input: `message` runs it and returns its Error's message ("(no error)" if it
+// parsed); `expected` is a substring of that message, or all of it with `exact`.
+struct SceneRefusal {
+    const char* name;  // the test's name
+    std::function<std::string()> message;
+    const char* expected;
+    const char* alsoExpected = "";
+    bool exact = false;
+    double maxSeconds = 1.0;
+    size_t maxChars = 400;
+};
 
-TEST(SceneHostile, DeepNestingFailsBeforeTheTreeIsBuilt) {
-    // 100,000 levels took 25 s and gigabytes (the duplicate-key finder keeps a path per
-    // level) and ended in std::bad_alloc.
-    const std::string text = "{\"extras\": " + nested(100000) + "}";
-    std::string msg;
-    const double s = secondsOf([&] { msg = errorOf([&] { parseSceneText(text, "deep.json"); }); });
-    EXPECT_EQ(msg, "deep.json: arrays and objects are nested more than 256 levels deep");
-    EXPECT_LT(s, 1.0);
-    // 256 levels are fine for the parser (the key is then unknown, which is another error).
-    msg = errorOf([&] { parseSceneText("{\"extras\": " + nested(255) + "}", "ok.json"); });
+class SceneReader : public ::testing::TestWithParam<SceneRefusal> {};
+
+TEST_P(SceneReader, RefusesInOneLineNamingTheKey) {
+    const SceneRefusal& r = GetParam();
+    std::string m;
+    const double s = secondsOf([&] { m = r.message(); });
+    expectOneLine(m);
+    if (r.exact)
+        EXPECT_EQ(m, r.expected);
+    else
+        EXPECT_NE(m.find(r.expected), std::string::npos) << m.substr(0, 300);
+    EXPECT_NE(m.find(r.alsoExpected), std::string::npos) << m.substr(0, 300);
+    EXPECT_LT(s, r.maxSeconds);
+    EXPECT_LT(m.size(), r.maxChars);
+}
+
+// A scene in its own folder whose one key names `asset`, made by `make` (a symlink to a
+// device, a folder) beside it.
+std::string assetError(const std::string& caseName, const std::string& document,
+                       const std::function<void(const fs::path&)>& make) {
+    const fs::path dir = dermis::test::scratchDir("SceneReader." + caseName);
+    make(dir);
+    std::ofstream(dir / "scene.json") << document;
+    return errorOf([&] { loadScene(dir / "scene.json"); });
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Hostile, SceneReader,
+    ::testing::Values(
+        // 100,000 levels took 25 s and gigabytes (the duplicate-key finder keeps a path per
+        // level) and ended in std::bad_alloc.
+        SceneRefusal{"DeepNesting",
+                     [] {
+                         return errorOf([] {
+                             parseSceneText("{\"extras\": " + nested(100000) + "}", "deep.json");
+                         });
+                     },
+                     "deep.json: arrays and objects are nested more than 256 levels deep", "",
+                     true},
+        SceneRefusal{"DeepSetValue",
+                     [] { return parseError("{}", {"materials.skin.albedo=" + nested(60000)}); },
+                     "--set: 'materials.skin.albedo=[[[[", "nested more than 256 levels deep",
+                     false, 1.0, 300},
+        SceneRefusal{"SetNumberThatOverflowsADouble",
+                     [] { return parseError("{}", {"units_mm=1e999"}); },
+                     "--set: 'units_mm=1e999': units_mm: number '1e999' is out of range (it "
+                     "overflows a double, |x| > 1.79769e+308)",
+                     "", true},
+        SceneRefusal{"SetArrayElementThatOverflowsADouble",
+                     [] { return parseError("{}", {"camera.eye=[0,-1e400,1]"}); },
+                     "camera.eye: number '-1e400' is out of range"},
+        // Not a number at all: still a string, reported by the key's type check.
+        SceneRefusal{"SetNumberWithATrailingLetter",
+                     [] { return parseError("{}", {"units_mm=1e999x"}); },
+                     "units_mm: expected a number, got string"},
+        // A megabyte-long number: the parser's message is clipped.
+        SceneRefusal{"HugeNumber",
+                     [] {
+                         return errorOf([] {
+                             parseSceneText("{\"units_mm\": 1" + std::string(1000000, '0') + "}",
+                                            "big.json");
+                         });
+                     },
+                     "big.json: not valid JSON: number overflow"},
+        SceneRefusal{"SceneFileThatIsADevice",
+                     [] { return errorOf([] { loadScene("/dev/zero"); }); },
+                     "/dev/zero: is not a regular file (a device, FIFO or socket)", "", true},
+        SceneRefusal{"SceneFileTooLarge",
+                     [] {
+                         const fs::path big =
+                             dermis::test::scratchDir("SceneReader.TooLarge") / "big.json";
+                         std::ofstream(big) << "{}";
+                         fs::resize_file(big, base::kMaxDocumentFileBytes + 1);  // sparse
+                         return errorOf([&] { loadScene(big); });
+                     },
+                     "big.json: file is too large (268435457 bytes; the limit is 256 MiB)"},
+        // An asset name that exists but is no file is named as what it is, not as missing.
+        SceneRefusal{"AssetThatIsADevice",
+                     [] {
+                         return assetError("Device", R"({"objects": [{"mesh": "zero.glb"}]})",
+                                           [](const fs::path& d) {
+                                               fs::create_symlink("/dev/zero", d / "zero.glb");
+                                           });
+                     },
+                     "objects[0].mesh: '", "zero.glb' is a device, not a regular file"},
+        SceneRefusal{"AssetThatIsAFolder",
+                     [] {
+                         return assetError(
+                             "Folder", R"({"materials": {"skin": {"albedo": "folder.png"}}})",
+                             [](const fs::path& d) { fs::create_directory(d / "folder.png"); });
+                     },
+                     "materials.skin.albedo: '", "folder.png' is a directory, not a regular file"},
+        SceneRefusal{
+            "ProfileChannelWithOnlyZeroWeights",
+            [] {
+                return parseError(
+                    R"({"materials": {"skin": {"profile": {"gaussians": [{"variance_mm2": 0.1, "weights": [1, 0, 1]}]}}}})");
+            },
+            "head.json: materials.skin.profile.gaussians: every green weight is 0; each channel "
+            "is renormalised to sum 1, so it needs a weight > 0 in some term",
+            "", true},
+        // Through --set, the override is named.
+        SceneRefusal{
+            "SetProfileChannelWithOnlyZeroWeights",
+            [] {
+                return parseError(
+                    "{}",
+                    {R"(materials.skin.profile={"gaussians":[{"variance_mm2":0.1,"weights":[0,1,1]}]})"});
+            },
+            "every red weight is 0", "(from --set"}),
+    [](const auto& param) { return std::string(param.param.name); });
+
+// The refusals' valid neighbours are not refused for the same reason.
+TEST(SceneReaderNeighbours, AreNotRefusedForTheSameReason) {
+    // 255 levels are fine for the parser (the key is then unknown, which is another error).
+    const std::string msg =
+        errorOf([&] { parseSceneText("{\"extras\": " + nested(255) + "}", "ok.json"); });
     EXPECT_EQ(msg.find("nested"), std::string::npos) << msg;
-}
-
-TEST(SceneHostile, DeepSetValueFails) {
-    const std::string value = nested(60000);
-    const std::string msg = parseError("{}", {"materials.skin.albedo=" + value});
-    EXPECT_NE(msg.find("--set: 'materials.skin.albedo=[[[["), std::string::npos)
-        << msg.substr(0, 200);
-    EXPECT_NE(msg.find("nested more than 256 levels deep"), std::string::npos)
-        << msg.substr(0, 200);
-    EXPECT_LT(msg.size(), 300u);
-}
-
-TEST(SceneHostile, SetNumberThatOverflowsADoubleIsOutOfRange) {
-    std::string msg = parseError("{}", {"units_mm=1e999"});
-    EXPECT_EQ(msg,
-              "--set: 'units_mm=1e999': units_mm: number '1e999' is out of range (it overflows a "
-              "double, |x| > 1.79769e+308)");
-    msg = parseError("{}", {"camera.eye=[0,-1e400,1]"});
-    EXPECT_NE(msg.find("camera.eye: number '-1e400' is out of range"), std::string::npos) << msg;
-    // Not a number at all: still a string, reported by the key's type check.
-    msg = parseError("{}", {"units_mm=1e999x"});
-    EXPECT_NE(msg.find("units_mm: expected a number, got string"), std::string::npos) << msg;
-}
-
-TEST(SceneHostile, ParserMessagesAreClipped) {
-    const std::string text = "{\"units_mm\": 1" + std::string(1000000, '0') + "}";
-    const std::string msg = errorOf([&] { parseSceneText(text, "big.json"); });
-    EXPECT_EQ(msg.rfind("big.json: not valid JSON: number overflow", 0), 0u) << msg.substr(0, 200);
-    EXPECT_LT(msg.size(), 400u);
-}
-
-TEST(SceneHostile, SceneFileMustBeARegularFileOfBoundedSize) {
-    std::string msg;
-    const double s = secondsOf([&] { msg = errorOf([] { loadScene("/dev/zero"); }); });
-    EXPECT_EQ(msg, "/dev/zero: is not a regular file (a device, FIFO or socket)");
-    EXPECT_LT(s, 1.0);
-    const auto dir = dermis::test::scratchDir("SceneHostile.Size");
-    const auto big = dir / "big.json";
-    std::ofstream(big) << "{}";
-    std::filesystem::resize_file(big, base::kMaxDocumentFileBytes + 1);  // sparse
-    msg = errorOf([&] { loadScene(big); });
-    EXPECT_EQ(msg, big.string() + ": file is too large (268435457 bytes; the limit is 256 MiB)");
-}
-
-// An asset name that exists but is no file (a symlink to a device, a folder) is named as
-// what it is, not reported as missing.
-TEST(SceneHostile, AssetThatIsNoFileIsNamedAsSuch) {
-    const auto dir = dermis::test::scratchDir("SceneHostile.NoFile");
-    std::filesystem::create_symlink("/dev/zero", dir / "zero.glb");
-    std::filesystem::create_directory(dir / "folder.png");
-    std::ofstream(dir / "scene.json") << R"({"objects": [{"mesh": "zero.glb"}]})";
-    std::string msg = errorOf([&] { loadScene(dir / "scene.json"); });
-    EXPECT_NE(msg.find("objects[0].mesh: '" + (dir / "zero.glb").string() +
-                       "' is a device, not a regular file"),
-              std::string::npos)
-        << msg;
-    std::ofstream(dir / "scene.json") << R"({"materials": {"skin": {"albedo": "folder.png"}}})";
-    msg = errorOf([&] { loadScene(dir / "scene.json"); });
-    EXPECT_NE(msg.find("' is a directory, not a regular file"), std::string::npos) << msg;
-}
-
-TEST(SceneHostile, ProfileChannelWithOnlyZeroWeightsIsRefused) {
-    const std::string msg = parseError(
-        R"({"materials": {"skin": {"profile": {"gaussians": [{"variance_mm2": 0.1, "weights": [1, 0, 1]}]}}}})");
-    EXPECT_EQ(
-        msg,
-        "head.json: materials.skin.profile.gaussians: every green weight is 0; each channel is "
-        "renormalised to sum 1, so it needs a weight > 0 in some term");
-    // Zero in one term only is fine.
+    // A zero weight in one term only is fine.
     EXPECT_EQ(parseError(R"({"materials": {"skin": {"profile": {"gaussians": [
                 {"variance_mm2": 0.1, "weights": [1, 0, 1]}, {"variance_mm2": 1, "weights": [0, 1, 0]}]}}}})"),
               "(no error)");
-    // Through --set, the override is named.
-    const std::string set = parseError(
-        "{}", {R"(materials.skin.profile={"gaussians":[{"variance_mm2":0.1,"weights":[0,1,1]}]})"});
-    EXPECT_NE(set.find("every red weight is 0"), std::string::npos) << set;
-    EXPECT_NE(set.find("(from --set"), std::string::npos) << set;
 }
+
+}  // namespace
 
 // ---- the scene fuzz target's inputs ----------------------------------------------------
 
 TEST(FuzzRegression, SceneInputsParseOrThrowError) {
-    const fs::path fuzzDir = fs::path(DERMIS_SOURCE_DIR) / "tests" / "fuzz";
-    std::vector<fs::path> inputs;
-    for (const char* folder : {"corpus", "regressions"}) {
-        const fs::path dir = fuzzDir / folder / "scene";
-        if (!fs::is_directory(dir)) continue;
-        for (const auto& e : fs::directory_iterator(dir))
-            if (e.is_regular_file()) inputs.push_back(e.path());
-    }
-    std::sort(inputs.begin(), inputs.end());
+    const std::vector<fs::path> inputs = dermis::test::hostile::inputsOf("scene");
     ASSERT_FALSE(inputs.empty());
     // Asset names resolve against an empty folder, as in the fuzz target.
     const fs::path dir = fs::temp_directory_path() / "dermis-fuzz-regression-scene";
     fs::create_directories(dir);
     for (const fs::path& input : inputs) {
         SCOPED_TRACE(input.string());
-        std::ifstream in(input, std::ios::binary);
-        std::stringstream ss;
-        ss << in.rdbuf();
-        const std::string text = ss.str();
-        std::vector<std::string> overrides;
-        size_t pos = 0;
-        while (text.compare(pos, 6, "//set ") == 0 && overrides.size() < 16) {
-            const size_t end = text.find('\n', pos);
-            const size_t stop = end == std::string::npos ? text.size() : end;
-            overrides.push_back(text.substr(pos + 6, stop - pos - 6));
-            if (end == std::string::npos) break;
-            pos = end + 1;
-        }
+        const std::string text = dermis::test::hostile::readFile(input);
+        const std::vector<std::string> overrides = fuzz::sceneOverrides(text);
         try {
             const Scene scene = parseSceneText(text, dir / "scene.json", overrides);
             (void)sceneToJson(scene).dump();
