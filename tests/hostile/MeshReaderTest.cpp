@@ -116,6 +116,7 @@ struct MeshInput {
     const char* alsoExpected = "";  // and another
     double maxSeconds = 1.0;        // Refusals: how long the refusal may take
     const char* notExpected = nullptr;  // Refusals: a word the message must not hold
+    size_t maxChars = 400;              // Refusals: the message's length at most
 };
 
 class MeshInputTest : public ::testing::TestWithParam<MeshInput> {
@@ -154,7 +155,7 @@ TEST_P(MeshRefusal, IsOneLineNamingTheFileAndTheProblem) {
         EXPECT_EQ(m.find(in.notExpected), std::string::npos) << m;
     }
     EXPECT_LT(s, in.maxSeconds);
-    EXPECT_LT(m.size(), 400u) << m.size();
+    EXPECT_LT(m.size(), in.maxChars) << m.size();
 }
 
 TEST_P(MeshAccepted, Loads) {
@@ -244,7 +245,7 @@ INSTANTIATE_TEST_SUITE_P(
                       return "v 1" + std::string(1000000, '0') + " 0 0\n" + "v 1 0 0\nv 0 1 0\n" +
                              kObjTail + "f 1/1/1 2/2/1 3/3/1\n";
                   },
-                  "line 1: '1000", "...'"},
+                  "line 1: '1000", "...'", 1.0, nullptr, 300},
         MeshInput{"ObjFileNameWithANewline", "two\nlines.obj",
                   [] { return std::string(kObjTriangle) + "vn 0 0 1\nf 1//1 2//1 3//1\n"; },
                   "mesh has no TEXCOORD_0"}),

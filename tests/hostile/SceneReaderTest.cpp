@@ -105,10 +105,12 @@ INSTANTIATE_TEST_SUITE_P(
         // A megabyte-long number: the parser's message is clipped.
         SceneRefusal{"HugeNumber",
                      [] {
-                         return errorOf([] {
+                         const std::string m = errorOf([] {
                              parseSceneText("{\"units_mm\": 1" + std::string(1000000, '0') + "}",
                                             "big.json");
                          });
+                         EXPECT_EQ(m.rfind("big.json: not valid JSON", 0), 0u) << m.substr(0, 200);
+                         return m;
                      },
                      "big.json: not valid JSON: number overflow"},
         SceneRefusal{"SceneFileThatIsADevice",
@@ -120,7 +122,9 @@ INSTANTIATE_TEST_SUITE_P(
                              dermis::test::scratchDir("SceneReader.TooLarge") / "big.json";
                          std::ofstream(big) << "{}";
                          fs::resize_file(big, base::kMaxDocumentFileBytes + 1);  // sparse
-                         return errorOf([&] { loadScene(big); });
+                         const std::string m = errorOf([&] { loadScene(big); });
+                         EXPECT_EQ(m.rfind(big.string() + ": ", 0), 0u) << m;  // the whole path
+                         return m;
                      },
                      "big.json: file is too large (268435457 bytes; the limit is 256 MiB)"},
         // An asset name that exists but is no file is named as what it is, not as missing.
