@@ -58,6 +58,9 @@ dermis_library(io core/io)
 target_link_libraries(dermis_io PUBLIC dermis_asset dermis_base
     PRIVATE tinygltf tinyobjloader::tinyobjloader tinyexr::tinyexr PkgConfig::STB)
 
+dermis_library(metrics core/metrics)
+target_link_libraries(dermis_metrics PUBLIC dermis_asset dermis_base)
+
 dermis_library(scene core/scene)
 target_link_libraries(dermis_scene PUBLIC dermis_io dermis_asset dermis_physics dermis_base
                       dermis_shader_limits nlohmann_json::nlohmann_json)
@@ -128,7 +131,7 @@ add_executable(dermis ${app_sources})
 target_include_directories(dermis PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/app"
                            "${CMAKE_CURRENT_BINARY_DIR}/generated")
 target_compile_definitions(dermis PRIVATE DERMIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(dermis PRIVATE dermis_tools dermis_core dermis_platform CLI11::CLI11
+target_link_libraries(dermis PRIVATE dermis_tools dermis_metrics dermis_core dermis_platform CLI11::CLI11
                       dermis_warnings)
 if(DERMIS_BUILD_VIEWER)
     target_link_libraries(dermis PRIVATE dermis_imgui_backends)

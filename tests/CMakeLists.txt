@@ -46,6 +46,8 @@ dermis_test_suite(unit/physics unit dermis_physics)
 # MikkTSpace and the rig are checked on meshes the glTF reader loads (dermis_io).
 dermis_test_suite(unit/asset unit dermis_asset dermis_io)
 dermis_test_suite(unit/io unit dermis_io)
+# Image metrics (FLIP, SSIM, relMSE) on images made in the test.
+dermis_test_suite(unit/metrics unit dermis_metrics)
 dermis_test_suite(unit/scene unit dermis_scene)
 # The renderer's CPU side (the frame plan): pure functions, no GL context.
 dermis_test_suite(unit/render unit dermis_render)

@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
     app::registerBakeCommand(root, action);
     app::registerViewCommand(root, action);
     app::registerGalleryCommand(root, action);
+    app::registerCompareCommand(root, action);
     try {
         root.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

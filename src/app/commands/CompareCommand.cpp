@@ -1,0 +1,224 @@
+// dermis compare: how far a test image is from a reference (docs/compare.md): FLIP (LDR for
+// PNGs, HDR for EXRs), relMSE, relative L2, MSE/PSNR and SSIM, as text or --json, with an
+// optional heat map of the FLIP error and a mask of the pixels that count.
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <string>
+
+#include "Commands.h"
+#include "OutputFile.h"
+#include "dermis/base/Error.h"
+#include "dermis/base/FileIo.h"
+#include "dermis/io/image/ImageFile.h"
+#include "dermis/metrics/Flip.h"
+#include "dermis/metrics/ImageMetrics.h"
+#include "dermis/physics/Srgb.h"
+
+namespace dermis::app {
+
+namespace {
+
+struct CompareOptions {
+    std::string reference, test, heatmap, mask;
+    bool json = false;
+    double pixelsPerDegree = 0.0;  // 0: the papers' monitor (67.02)
+};
+
+enum class Kind { Ldr, Hdr };
+
+Kind kindOf(const std::string& path) {
+    const std::string ext = base::lowerExtension(path);
+    if (ext == ".png") return Kind::Ldr;
+    if (ext == ".exr") return Kind::Hdr;
+    throw Error("{}: compare reads .png (LDR-FLIP) or .exr (HDR-FLIP) images, not '{}'", path, ext);
+}
+
+// A PNG's values as stored, in [0, 1] (3 channels), and decoded to linear.
+struct LdrImage {
+    ImageF encoded, linear;
+};
+
+LdrImage loadLdr(const std::string& path) {
+    const Image8 im = io::loadImage8(path, 3);
+    LdrImage out{{im.width, im.height, 3, std::vector<float>(im.pixels.size())}, {}};
+    out.linear = out.encoded;
+    for (size_t i = 0; i < im.pixels.size(); ++i) {
+        out.encoded.pixels[i] = float(im.pixels[i]) / 255.0f;
+        out.linear.pixels[i] = physics::srgbToLinear(out.encoded.pixels[i]);
+    }
+    return out;
+}
+
+ImageF loadHdr(const std::string& path) {
+    ImageF im = io::loadImageF(path);
+    if (im.channels < 3)
+        throw Error("{}: has {} channel{}; compare needs RGB", path, im.channels,
+                    im.channels == 1 ? "" : "s");
+    return im;
+}
+
+metrics::Mask loadMask(const std::string& path, int width, int height) {
+    const Image8 m = io::loadImage8(path, 1);
+    if (m.width != width || m.height != height)
+        throw Error("{}: the mask is {}x{}, the images {}x{}", path, m.width, m.height, width,
+                    height);
+    metrics::Mask mask(m.pixels.size());
+    size_t in = 0;
+    for (size_t i = 0; i < mask.size(); ++i) in += (mask[i] = m.pixels[i] > 127 ? 1 : 0);
+    if (in == 0) throw Error("{}: the mask selects no pixel (none is brighter than 127)", path);
+    return mask;
+}
+
+// The FLIP error as a heat map: black (0) through red and yellow to white (1), piecewise
+// linear in the error.
+Image8 heatmap(const metrics::FlipMap& m) {
+    struct Stop {
+        float at, r, g, b;
+    };
+    static constexpr Stop kStops[] = {{0.0f, 0, 0, 0},
+                                      {0.25f, 90, 0, 70},
+                                      {0.5f, 200, 20, 30},
+                                      {0.75f, 250, 160, 0},
+                                      {1.0f, 255, 255, 255}};
+    Image8 out{m.width, m.height, 3, std::vector<uint8_t>(m.error.size() * 3)};
+    for (size_t i = 0; i < m.error.size(); ++i) {
+        const float e = std::clamp(m.error[i], 0.0f, 1.0f);
+        size_t k = 0;
+        while (k + 2 < std::size(kStops) && e > kStops[k + 1].at) ++k;
+        const Stop& a = kStops[k];
+        const Stop& b = kStops[k + 1];
+        const float t = (e - a.at) / (b.at - a.at);
+        out.pixels[i * 3 + 0] = uint8_t(std::lround(a.r + t * (b.r - a.r)));
+        out.pixels[i * 3 + 1] = uint8_t(std::lround(a.g + t * (b.g - a.g)));
+        out.pixels[i * 3 + 2] = uint8_t(std::lround(a.b + t * (b.b - a.b)));
+    }
+    return out;
+}
+
+double maskedMean(const metrics::FlipMap& m, const metrics::Mask& mask) {
+    if (mask.empty()) return m.mean;
+    double s = 0.0;
+    size_t n = 0;
+    for (size_t i = 0; i < m.error.size(); ++i)
+        if (mask[i]) {
+            s += m.error[i];
+            ++n;
+        }
+    return s / double(n);
+}
+
+int runCompare(const CompareOptions& o) {
+    const Kind kind = kindOf(o.reference);
+    if (kindOf(o.test) != kind)
+        throw Error("{} and {}: compare needs two PNGs or two EXRs, not one of each", o.reference,
+                    o.test);
+    if (!o.heatmap.empty()) {
+        if (base::lowerExtension(o.heatmap) != ".png")
+            throw Error("--heatmap {}: the heat map is written as .png", o.heatmap);
+        checkOutputFolder(o.heatmap, "--heatmap ");
+    }
+    metrics::Viewing viewing;
+    if (o.pixelsPerDegree > 0.0)
+        viewing.monitorWidthPixels =
+            o.pixelsPerDegree /
+            (viewing.monitorDistanceM / viewing.monitorWidthM * std::numbers::pi / 180.0);
+
+    nlohmann::ordered_json j;
+    metrics::FlipMap flip;
+    metrics::Mask mask;
+    if (kind == Kind::Ldr) {
+        const LdrImage r = loadLdr(o.reference), t = loadLdr(o.test);
+        if (r.linear.width != t.linear.width || r.linear.height != t.linear.height)
+            throw Error("{} is {}x{} but {} is {}x{}: compare needs images of one size",
+                        o.reference, r.linear.width, r.linear.height, o.test, t.linear.width,
+                        t.linear.height);
+        if (!o.mask.empty()) mask = loadMask(o.mask, r.linear.width, r.linear.height);
+        flip = metrics::ldrFlip(r.linear, t.linear, viewing);
+        j["flip"] = maskedMean(flip, mask);
+        j["rel_mse"] = metrics::relativeMse(r.linear, t.linear, 0.01, mask);
+        j["rel_l2"] = metrics::relativeL2(r.linear, t.linear, mask);
+        j["mse"] = metrics::meanSquaredError(r.encoded, t.encoded, mask);
+        const double psnr = metrics::psnrDb(r.encoded, t.encoded, 1.0, mask);
+        j["psnr"] = std::isfinite(psnr) ? nlohmann::ordered_json(psnr) : nullptr;
+        j["ssim"] = metrics::ssim(r.encoded, t.encoded, 1.0, mask);
+        j["width"] = r.linear.width;
+        j["height"] = r.linear.height;
+        j["hdr"] = false;
+    } else {
+        const ImageF r = loadHdr(o.reference), t = loadHdr(o.test);
+        if (r.width != t.width || r.height != t.height)
+            throw Error("{} is {}x{} but {} is {}x{}: compare needs images of one size",
+                        o.reference, r.width, r.height, o.test, t.width, t.height);
+        if (!o.mask.empty()) mask = loadMask(o.mask, r.width, r.height);
+        const metrics::HdrFlipMap h = metrics::hdrFlip(r, t, viewing);
+        flip = h;
+        double peak = 0.0;
+        for (size_t i = 0; i < size_t(r.width) * size_t(r.height); ++i)
+            for (int c = 0; c < 3; ++c)
+                peak = std::max(peak, double(r.pixels[i * size_t(r.channels) + size_t(c)]));
+        j["flip"] = maskedMean(flip, mask);
+        j["rel_mse"] = metrics::relativeMse(r, t, 0.01, mask);
+        j["rel_l2"] = metrics::relativeL2(r, t, mask);
+        j["mse"] = metrics::meanSquaredError(r, t, mask);
+        const double psnr = metrics::psnrDb(r, t, peak > 0.0 ? peak : 1.0, mask);
+        j["psnr"] = std::isfinite(psnr) ? nlohmann::ordered_json(psnr) : nullptr;
+        j["ssim"] = metrics::ssim(r, t, peak > 0.0 ? peak : 1.0, mask);
+        j["width"] = r.width;
+        j["height"] = r.height;
+        j["hdr"] = true;
+        j["start_exposure"] = h.startExposure;
+        j["stop_exposure"] = h.stopExposure;
+        j["exposures"] = h.exposures;
+    }
+    j["pixels_per_degree"] = viewing.pixelsPerDegree();
+    if (!o.heatmap.empty()) io::writePng(o.heatmap, heatmap(flip));
+
+    if (o.json) {
+        std::printf("%s\n", j.dump(2).c_str());
+    } else {
+        const bool hdr = j["hdr"].get<bool>();
+        std::printf("%s vs %s (%dx%d, %s)\n", o.test.c_str(), o.reference.c_str(),
+                    j["width"].get<int>(), j["height"].get<int>(), hdr ? "HDR" : "LDR");
+        std::printf("  %s-FLIP   %.6f\n", hdr ? "HDR" : "LDR", j["flip"].get<double>());
+        std::printf("  relMSE     %.6g\n", j["rel_mse"].get<double>());
+        std::printf("  rel. L2    %.6g\n", j["rel_l2"].get<double>());
+        std::printf("  PSNR       %s\n",
+                    j["psnr"].is_null()
+                        ? "inf (identical)"
+                        : fmt::format("{:.2f} dB", j["psnr"].get<double>()).c_str());
+        std::printf("  SSIM       %.6f\n", j["ssim"].get<double>());
+        if (!o.heatmap.empty()) std::printf("  heat map   %s\n", o.heatmap.c_str());
+    }
+    return 0;
+}
+
+}  // namespace
+
+void registerCompareCommand(CLI::App& root, CommandAction& action) {
+    auto opts = std::make_shared<CompareOptions>();
+    CLI::App* cmd = root.add_subcommand(
+        "compare",
+        "How far TEST is from REFERENCE: FLIP (Andersson et al. 2020; HDR-FLIP for EXRs,\n"
+        "2021), relMSE, relative L2, PSNR and SSIM (Wang et al. 2004). Two PNGs or two EXRs\n"
+        "of one size. Identical images give FLIP 0, relMSE 0, SSIM 1. See docs/compare.md.");
+    cmd->add_option("reference", opts->reference, "Reference image (.png or .exr)")->required();
+    cmd->add_option("test", opts->test, "Test image, the same size and format")->required();
+    cmd->add_flag("--json", opts->json,
+                  "Print {flip, rel_mse, rel_l2, mse, psnr (null when identical), ssim, width,\n"
+                  "height, hdr, [start_exposure, stop_exposure, exposures], pixels_per_degree}");
+    cmd->add_option("--heatmap", opts->heatmap, "Write the per-pixel FLIP error as OUT.png");
+    cmd->add_option("--mask", opts->mask,
+                    "Only the pixels brighter than 127 in this PNG (the images' size) count");
+    cmd->add_option("--ppd", opts->pixelsPerDegree,
+                    "Pixels per degree of visual angle (default 67.02: a 0.7 m wide 3840-pixel\n"
+                    "monitor at 0.7 m)")
+        ->check(CLI::Range(1.0, 1000.0));
+    cmd->callback([&action, opts] { action = [opts] { return runCompare(*opts); }; });
+}
+
+}  // namespace dermis::app
