@@ -13,16 +13,21 @@
 #include <limits>
 #include <memory>
 #include <mutex>
-#include <numbers>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "dermis/base/Error.h"
+#include "dermis/physics/Sampling.h"
 
 namespace dermis::bake {
 
 namespace {
+
+using physics::basisAround;
+using physics::cosineHemisphere;
+using physics::mixSeed;
+using physics::Pcg32;
 
 constexpr uint32_t kNoTriangle = std::numeric_limits<uint32_t>::max();
 // Texels handed to a worker at a time: big enough that the atomic is cold, small enough
@@ -31,74 +36,6 @@ constexpr size_t kChunkTexels = 256;
 // Rays per Embree packet. 16 = one AVX-512 register per field (Embree splits it on AVX2);
 // measured 1.9× faster than rtcOccluded1 on the head, with the identical result.
 constexpr int kPacket = 16;
-
-// ---- random numbers ------------------------------------------------------------
-
-// PCG32 (O'Neill 2014, pcg_basic.c): one independent stream per texel, selected by `inc`.
-class Pcg32 {
-public:
-    Pcg32(uint64_t initState, uint64_t stream) : mInc((stream << 1u) | 1u) {
-        next();
-        mState += initState;
-        next();
-    }
-    uint32_t next() {
-        const uint64_t old = mState;
-        mState = old * 6364136223846793005ULL + mInc;
-        const uint32_t xorShifted = uint32_t(((old >> 18u) ^ old) >> 27u);
-        const uint32_t rot = uint32_t(old >> 59u);
-        return (xorShifted >> rot) | (xorShifted << ((32u - rot) & 31u));
-    }
-    // Uniform in [0, 1): 32 random bits scaled by 2^-32, exact in double.
-    double uniform() { return double(next()) * 0x1p-32; }
-
-private:
-    uint64_t mState = 0;
-    uint64_t mInc;
-};
-
-// SplitMix64 finaliser: spreads nearby seeds over the whole state space.
-uint64_t mixSeed(uint64_t x) {
-    x += 0x9E3779B97F4A7C15ULL;
-    x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
-    return x ^ (x >> 31);
-}
-
-// ---- hemisphere sampling ---------------------------------------------------------
-
-// Shirley & Chiu 1997 concentric map, [0, 1)² → unit disk, area-preserving; pbrt-v4's form.
-glm::dvec2 concentricDisk(double u1, double u2) {
-    const double ox = 2.0 * u1 - 1.0, oy = 2.0 * u2 - 1.0;
-    if (ox == 0.0 && oy == 0.0) return {0.0, 0.0};
-    constexpr double kQuarterPi = std::numbers::pi / 4.0;
-    double r, theta;
-    if (std::abs(ox) > std::abs(oy)) {
-        r = ox;
-        theta = kQuarterPi * (oy / ox);
-    } else {
-        r = oy;
-        theta = 2.0 * kQuarterPi - kQuarterPi * (ox / oy);
-    }
-    return {r * std::cos(theta), r * std::sin(theta)};
-}
-
-// Malley's method: a uniform disk point lifted onto the hemisphere has density cosθ/π,
-// so unweighted hit counting estimates the cosine-weighted visibility directly.
-glm::dvec3 cosineHemisphere(double u1, double u2) {
-    const glm::dvec2 d = concentricDisk(u1, u2);
-    return {d.x, d.y, std::sqrt(std::max(0.0, 1.0 - d.x * d.x - d.y * d.y))};
-}
-
-// Orthonormal basis around unit n without a branch on a "helper" axis (Duff et al.,
-// "Building an Orthonormal Basis, Revisited", JCGT 2017).
-void basisAround(const glm::dvec3& n, glm::dvec3& t, glm::dvec3& b) {
-    const double sign = std::copysign(1.0, n.z);
-    const double a = -1.0 / (sign + n.z);
-    const double c = n.x * n.y * a;
-    t = {1.0 + sign * n.x * n.x * a, sign * c, -sign * n.x};
-    b = {c, sign + n.y * n.y * a, -n.y};
-}
 
 // ---- Embree ----------------------------------------------------------------------
 
