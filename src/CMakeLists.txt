@@ -61,6 +61,10 @@ target_link_libraries(dermis_io PUBLIC dermis_asset dermis_base
 dermis_library(metrics core/metrics)
 target_link_libraries(dermis_metrics PUBLIC dermis_asset dermis_base)
 
+# The reference renderer's transport: media, boundaries, random walks, exact solutions.
+dermis_library(reference core/reference)
+target_link_libraries(dermis_reference PUBLIC dermis_physics dermis_base)
+
 dermis_library(scene core/scene)
 target_link_libraries(dermis_scene PUBLIC dermis_io dermis_asset dermis_physics dermis_base
                       dermis_shader_limits nlohmann_json::nlohmann_json)

@@ -1,0 +1,84 @@
+#include "dermis/reference/RandomWalk.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+
+namespace dermis::reference {
+
+double fresnelDielectric(double cosIncident, double etaRatio) {
+    const double cosI = std::clamp(cosIncident, 0.0, 1.0);
+    const double sin2T = (1.0 - cosI * cosI) / (etaRatio * etaRatio);
+    if (sin2T >= 1.0) return 1.0;
+    const double cosT = std::sqrt(1.0 - sin2T);
+    const double rs = (cosI - etaRatio * cosT) / (cosI + etaRatio * cosT);
+    const double rp = (etaRatio * cosI - cosT) / (etaRatio * cosI + cosT);
+    return 0.5 * (rs * rs + rp * rp);
+}
+
+glm::dvec3 refractDirection(const glm::dvec3& direction, const glm::dvec3& normal,
+                            double etaRatio) {
+    const double cosI = -glm::dot(direction, normal);
+    const double sin2T = etaRatio * etaRatio * std::max(0.0, 1.0 - cosI * cosI);
+    const double cosT = std::sqrt(std::max(0.0, 1.0 - sin2T));
+    return glm::normalize(etaRatio * direction + (etaRatio * cosI - cosT) * normal);
+}
+
+glm::dvec3 reflectDirection(const glm::dvec3& direction, const glm::dvec3& normal) {
+    return direction - 2.0 * glm::dot(direction, normal) * normal;
+}
+
+Entry enterMedium(const glm::dvec3& direction, const glm::dvec3& outwardNormal, double ior,
+                  double u) {
+    const double cosI = -glm::dot(direction, outwardNormal);
+    if (ior != 1.0 && u < fresnelDielectric(cosI, ior))
+        return {false, reflectDirection(direction, outwardNormal)};
+    return {true, ior == 1.0 ? direction : refractDirection(direction, outwardNormal, 1.0 / ior)};
+}
+
+WalkResult walk(const Boundary& boundary, const ChannelMedium& medium, const glm::dvec3& startMm,
+                const glm::dvec3& direction, physics::Pcg32& rng, const WalkLimits& limits) {
+    WalkResult r;
+    glm::dvec3 p = startMm, d = direction;
+    while (true) {
+        // 1 − u ∈ (0, 1], so the flight is finite.
+        const double flightMm = -std::log(1.0 - rng.uniform()) / medium.sigmaTPerMm;
+        if (const auto hit = boundary.exit(p, d, flightMm)) {
+            p += hit->distanceMm * d;
+            const glm::dvec3& n = hit->outwardNormal;
+            const double cosI = glm::dot(d, n);
+            if (medium.ior == 1.0) {
+                r.end = WalkEnd::Escaped;
+                r.positionMm = p;
+                r.direction = d;
+                return r;
+            }
+            // The flight's remainder is redrawn after a reflection: the exponential
+            // distribution has no memory.
+            if (rng.uniform() < fresnelDielectric(cosI, 1.0 / medium.ior)) {
+                d = reflectDirection(d, n);
+                ++r.internalReflections;
+                if (r.internalReflections > limits.maxCollisions) break;
+                continue;
+            }
+            r.end = WalkEnd::Escaped;
+            r.positionMm = p;
+            r.direction = refractDirection(d, -n, medium.ior);
+            return r;
+        }
+        p += flightMm * d;
+        ++r.collisions;
+        if (rng.uniform() >= medium.albedo) {
+            r.end = WalkEnd::Absorbed;
+            r.positionMm = p;
+            return r;
+        }
+        if (r.collisions >= limits.maxCollisions) break;
+        d = physics::sampleHenyeyGreenstein(d, medium.g, rng.uniform(), rng.uniform());
+    }
+    r.end = WalkEnd::Truncated;
+    r.positionMm = p;
+    return r;
+}
+
+}  // namespace dermis::reference

@@ -1,0 +1,44 @@
+#pragma once
+// The surface that closes a medium, as a volume walk asks it: where a straight flight from
+// a point inside first leaves, and the outward normal there. Closed meshes answer through
+// Embree; the analytic shapes here are the validation tests' media (a half-space, a
+// sphere). Lengths mm.
+#include <glm/vec3.hpp>
+#include <optional>
+
+namespace dermis::reference {
+
+struct BoundaryHit {
+    double distanceMm = 0.0;  // along the unit direction, > 0
+    glm::dvec3 outwardNormal{0.0, 0.0, 1.0};
+};
+
+class Boundary {
+public:
+    virtual ~Boundary() = default;
+    // The first crossing of the boundary from `originMm` (inside) along unit `direction`
+    // within maxDistanceMm, or nothing.
+    virtual std::optional<BoundaryHit> exit(const glm::dvec3& originMm,
+                                            const glm::dvec3& direction,
+                                            double maxDistanceMm) const = 0;
+};
+
+// The half-space z ≤ 0 (the medium) below the plane z = 0 (outward normal +z).
+class HalfSpace final : public Boundary {
+public:
+    std::optional<BoundaryHit> exit(const glm::dvec3& originMm, const glm::dvec3& direction,
+                                    double maxDistanceMm) const override;
+};
+
+// The ball of radius radiusMm about the origin.
+class Sphere final : public Boundary {
+public:
+    explicit Sphere(double radiusMm) : mRadiusMm(radiusMm) {}
+    std::optional<BoundaryHit> exit(const glm::dvec3& originMm, const glm::dvec3& direction,
+                                    double maxDistanceMm) const override;
+
+private:
+    double mRadiusMm;
+};
+
+}  // namespace dermis::reference

@@ -1,0 +1,35 @@
+#pragma once
+// The participating medium of `dermis reference --mode volume`: what radiative transfer
+// needs, per colour channel (docs/reference.md). Lengths mm, coefficients mm⁻¹.
+#include <glm/vec3.hpp>
+#include <string>
+#include <string_view>
+
+namespace dermis::reference {
+
+// One colour channel of a medium, as a walk reads it.
+struct ChannelMedium {
+    double sigmaTPerMm = 1.0;  // extinction σt = σa + σs, > 0
+    double albedo = 0.0;       // single-scattering albedo σs/σt, [0, 1]
+    double g = 0.0;            // Henyey–Greenstein mean cosine, (−1, 1)
+    double ior = 1.0;          // inside over outside, ≥ 1 (1 = index matched)
+};
+
+struct VolumeMedium {
+    glm::dvec3 sigmaAPerMm{0.0};  // absorption σa, ≥ 0
+    glm::dvec3 sigmaSPerMm{0.0};  // scattering σs (not reduced), ≥ 0; σa + σs > 0
+    double g = 0.0;               // Henyey–Greenstein mean cosine, (−1, 1)
+    double ior = 1.4;             // the boundary's index (inside over outside), [1, 3]
+
+    ChannelMedium channel(int c) const;
+    // Throws dermis::Error naming `what` and the offending value.
+    void validate(const std::string& what) const;
+};
+
+// A measured medium that `dermis fit --preset` knows (Jensen et al. 2001's table and its
+// variants): σs = σs′ with g = 0, which keeps the transport's similarity parameters
+// (σa, σs′), and the preset's η. Throws dermis::Error naming the list for an unknown name
+// or for a preset that is layered (skin3 has no single medium).
+VolumeMedium mediumFromPreset(std::string_view name);
+
+}  // namespace dermis::reference

@@ -1,0 +1,62 @@
+#pragma once
+// Radiative transfer inside a closed medium by an analog random walk, one colour channel
+// at a time (docs/reference.md, "Volume mode"): exponential free flights of mean 1/σt,
+// survival with the single-scattering albedo at each collision (no weight, so no bounce
+// cap biases a high albedo), Henyey–Greenstein scattering, and at the boundary the exact
+// Fresnel reflectance of a smooth dielectric of the medium's ior, chosen stochastically
+// (reflect with probability F, total internal reflection included; ior 1 passes straight
+// through). Every number drawn comes from the caller's generator, so a walk depends on
+// its stream only.
+#include <cstdint>
+#include <glm/vec3.hpp>
+
+#include "dermis/physics/Sampling.h"
+#include "dermis/reference/Boundary.h"
+#include "dermis/reference/Medium.h"
+
+namespace dermis::reference {
+
+// Unpolarised Fresnel reflectance of a smooth interface for light arriving at cosine
+// cosIncident (> 0) from the side of index n_i, where etaRatio = n_t / n_i; 1 past the
+// critical angle.
+double fresnelDielectric(double cosIncident, double etaRatio);
+
+// A direction after a smooth interface: propagation direction `direction`, `normal` the
+// unit normal on the side the light comes from (dot(direction, normal) < 0), and
+// etaRatio = n_i / n_t. Precondition: no total internal reflection.
+glm::dvec3 refractDirection(const glm::dvec3& direction, const glm::dvec3& normal,
+                            double etaRatio);
+glm::dvec3 reflectDirection(const glm::dvec3& direction, const glm::dvec3& normal);
+
+// Light arriving from outside at a boundary point: reflected (with the Fresnel probability)
+// or refracted into the medium.
+struct Entry {
+    bool entered = false;
+    glm::dvec3 direction{0.0};  // inside when entered, else the reflected direction outside
+};
+Entry enterMedium(const glm::dvec3& direction, const glm::dvec3& outwardNormal, double ior,
+                  double u);
+
+// A cap that a walk of a physical medium does not reach: it stops walks that would never
+// end (albedo 1 in an unbounded medium), and WalkResult says so rather than counting them
+// as absorbed.
+struct WalkLimits {
+    uint64_t maxCollisions = 10'000'000;
+};
+
+enum class WalkEnd { Escaped, Absorbed, Truncated };
+
+struct WalkResult {
+    WalkEnd end = WalkEnd::Absorbed;
+    glm::dvec3 positionMm{0.0};  // where it left (Escaped) or stopped
+    glm::dvec3 direction{0.0};   // outside, after refraction (Escaped)
+    uint64_t collisions = 0;
+    uint64_t internalReflections = 0;
+};
+
+// Walks from `startMm` (inside or on the boundary) along unit `direction` (into the
+// medium) until the light leaves, is absorbed, or the limit stops it.
+WalkResult walk(const Boundary& boundary, const ChannelMedium& medium, const glm::dvec3& startMm,
+                const glm::dvec3& direction, physics::Pcg32& rng, const WalkLimits& limits = {});
+
+}  // namespace dermis::reference
