@@ -63,14 +63,19 @@ target_link_libraries(dermis_metrics PUBLIC dermis_asset dermis_base)
 
 # The reference renderer's transport: media, boundaries, random walks, exact solutions.
 dermis_library(reference core/reference)
-target_link_libraries(dermis_reference PUBLIC dermis_physics dermis_base)
+target_link_libraries(dermis_reference PUBLIC dermis_raycast dermis_physics dermis_base)
 
 dermis_library(scene core/scene)
 target_link_libraries(dermis_scene PUBLIC dermis_io dermis_asset dermis_physics dermis_base
                       dermis_shader_limits nlohmann_json::nlohmann_json)
 
+# Embree behind one class: a triangle list's BVH and its closest hits.
+dermis_library(raycast core/raycast)
+target_link_libraries(dermis_raycast PUBLIC dermis_base PRIVATE embree)
+
 dermis_library(bake core/bake)
-target_link_libraries(dermis_bake PUBLIC dermis_asset dermis_base PRIVATE embree Threads::Threads)
+target_link_libraries(dermis_bake PUBLIC dermis_asset dermis_raycast dermis_base
+    PRIVATE embree Threads::Threads)
 
 dermis_library(gl core/gl)
 target_link_libraries(dermis_gl PUBLIC dermis_base PkgConfig::EPOXY)

@@ -19,6 +19,7 @@
 
 #include "dermis/base/Error.h"
 #include "dermis/physics/Sampling.h"
+#include "dermis/raycast/TriangleScene.h"
 
 namespace dermis::bake {
 
@@ -36,36 +37,6 @@ constexpr size_t kChunkTexels = 256;
 // Rays per Embree packet. 16 = one AVX-512 register per field (Embree splits it on AVX2);
 // measured 1.9× faster than rtcOccluded1 on the head, with the identical result.
 constexpr int kPacket = 16;
-
-// ---- Embree ----------------------------------------------------------------------
-
-struct DeviceDeleter {
-    void operator()(RTCDeviceTy* d) const { rtcReleaseDevice(d); }
-};
-struct SceneDeleter {
-    void operator()(RTCSceneTy* s) const { rtcReleaseScene(s); }
-};
-
-struct EmbreeErrors {
-    std::mutex mutex;
-    std::string first;  // the first message Embree reported, if any
-};
-
-void recordEmbreeError(void* user, RTCError code, const char* message) {
-    auto* errors = static_cast<EmbreeErrors*>(user);
-    std::lock_guard lock(errors->mutex);
-    if (errors->first.empty())
-        errors->first = fmt::format("error {}: {}", int(code), message ? message : "(no message)");
-}
-
-void throwIfEmbreeFailed(RTCDevice device, EmbreeErrors& errors, const std::string& name,
-                         const char* step) {
-    const RTCError code = rtcGetDeviceError(device);
-    std::lock_guard lock(errors.mutex);
-    if (code != RTC_ERROR_NONE || !errors.first.empty())
-        throw Error("{}: Embree failed while {} ({})", name, step,
-                    errors.first.empty() ? fmt::format("error {}", int(code)) : errors.first);
-}
 
 // ---- texel ownership (UV rasterisation) ----------------------------------------
 
@@ -241,41 +212,10 @@ AoBakeResult computeAmbientOcclusion(const Mesh& mesh, const AoBakeOptions& opti
     result.coveredTexels = int64_t(covered.size());
 
     // ---- Embree scene (object space: the bake ignores scene transforms) -------------
-    EmbreeErrors errors;
-    std::unique_ptr<RTCDeviceTy, DeviceDeleter> device(rtcNewDevice(nullptr));
-    if (!device)
-        throw Error("{}: cannot create an Embree device (error {})", name,
-                    int(rtcGetDeviceError(nullptr)));
-    rtcSetDeviceErrorFunction(device.get(), recordEmbreeError, &errors);
-    std::unique_ptr<RTCSceneTy, SceneDeleter> scene(rtcNewScene(device.get()));
-    {
-        RTCGeometry geometry = rtcNewGeometry(device.get(), RTC_GEOMETRY_TYPE_TRIANGLE);
-        throwIfEmbreeFailed(device.get(), errors, name, "creating the geometry");
-        auto* positions = static_cast<float*>(
-            rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                    3 * sizeof(float), mesh.vertices.size()));
-        auto* indices = static_cast<uint32_t*>(
-            rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                    3 * sizeof(uint32_t), mesh.indices.size() / 3));
-        if (!positions || !indices) {
-            rtcReleaseGeometry(geometry);
-            throwIfEmbreeFailed(device.get(), errors, name, "allocating buffers");
-            throw Error("{}: Embree could not allocate the mesh buffers", name);
-        }
-        for (size_t v = 0; v < mesh.vertices.size(); ++v) {
-            positions[3 * v] = mesh.vertices[v].posObject.x;
-            positions[3 * v + 1] = mesh.vertices[v].posObject.y;
-            positions[3 * v + 2] = mesh.vertices[v].posObject.z;
-        }
-        std::copy(mesh.indices.begin(), mesh.indices.end(), indices);
-        rtcCommitGeometry(geometry);
-        rtcAttachGeometry(scene.get(), geometry);
-        rtcReleaseGeometry(geometry);  // the scene holds it now
-    }
+    std::vector<glm::vec3> positions(mesh.vertices.size());
+    for (size_t v = 0; v < mesh.vertices.size(); ++v) positions[v] = mesh.vertices[v].posObject;
     // A bake traces ~10^8 rays against one static mesh: the slower, better BVH pays off.
-    rtcSetSceneBuildQuality(scene.get(), RTC_BUILD_QUALITY_HIGH);
-    rtcCommitScene(scene.get());
-    throwIfEmbreeFailed(device.get(), errors, name, "building the BVH");
+    const raycast::TriangleScene scene(positions, mesh.indices, name, raycast::BuildQuality::High);
 
     // ---- rays ------------------------------------------------------------------------
     std::vector<float> visibility(texelCount, 1.0f);
@@ -351,7 +291,7 @@ AoBakeResult computeAmbientOcclusion(const Mesh& mesh, const AoBakeOptions& opti
                 packet.id[k] = 0;
                 packet.flags[k] = 0;
             }
-            rtcOccluded16(valid, scene.get(), &context, &packet);
+            rtcOccluded16(valid, scene.handle(), &context, &packet);
             for (int k = 0; k < count; ++k)
                 if (packet.tfar[k] < 0.0f) ++hits;  // Embree sets tfar = −inf on an occlusion hit
         }
@@ -419,7 +359,7 @@ AoBakeResult computeAmbientOcclusion(const Mesh& mesh, const AoBakeOptions& opti
     for (auto& thread : workers) thread.join();
     if (workerError) std::rethrow_exception(workerError);
     if (progressError) std::rethrow_exception(progressError);
-    throwIfEmbreeFailed(device.get(), errors, name, "tracing rays");
+    scene.throwIfFailed("tracing rays");
     if (options.progress) options.progress(1.0);
 
     std::vector<uint8_t> filled(texelCount, 0);
