@@ -48,8 +48,9 @@ dermis_test_suite(unit/asset unit dermis_asset dermis_io)
 dermis_test_suite(unit/io unit dermis_io)
 # Image metrics (FLIP, SSIM, relMSE) on images made in the test.
 dermis_test_suite(unit/metrics unit dermis_metrics)
-# The reference transport against exact radiative transfer (Chandrasekhar's H-function).
-dermis_test_suite(unit/reference unit dermis_reference)
+# The reference transport against exact radiative transfer (Chandrasekhar's H-function);
+# the shipped meshes (loaded by dermis_io) as closed boundaries.
+dermis_test_suite(unit/reference unit dermis_reference dermis_io)
 dermis_test_suite(unit/scene unit dermis_scene)
 # The renderer's CPU side (the frame plan): pure functions, no GL context.
 dermis_test_suite(unit/render unit dermis_render)

@@ -7,7 +7,7 @@
 namespace dermis::reference {
 
 std::optional<BoundaryHit> HalfSpace::exit(const glm::dvec3& originMm, const glm::dvec3& direction,
-                                           double maxDistanceMm) const {
+                                           double maxDistanceMm, bool) const {
     if (direction.z <= 0.0) return std::nullopt;
     const double t = std::max(0.0, -originMm.z) / direction.z;
     if (t > maxDistanceMm) return std::nullopt;
@@ -15,7 +15,7 @@ std::optional<BoundaryHit> HalfSpace::exit(const glm::dvec3& originMm, const glm
 }
 
 std::optional<BoundaryHit> Sphere::exit(const glm::dvec3& originMm, const glm::dvec3& direction,
-                                        double maxDistanceMm) const {
+                                        double maxDistanceMm, bool) const {
     // From inside, the far root of |o + t d|² = r² is the exit: t = −b + √(b² − c).
     const double b = glm::dot(originMm, direction);
     const double c = glm::dot(originMm, originMm) - mRadiusMm * mRadiusMm;

@@ -37,13 +37,15 @@ Entry enterMedium(const glm::dvec3& direction, const glm::dvec3& outwardNormal, 
 }
 
 WalkResult walk(const Boundary& boundary, const ChannelMedium& medium, const glm::dvec3& startMm,
-                const glm::dvec3& direction, physics::Pcg32& rng, const WalkLimits& limits) {
+                const glm::dvec3& direction, physics::Pcg32& rng, const WalkLimits& limits,
+                bool startsOnSurface) {
     WalkResult r;
     glm::dvec3 p = startMm, d = direction;
+    bool onSurface = startsOnSurface;
     while (true) {
         // 1 − u ∈ (0, 1], so the flight is finite.
         const double flightMm = -std::log(1.0 - rng.uniform()) / medium.sigmaTPerMm;
-        if (const auto hit = boundary.exit(p, d, flightMm)) {
+        if (const auto hit = boundary.exit(p, d, flightMm, onSurface)) {
             p += hit->distanceMm * d;
             const glm::dvec3& n = hit->outwardNormal;
             const double cosI = glm::dot(d, n);
@@ -51,12 +53,14 @@ WalkResult walk(const Boundary& boundary, const ChannelMedium& medium, const glm
                 r.end = WalkEnd::Escaped;
                 r.positionMm = p;
                 r.direction = d;
+                r.normal = n;
                 return r;
             }
             // The flight's remainder is redrawn after a reflection: the exponential
             // distribution has no memory.
             if (rng.uniform() < fresnelDielectric(cosI, 1.0 / medium.ior)) {
                 d = reflectDirection(d, n);
+                onSurface = true;
                 ++r.internalReflections;
                 if (r.internalReflections > limits.maxCollisions) break;
                 continue;
@@ -64,9 +68,11 @@ WalkResult walk(const Boundary& boundary, const ChannelMedium& medium, const glm
             r.end = WalkEnd::Escaped;
             r.positionMm = p;
             r.direction = refractDirection(d, -n, medium.ior);
+            r.normal = n;
             return r;
         }
         p += flightMm * d;
+        onSurface = false;
         ++r.collisions;
         if (rng.uniform() >= medium.albedo) {
             r.end = WalkEnd::Absorbed;

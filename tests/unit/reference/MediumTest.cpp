@@ -33,8 +33,9 @@ TEST(VolumeMedium, RefusesWhatAWalkCannotTake) {
     EXPECT_NE(message([] { mediumFromPreset("skin3"); }).find("layered"), std::string::npos);
     VolumeMedium m = mediumFromPreset("skin2");
     m.g = 1.0;
-    EXPECT_NE(message([&] { m.validate("materials.face.medium"); }).find("materials.face.medium: g"),
-              std::string::npos);
+    EXPECT_NE(
+        message([&] { m.validate("materials.face.medium"); }).find("materials.face.medium: g"),
+        std::string::npos);
     m.g = 0.0;
     m.ior = 0.9;
     EXPECT_NE(message([&] { m.validate("x"); }).find("ior"), std::string::npos);

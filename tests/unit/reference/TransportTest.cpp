@@ -26,8 +26,7 @@ constexpr double kPi = std::numbers::pi;
 
 // A collimated beam at cosine mu0 entering the half-space at the origin: the fraction
 // reflected, over `walks` walks of streams [first, first + walks) under `seed`.
-double halfSpaceEstimate(double albedo, double mu0, size_t walks, uint64_t seed,
-                         size_t first = 0) {
+double halfSpaceEstimate(double albedo, double mu0, size_t walks, uint64_t seed, size_t first = 0) {
     const HalfSpace half;
     const ChannelMedium medium{1.0, albedo, 0.0, 1.0};
     const glm::dvec3 in{std::sqrt(1.0 - mu0 * mu0), 0.0, -mu0};
@@ -80,19 +79,19 @@ TEST(RandomWalk, HalfSpaceReflectanceWithinOnePercentOfChandrasekhar) {
         size_t walks;
     };
     // Walk counts keep four standard errors under 1 % of R.
-    for (const Case& c : {Case{0.5, 1.0, 1'000'000}, Case{0.5, 0.5, 600'000},
-                          Case{0.9, 1.0, 300'000}, Case{0.9, 0.5, 300'000},
-                          Case{0.99, 1.0, 200'000}, Case{0.99, 0.3, 200'000}}) {
+    for (const Case& c :
+         {Case{0.5, 1.0, 1'000'000}, Case{0.5, 0.5, 600'000}, Case{0.9, 1.0, 300'000},
+          Case{0.9, 0.5, 300'000}, Case{0.99, 1.0, 200'000}, Case{0.99, 0.3, 200'000}}) {
         const HFunction h(c.albedo);
         const double exact = halfSpaceReflectance(h, c.mu0);
         const double estimate = halfSpaceEstimate(c.albedo, c.mu0, c.walks, 7);
         const double standardError = std::sqrt(estimate * (1.0 - estimate) / double(c.walks));
-        std::printf("albedo %.2f  mu0 %.1f  walks %7zu  exact %.5f  walk %.5f +- %.5f  (%+.2f %%)\n",
-                    c.albedo, c.mu0, c.walks, exact, estimate, standardError,
-                    100.0 * (estimate / exact - 1.0));
-        EXPECT_NEAR(estimate / exact, 1.0, 0.01)
-            << "albedo " << c.albedo << ", mu0 " << c.mu0 << ": walk " << estimate << ", exact "
-            << exact;
+        std::printf(
+            "albedo %.2f  mu0 %.1f  walks %7zu  exact %.5f  walk %.5f +- %.5f  (%+.2f %%)\n",
+            c.albedo, c.mu0, c.walks, exact, estimate, standardError,
+            100.0 * (estimate / exact - 1.0));
+        EXPECT_NEAR(estimate / exact, 1.0, 0.01) << "albedo " << c.albedo << ", mu0 " << c.mu0
+                                                 << ": walk " << estimate << ", exact " << exact;
     }
 }
 
@@ -200,8 +199,8 @@ TEST(RandomWalk, EachWalkDependsOnItsStreamOnly) {
         for (unsigned t = 0; t < threads; ++t)
             pool.emplace_back([&, t] {
                 const size_t begin = walks * t / threads, end = walks * (t + 1) / threads;
-                escaped[t] = size_t(std::lround(halfSpaceEstimate(0.99, 0.7, end - begin, 5, begin) *
-                                                double(end - begin)));
+                escaped[t] = size_t(std::lround(
+                    halfSpaceEstimate(0.99, 0.7, end - begin, 5, begin) * double(end - begin)));
             });
         for (auto& th : pool) th.join();
         size_t sum = 0;
@@ -241,7 +240,8 @@ TEST(Sampling, HenyeyGreensteinHasMeanCosineG) {
         double mean = 0.0;
         constexpr int kN = 200'000;
         for (int i = 0; i < kN; ++i) {
-            const glm::dvec3 s = physics::sampleHenyeyGreenstein(d, g, rng.uniform(), rng.uniform());
+            const glm::dvec3 s =
+                physics::sampleHenyeyGreenstein(d, g, rng.uniform(), rng.uniform());
             ASSERT_NEAR(glm::length(s), 1.0, 1e-9);
             mean += glm::dot(s, d);
         }

@@ -17,17 +17,18 @@ class Boundary {
 public:
     virtual ~Boundary() = default;
     // The first crossing of the boundary from `originMm` (inside) along unit `direction`
-    // within maxDistanceMm, or nothing.
-    virtual std::optional<BoundaryHit> exit(const glm::dvec3& originMm,
-                                            const glm::dvec3& direction,
-                                            double maxDistanceMm) const = 0;
+    // within maxDistanceMm, or nothing. `fromSurface`: the origin is a point of the
+    // boundary itself (where the light entered or reflected), whose own crossing at
+    // distance ~0 is not an exit; otherwise every crossing counts, however close.
+    virtual std::optional<BoundaryHit> exit(const glm::dvec3& originMm, const glm::dvec3& direction,
+                                            double maxDistanceMm, bool fromSurface) const = 0;
 };
 
 // The half-space z ≤ 0 (the medium) below the plane z = 0 (outward normal +z).
 class HalfSpace final : public Boundary {
 public:
     std::optional<BoundaryHit> exit(const glm::dvec3& originMm, const glm::dvec3& direction,
-                                    double maxDistanceMm) const override;
+                                    double maxDistanceMm, bool fromSurface) const override;
 };
 
 // The ball of radius radiusMm about the origin.
@@ -35,7 +36,7 @@ class Sphere final : public Boundary {
 public:
     explicit Sphere(double radiusMm) : mRadiusMm(radiusMm) {}
     std::optional<BoundaryHit> exit(const glm::dvec3& originMm, const glm::dvec3& direction,
-                                    double maxDistanceMm) const override;
+                                    double maxDistanceMm, bool fromSurface) const override;
 
 private:
     double mRadiusMm;

@@ -24,8 +24,7 @@ double fresnelDielectric(double cosIncident, double etaRatio);
 // A direction after a smooth interface: propagation direction `direction`, `normal` the
 // unit normal on the side the light comes from (dot(direction, normal) < 0), and
 // etaRatio = n_i / n_t. Precondition: no total internal reflection.
-glm::dvec3 refractDirection(const glm::dvec3& direction, const glm::dvec3& normal,
-                            double etaRatio);
+glm::dvec3 refractDirection(const glm::dvec3& direction, const glm::dvec3& normal, double etaRatio);
 glm::dvec3 reflectDirection(const glm::dvec3& direction, const glm::dvec3& normal);
 
 // Light arriving from outside at a boundary point: reflected (with the Fresnel probability)
@@ -50,13 +49,16 @@ struct WalkResult {
     WalkEnd end = WalkEnd::Absorbed;
     glm::dvec3 positionMm{0.0};  // where it left (Escaped) or stopped
     glm::dvec3 direction{0.0};   // outside, after refraction (Escaped)
+    glm::dvec3 normal{0.0};      // the boundary's outward normal where it left (Escaped)
     uint64_t collisions = 0;
     uint64_t internalReflections = 0;
 };
 
-// Walks from `startMm` (inside or on the boundary) along unit `direction` (into the
-// medium) until the light leaves, is absorbed, or the limit stops it.
+// Walks from `startMm` along unit `direction` (into the medium) until the light leaves, is
+// absorbed, or the limit stops it. startsOnSurface: the start is a point of the boundary
+// (where the light entered), not one inside.
 WalkResult walk(const Boundary& boundary, const ChannelMedium& medium, const glm::dvec3& startMm,
-                const glm::dvec3& direction, physics::Pcg32& rng, const WalkLimits& limits = {});
+                const glm::dvec3& direction, physics::Pcg32& rng, const WalkLimits& limits = {},
+                bool startsOnSurface = true);
 
 }  // namespace dermis::reference
