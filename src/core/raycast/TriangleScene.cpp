@@ -66,8 +66,9 @@ TriangleScene::TriangleScene(std::span<const glm::vec3> positions,
     if (watertight) rtcSetSceneFlags(s.scene, RTC_SCENE_FLAG_ROBUST);
     RTCGeometry geometry = rtcNewGeometry(s.device, RTC_GEOMETRY_TYPE_TRIANGLE);
     s.throwIfFailed("creating the geometry");
-    auto* vertexBuffer = static_cast<float*>(rtcSetNewGeometryBuffer(
-        geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), positions.size()));
+    auto* vertexBuffer = static_cast<float*>(
+        rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                3 * sizeof(float), positions.size()));
     auto* indexBuffer = static_cast<uint32_t*>(
         rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
                                 3 * sizeof(uint32_t), indices.size() / 3));
@@ -85,8 +86,8 @@ TriangleScene::TriangleScene(std::span<const glm::vec3> positions,
     rtcCommitGeometry(geometry);
     rtcAttachGeometry(s.scene, geometry);
     rtcReleaseGeometry(geometry);  // the scene holds it now
-    rtcSetSceneBuildQuality(s.scene, quality == BuildQuality::High ? RTC_BUILD_QUALITY_HIGH
-                                                                   : RTC_BUILD_QUALITY_MEDIUM);
+    rtcSetSceneBuildQuality(
+        s.scene, quality == BuildQuality::High ? RTC_BUILD_QUALITY_HIGH : RTC_BUILD_QUALITY_MEDIUM);
     rtcCommitScene(s.scene);
     s.throwIfFailed("building the BVH");
 }
@@ -115,8 +116,12 @@ std::optional<RayHit> TriangleScene::closestHit(const glm::dvec3& origin,
     return RayHit{double(rh.ray.tfar), rh.hit.primID, double(rh.hit.u), double(rh.hit.v)};
 }
 
-RTCSceneTy* TriangleScene::handle() const { return mState->scene; }
+RTCSceneTy* TriangleScene::handle() const {
+    return mState->scene;
+}
 
-void TriangleScene::throwIfFailed(const char* step) const { mState->throwIfFailed(step); }
+void TriangleScene::throwIfFailed(const char* step) const {
+    mState->throwIfFailed(step);
+}
 
 }  // namespace dermis::raycast

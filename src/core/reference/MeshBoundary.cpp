@@ -19,7 +19,8 @@ struct PositionKey {
 struct PositionHash {
     size_t operator()(const PositionKey& k) const {
         return std::hash<uint64_t>()((uint64_t(k.x) * 0x9E3779B97F4A7C15ULL) ^
-                                     (uint64_t(k.y) << 21) ^ (uint64_t(k.z) * 0xBF58476D1CE4E5B9ULL));
+                                     (uint64_t(k.y) << 21) ^
+                                     (uint64_t(k.z) * 0xBF58476D1CE4E5B9ULL));
     }
 };
 
@@ -116,12 +117,12 @@ MeshBoundary::MeshBoundary(std::span<const glm::vec3> positionsMm,
     // Embree stores float positions: a hit is known to about 1e-7 of the coordinates.
     mEpsilonMm = 4e-6 * std::max({glm::length(hi - lo), glm::length(lo), glm::length(hi)});
     mScene = std::make_unique<raycast::TriangleScene>(positionsMm, indices, name,
-                                                     raycast::BuildQuality::Fast, true);
+                                                      raycast::BuildQuality::Fast, true);
 }
 
 std::optional<BoundaryHit> MeshBoundary::exit(const glm::dvec3& originMm,
-                                              const glm::dvec3& direction,
-                                              double maxDistanceMm, bool fromSurface) const {
+                                              const glm::dvec3& direction, double maxDistanceMm,
+                                              bool fromSurface) const {
     double start = fromSurface ? mEpsilonMm : 0.0;
     // A face seen from its outside (a ray through a crack, or rounding at an edge) is not
     // this medium's exit: look past it.

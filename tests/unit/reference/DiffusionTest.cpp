@@ -64,6 +64,6 @@ TEST(Diffusion, ThinBeamExitanceMatchesTheDipoleFarFromTheBeam) {
         std::printf("r %4.1f-%4.1f mm: walk %.4e  dipole %.4e  (%+.1f %%, %.0f walks)\n", r0, r1,
                     walkR, dipoleR, 100.0 * (walkR / dipoleR - 1.0), count[size_t(k)]);
     }
-    EXPECT_NEAR(farWalk / farDipole, 1.0, 0.05) << "7-12 mm: walk " << farWalk << ", dipole "
-                                                 << farDipole;
+    EXPECT_NEAR(farWalk / farDipole, 1.0, 0.05)
+        << "7-12 mm: walk " << farWalk << ", dipole " << farDipole;
 }

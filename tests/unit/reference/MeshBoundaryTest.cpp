@@ -27,13 +27,22 @@ struct TriangleMesh {
 TriangleMesh icosphere(float radiusMm, int levels) {
     const float t = (1.0f + std::sqrt(5.0f)) / 2.0f;
     TriangleMesh m;
-    for (const glm::vec3& p :
-         {glm::vec3{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-          {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}})
+    for (const glm::vec3& p : {glm::vec3{-1, t, 0},
+                               {1, t, 0},
+                               {-1, -t, 0},
+                               {1, -t, 0},
+                               {0, -1, t},
+                               {0, 1, t},
+                               {0, -1, -t},
+                               {0, 1, -t},
+                               {t, 0, -1},
+                               {t, 0, 1},
+                               {-t, 0, -1},
+                               {-t, 0, 1}})
         m.positions.push_back(glm::normalize(p));
-    m.indices = {0, 11, 5, 0, 5, 1, 0, 1, 7, 0, 7, 10, 0, 10, 11, 1, 5, 9, 5, 11, 4,
-                 11, 10, 2, 10, 7, 6, 7, 1, 8, 3, 9, 4, 3, 4, 2, 3, 2, 6, 3, 6, 8,
-                 3, 8, 9, 4, 9, 5, 2, 4, 11, 6, 2, 10, 8, 6, 7, 9, 8, 1};
+    m.indices = {0, 11, 5,  0, 5,  1, 0, 1, 7, 0, 7,  10, 0, 10, 11, 1, 5, 9, 5, 11,
+                 4, 11, 10, 2, 10, 7, 6, 7, 1, 8, 3,  9,  4, 3,  4,  2, 3, 2, 6, 3,
+                 6, 8,  3,  8, 9,  4, 9, 5, 2, 4, 11, 6,  2, 10, 8,  6, 7, 9, 8, 1};
     for (int l = 0; l < levels; ++l) {
         std::map<std::pair<uint32_t, uint32_t>, uint32_t> mid;
         const auto middle = [&](uint32_t a, uint32_t b) {
@@ -68,8 +77,7 @@ TriangleMesh splitCube() {
             const uint32_t base = uint32_t(m.positions.size());
             for (const glm::vec2 c : {glm::vec2{-1, -1}, {1, -1}, {1, 1}, {-1, 1}})
                 m.positions.push_back(n + c.x * u + c.y * v);
-            m.indices.insert(m.indices.end(),
-                             {base, base + 1, base + 2, base, base + 2, base + 3});
+            m.indices.insert(m.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
         }
     return m;
 }
@@ -100,7 +108,8 @@ TEST(MeshBoundary, FacetedSphereIsInvisibleInAWhiteFurnace) {
         const size_t triangles = mesh.indices.size() / 3;
         size_t t = std::min(triangles - 1, size_t(rng.uniform() * double(triangles)));
         const glm::dvec3 p0(mesh.positions[mesh.indices[3 * t]]),
-            p1(mesh.positions[mesh.indices[3 * t + 1]]), p2(mesh.positions[mesh.indices[3 * t + 2]]);
+            p1(mesh.positions[mesh.indices[3 * t + 1]]),
+            p2(mesh.positions[mesh.indices[3 * t + 2]]);
         double a = rng.uniform(), b = rng.uniform();
         if (a + b > 1.0) a = 1.0 - a, b = 1.0 - b;
         const glm::dvec3 p = p0 + a * (p1 - p0) + b * (p2 - p0);
@@ -108,12 +117,15 @@ TEST(MeshBoundary, FacetedSphereIsInvisibleInAWhiteFurnace) {
         glm::dvec3 tx, ty;
         physics::basisAround(n, tx, ty);
         const glm::dvec3 local = physics::cosineHemisphere(rng.uniform(), rng.uniform());
-        const Entry e = enterMedium(-(local.x * tx + local.y * ty + local.z * n), n, medium.ior,
-                                    rng.uniform());
+        const Entry e =
+            enterMedium(-(local.x * tx + local.y * ty + local.z * n), n, medium.ior, rng.uniform());
         double c = glm::dot(e.direction, n);
         if (e.entered) {
             const WalkResult r = walk(boundary, medium, p, e.direction, rng);
-            ASSERT_EQ(r.end, WalkEnd::Escaped) << "walk " << i << " at " << glm::length(r.positionMm) << " after " << r.collisions << " collisions, " << r.internalReflections << " reflections, from " << glm::length(p) << " entered " << glm::dot(e.direction, n);
+            ASSERT_EQ(r.end, WalkEnd::Escaped)
+                << "walk " << i << " at " << glm::length(r.positionMm) << " after " << r.collisions
+                << " collisions, " << r.internalReflections << " reflections, from "
+                << glm::length(p) << " entered " << glm::dot(e.direction, n);
             ASSERT_GT(glm::dot(r.normal, r.positionMm), 0.0) << "the normal points outward";
             ASSERT_LT(glm::length(r.positionMm), 1.0 + 1e-5);
             ASSERT_GT(glm::length(r.positionMm), 0.98);
@@ -132,7 +144,8 @@ TEST(MeshBoundary, FacetedSphereIsInvisibleInAWhiteFurnace) {
 
 TEST(MeshBoundary, InwardWindingIsTurnedOut) {
     TriangleMesh mesh = icosphere(2.0f, 1);
-    for (size_t i = 0; i < mesh.indices.size(); i += 3) std::swap(mesh.indices[i], mesh.indices[i + 1]);
+    for (size_t i = 0; i < mesh.indices.size(); i += 3)
+        std::swap(mesh.indices[i], mesh.indices[i + 1]);
     const MeshBoundary boundary(mesh.positions, mesh.indices, "inside-out.obj");
     const auto hit = boundary.exit({0.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, 10.0, false);
     ASSERT_TRUE(hit.has_value());

@@ -71,8 +71,8 @@ TEST(ShippedMesh, LosslessHeadIsInvisibleInAWhiteFurnace) {
     size_t escaped = 0, entered = 0;
     for (size_t i = 0; i < walks; ++i) {
         physics::Pcg32 rng = physics::streamFor(21, i);
-        const size_t t = size_t(std::lower_bound(cdf.begin(), cdf.end(), rng.uniform() * total) -
-                                cdf.begin());
+        const size_t t =
+            size_t(std::lower_bound(cdf.begin(), cdf.end(), rng.uniform() * total) - cdf.begin());
         const glm::dvec3 a(p[mesh.indices[3 * t]]), b(p[mesh.indices[3 * t + 1]]),
             c(p[mesh.indices[3 * t + 2]]);
         double u = rng.uniform(), v = rng.uniform();
@@ -82,8 +82,8 @@ TEST(ShippedMesh, LosslessHeadIsInvisibleInAWhiteFurnace) {
         glm::dvec3 tx, ty;
         physics::basisAround(n, tx, ty);
         const glm::dvec3 local = physics::cosineHemisphere(rng.uniform(), rng.uniform());
-        const Entry e = enterMedium(-(local.x * tx + local.y * ty + local.z * n), n, medium.ior,
-                                    rng.uniform());
+        const Entry e =
+            enterMedium(-(local.x * tx + local.y * ty + local.z * n), n, medium.ior, rng.uniform());
         double cosOut = glm::dot(e.direction, n);
         if (e.entered) {
             ++entered;

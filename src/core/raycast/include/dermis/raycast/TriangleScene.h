@@ -4,19 +4,19 @@
 // packet queries. Errors Embree reports (on any thread) become one dermis::Error naming the
 // mesh and the step.
 #include <cstdint>
+#include <glm/vec3.hpp>
 #include <memory>
 #include <optional>
 #include <span>
 #include <string>
-#include <glm/vec3.hpp>
 
 struct RTCSceneTy;  // embree3/rtcore_scene.h
 
 namespace dermis::raycast {
 
 struct RayHit {
-    double distance = 0.0;  // along the unit direction
-    uint32_t triangle = 0;  // index into the triangle list
+    double distance = 0.0;    // along the unit direction
+    uint32_t triangle = 0;    // index into the triangle list
     double u = 0.0, v = 0.0;  // barycentrics of the triangle's second and third vertex
 };
 
