@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 #include <unordered_map>
 
+#include "TriangleGeometry.h"
 #include "dermis/base/Error.h"
 
 namespace dermis::reference {
@@ -96,26 +97,19 @@ MeshBoundary::MeshBoundary(std::span<const glm::vec3> positionsMm,
             name, closed.openEdges, closed.nonManifoldEdges, closed.exampleA.x, closed.exampleA.y,
             closed.exampleA.z, closed.exampleB.x, closed.exampleB.y, closed.exampleB.z);
 
-    glm::dvec3 lo(positionsMm[indices[0]]), hi = lo;
+    mFaceNormals = detail::faceNormals(positionsMm, indices);
     double volume6 = 0.0;
-    mFaceNormals.resize(indices.size() / 3);
     for (size_t t = 0; t < mFaceNormals.size(); ++t) {
         const glm::dvec3 p0(positionsMm[indices[3 * t]]), p1(positionsMm[indices[3 * t + 1]]),
             p2(positionsMm[indices[3 * t + 2]]);
-        const glm::dvec3 n = glm::cross(p1 - p0, p2 - p0);
-        const double length = glm::length(n);
-        mFaceNormals[t] = length > 0.0 ? n / length : glm::dvec3(0.0);
         volume6 += glm::dot(p0, glm::cross(p1, p2));
-        lo = glm::min(lo, glm::min(p0, glm::min(p1, p2)));
-        hi = glm::max(hi, glm::max(p0, glm::max(p1, p2)));
     }
     if (!std::isfinite(volume6) || volume6 == 0.0)
         throw Error("{}: the closed mesh encloses no volume", name);
     if (volume6 < 0.0)  // wound inward: the face normals point in
         for (glm::dvec3& n : mFaceNormals) n = -n;
     mVolumeMm3 = std::abs(volume6) / 6.0;
-    // Embree stores float positions: a hit is known to about 1e-7 of the coordinates.
-    mEpsilonMm = 4e-6 * std::max({glm::length(hi - lo), glm::length(lo), glm::length(hi)});
+    mEpsilonMm = detail::surfaceEpsilonMm(positionsMm);
     mScene = std::make_unique<raycast::TriangleScene>(positionsMm, indices, name,
                                                       raycast::BuildQuality::Fast, true);
 }

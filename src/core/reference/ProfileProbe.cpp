@@ -5,6 +5,7 @@
 #include <glm/geometric.hpp>
 #include <numbers>
 
+#include "TriangleGeometry.h"
 #include "dermis/base/Error.h"
 
 namespace dermis::reference {
@@ -16,26 +17,11 @@ constexpr double kAxisProbability[3] = {0.25, 0.25, 0.5};  // tangent, bitangent
 }  // namespace
 
 ProbeSurface::ProbeSurface(std::span<const glm::vec3> positionsMm,
-                           std::span<const uint32_t> indices, const std::string& name)
-    : mIndices(indices.begin(), indices.end()) {
-    mPositions.reserve(positionsMm.size());
-    for (const glm::vec3& p : positionsMm) mPositions.emplace_back(p);
+                           std::span<const uint32_t> indices, const std::string& name) {
     mScene = std::make_unique<raycast::TriangleScene>(positionsMm, indices, name,
                                                       raycast::BuildQuality::Fast, true);
-    glm::dvec3 lo = mPositions.empty() ? glm::dvec3(0.0) : mPositions[0], hi = lo;
-    for (const glm::dvec3& p : mPositions) {
-        lo = glm::min(lo, p);
-        hi = glm::max(hi, p);
-    }
-    mEpsilonMm = 4e-6 * std::max({glm::length(hi - lo), glm::length(lo), glm::length(hi)});
-    mFaceNormals.resize(mIndices.size() / 3);
-    for (size_t t = 0; t < mFaceNormals.size(); ++t) {
-        const glm::dvec3 n =
-            glm::cross(mPositions[mIndices[3 * t + 1]] - mPositions[mIndices[3 * t]],
-                       mPositions[mIndices[3 * t + 2]] - mPositions[mIndices[3 * t]]);
-        const double length = glm::length(n);
-        mFaceNormals[t] = length > 0.0 ? n / length : glm::dvec3(0.0);
-    }
+    mEpsilonMm = detail::surfaceEpsilonMm(positionsMm);
+    mFaceNormals = detail::faceNormals(positionsMm, indices);
 }
 
 void ProbeSurface::crossings(const glm::dvec3& originMm, const glm::dvec3& direction,
@@ -47,14 +33,13 @@ void ProbeSurface::crossings(const glm::dvec3& originMm, const glm::dvec3& direc
     for (int k = 0; k < 64; ++k) {
         const auto hit = mScene->closestHit(originMm, direction, start, lengthMm);
         if (!hit) return;
-        out.push_back({originMm + hit->distance * direction, mFaceNormals[hit->triangle],
-                       hit->triangle});
+        out.push_back(
+            {originMm + hit->distance * direction, mFaceNormals[hit->triangle], hit->triangle});
         start = hit->distance + mEpsilonMm;
     }
 }
 
-ProfileProbe::ProfileProbe(const physics::GaussianSum& profile, double reachShare,
-                           const char* what)
+ProfileProbe::ProfileProbe(const physics::GaussianSum& profile, double reachShare, const char* what)
     : mSampler(profile.normalizedToWhite(), what) {
     if (!(reachShare > 0.0 && reachShare < 1.0))
         throw Error("{}: the probe reach share {} must lie in (0, 1)", what, reachShare);
@@ -93,8 +78,7 @@ ProbeResult ProfileProbe::sample(const ProbeSurface& surface, const FramedPoint&
     if (!(density > 0.0)) return {};
     const double distance = glm::length(result.other.positionMm - from.positionMm);
     const double scale = double(found.size()) / density;
-    for (int c = 0; c < 3; ++c)
-        result.weight[c] = mSampler.profile().evaluate(distance)[c] * scale;
+    for (int c = 0; c < 3; ++c) result.weight[c] = mSampler.profile().evaluate(distance)[c] * scale;
     return result;
 }
 

@@ -9,6 +9,7 @@
 
 #include "dermis/base/Error.h"
 #include "dermis/metrics/Flip.h"
+#include "support/TestSupport.h"
 
 using namespace dermis;
 using namespace dermis::metrics;
@@ -109,14 +110,7 @@ TEST(Flip, HdrFlipFindsDifferencesInTheHighlights) {
 }
 
 TEST(Flip, RefusesMismatchedOrInvalidImages) {
-    auto message = [](auto&& f) {
-        try {
-            f();
-        } catch (const Error& e) {
-            return std::string(e.what());
-        }
-        return std::string("(no error)");
-    };
+    const auto message = [](auto&& f) { return test::thrownMessage(f); };
     EXPECT_EQ(message([] { ldrFlip(constant(4, 4, 0, 0, 0), constant(4, 5, 0, 0, 0)); }),
               "ldr flip: the images differ in size (4x4 and 4x5)");
     ImageF bad = constant(4, 4, 0, 0, 0);

@@ -6,6 +6,7 @@
 
 #include "dermis/base/Error.h"
 #include "dermis/metrics/ImageMetrics.h"
+#include "support/TestSupport.h"
 
 using namespace dermis;
 using namespace dermis::metrics;
@@ -72,14 +73,7 @@ TEST(ImageMetrics, TheMaskSelectsThePixelsThatCount) {
 }
 
 TEST(ImageMetrics, RefusesWhatItCannotMeasure) {
-    auto message = [](auto&& f) {
-        try {
-            f();
-        } catch (const Error& e) {
-            return std::string(e.what());
-        }
-        return std::string("(no error)");
-    };
+    const auto message = [](auto&& f) { return test::thrownMessage(f); };
     EXPECT_EQ(message([] { relativeMse(constant(4, 4, 0), constant(5, 4, 0)); }),
               "relMSE: the images differ in size (4x4 and 5x4)");
     EXPECT_EQ(message([] { ssim(constant(8, 8, 0), constant(8, 8, 0)); }),

@@ -3,6 +3,7 @@
 
 #include "dermis/base/Error.h"
 #include "dermis/reference/Medium.h"
+#include "support/TestSupport.h"
 
 using namespace dermis;
 using namespace dermis::reference;
@@ -21,14 +22,7 @@ TEST(VolumeMedium, PresetsKeepTheirReducedCoefficientsAndEta) {
 }
 
 TEST(VolumeMedium, RefusesWhatAWalkCannotTake) {
-    const auto message = [](auto&& f) {
-        try {
-            f();
-        } catch (const Error& e) {
-            return std::string(e.what());
-        }
-        return std::string("(no error)");
-    };
+    const auto message = [](auto&& f) { return test::thrownMessage(f); };
     EXPECT_NE(message([] { mediumFromPreset("skin9"); }).find("skin1"), std::string::npos);
     EXPECT_NE(message([] { mediumFromPreset("skin3"); }).find("layered"), std::string::npos);
     VolumeMedium m = mediumFromPreset("skin2");

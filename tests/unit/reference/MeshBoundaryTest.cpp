@@ -12,6 +12,8 @@
 #include "dermis/physics/Sampling.h"
 #include "dermis/reference/MeshBoundary.h"
 #include "dermis/reference/RandomWalk.h"
+#include "support/TestSupport.h"
+#include "unit/reference/Furnace.h"
 
 using namespace dermis;
 using namespace dermis::reference;
@@ -83,12 +85,7 @@ TriangleMesh splitCube() {
 }
 
 std::string errorOf(const TriangleMesh& m, const std::string& name) {
-    try {
-        MeshBoundary b(m.positions, m.indices, name);
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "(no error)";
+    return test::thrownMessage([&] { MeshBoundary b(m.positions, m.indices, name); });
 }
 
 }  // namespace
@@ -98,48 +95,19 @@ TEST(MeshBoundary, FacetedSphereIsInvisibleInAWhiteFurnace) {
     const MeshBoundary boundary(mesh.positions, mesh.indices, "ico.glb");
     EXPECT_NEAR(boundary.volumeMm3(), 4.0 / 3.0 * 3.14159265, 0.05);
     const ChannelMedium medium{4.0, 1.0, 0.5, 1.4};
-    const size_t walks = 60'000;
-    double meanCos = 0.0, meanCos2 = 0.0;
-    size_t escaped = 0;
-    for (size_t i = 0; i < walks; ++i) {
-        physics::Pcg32 rng = physics::streamFor(9, i);
-        // Uniform radiance arriving at a uniform point of the surface: a triangle chosen by
-        // area, a uniform point in it, a cosine-distributed incoming direction.
-        const size_t triangles = mesh.indices.size() / 3;
-        size_t t = std::min(triangles - 1, size_t(rng.uniform() * double(triangles)));
-        const glm::dvec3 p0(mesh.positions[mesh.indices[3 * t]]),
-            p1(mesh.positions[mesh.indices[3 * t + 1]]),
-            p2(mesh.positions[mesh.indices[3 * t + 2]]);
-        double a = rng.uniform(), b = rng.uniform();
-        if (a + b > 1.0) a = 1.0 - a, b = 1.0 - b;
-        const glm::dvec3 p = p0 + a * (p1 - p0) + b * (p2 - p0);
-        const glm::dvec3 n = glm::normalize(glm::cross(p1 - p0, p2 - p0));
-        glm::dvec3 tx, ty;
-        physics::basisAround(n, tx, ty);
-        const glm::dvec3 local = physics::cosineHemisphere(rng.uniform(), rng.uniform());
-        const Entry e =
-            enterMedium(-(local.x * tx + local.y * ty + local.z * n), n, medium.ior, rng.uniform());
-        double c = glm::dot(e.direction, n);
-        if (e.entered) {
-            const WalkResult r = walk(boundary, medium, p, e.direction, rng);
-            ASSERT_EQ(r.end, WalkEnd::Escaped)
-                << "walk " << i << " at " << glm::length(r.positionMm) << " after " << r.collisions
-                << " collisions, " << r.internalReflections << " reflections, from "
-                << glm::length(p) << " entered " << glm::dot(e.direction, n);
-            ASSERT_GT(glm::dot(r.normal, r.positionMm), 0.0) << "the normal points outward";
-            ASSERT_LT(glm::length(r.positionMm), 1.0 + 1e-5);
-            ASSERT_GT(glm::length(r.positionMm), 0.98);
-            c = glm::dot(r.direction, r.normal);
-            ++escaped;
-        }
-        meanCos += c;
-        meanCos2 += c * c;
-    }
-    // The triangles of an icosphere differ in area by ~±25 %, so points are not exactly
-    // uniform; the cosine moments do not depend on where.
-    EXPECT_GT(escaped, walks * 9 / 10);
-    EXPECT_NEAR(meanCos / walks, 2.0 / 3.0, 0.006);
-    EXPECT_NEAR(meanCos2 / walks, 0.5, 0.006);
+    size_t outward = 0, onSurface = 0;
+    const test::FurnaceResult r = test::runFurnace(
+        boundary, mesh.positions, mesh.indices, medium, 60'000, 9, [&](const WalkResult& w) {
+            outward += glm::dot(w.normal, w.positionMm) > 0.0;
+            const double radius = glm::length(w.positionMm);
+            onSurface += radius < 1.0 + 1e-5 && radius > 0.98;
+        });
+    EXPECT_EQ(r.escaped, r.entered);
+    EXPECT_EQ(outward, r.entered) << "every exit normal points outward";
+    EXPECT_EQ(onSurface, r.entered) << "every exit lies on the faceted sphere";
+    EXPECT_GT(r.entered, r.walks * 9 / 10);
+    EXPECT_NEAR(r.meanCos, 2.0 / 3.0, 0.006);
+    EXPECT_NEAR(r.meanCos2, 0.5, 0.006);
 }
 
 TEST(MeshBoundary, InwardWindingIsTurnedOut) {

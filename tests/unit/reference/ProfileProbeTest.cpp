@@ -31,7 +31,9 @@ struct Quads {
     }
 };
 
-double phi(double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); }
+double phi(double x) {
+    return 0.5 * std::erfc(-x / std::sqrt(2.0));
+}
 
 const physics::GaussianSum& profile() {
     static const physics::GaussianSum p = physics::gpuGems3SkinProfile().normalizedToWhite();
@@ -44,8 +46,8 @@ struct Estimate {
     glm::dvec3 mean{0.0}, standardError{0.0};
 };
 template <typename F>
-Estimate estimate(const ProbeSurface& surface, const ProfileProbe& probe, glm::dvec3 at,
-                  size_t n, uint64_t seed, F&& f) {
+Estimate estimate(const ProbeSurface& surface, const ProfileProbe& probe, glm::dvec3 at, size_t n,
+                  uint64_t seed, F&& f) {
     FramedPoint from;
     from.positionMm = at;
     glm::dvec3 sum(0.0), sum2(0.0);
@@ -80,10 +82,9 @@ TEST(ProfileProbe, AlbedoStepOnAPlaneIsTheSumOfGaussianCdfs) {
     const ProfileProbe probe(profile(), 0.9999, "gpu-gems-3");
     const double a1 = 0.2, a2 = 0.9;  // pre-scatter albedo left and right of x = 0
     for (double x : {-3.0, -0.7, 0.0, 0.4, 1.5, 20.0}) {
-        const Estimate got = estimate(surface, probe, {x, 0.0, 0.0}, 200'000, 5,
-                                        [&](const ProbeSurface::Crossing& q) {
-                                            return q.positionMm.x < 0.0 ? a1 : a2;
-                                        });
+        const Estimate got = estimate(
+            surface, probe, {x, 0.0, 0.0}, 200'000, 5,
+            [&](const ProbeSurface::Crossing& q) { return q.positionMm.x < 0.0 ? a1 : a2; });
         for (int c = 0; c < 3; ++c) {
             double step = 0.0;
             for (const auto& t : profile().terms)
@@ -101,14 +102,12 @@ TEST(ProfileProbe, ThinSlabsFarFaceReceivesItsShare) {
         slab.add({-200, -200, float(-d)}, {0, 400, 0}, {400, 0, 0});
         const ProbeSurface surface(slab.positions, slab.indices, "slab");
         const ProfileProbe probe(profile(), 0.9999, "gpu-gems-3");
-        const auto near = estimate(surface, probe, {0, 0, 0}, 200'000, 6,
-                                   [d](const ProbeSurface::Crossing& q) {
-                                       return q.positionMm.z > -0.5 * d ? 1.0 : 0.0;
-                                   });
-        const auto far = estimate(surface, probe, {0, 0, 0}, 200'000, 6,
-                                  [d](const ProbeSurface::Crossing& q) {
-                                      return q.positionMm.z > -0.5 * d ? 0.0 : 1.0;
-                                  });
+        const auto near = estimate(
+            surface, probe, {0, 0, 0}, 200'000, 6,
+            [d](const ProbeSurface::Crossing& q) { return q.positionMm.z > -0.5 * d ? 1.0 : 0.0; });
+        const auto far = estimate(
+            surface, probe, {0, 0, 0}, 200'000, 6,
+            [d](const ProbeSurface::Crossing& q) { return q.positionMm.z > -0.5 * d ? 0.0 : 1.0; });
         for (int c = 0; c < 3; ++c) {
             double share = 0.0;
             for (const auto& t : profile().terms)
@@ -131,10 +130,9 @@ TEST(ProfileProbe, RightAngledFoldCountsTheWallOnce) {
     for (double x0 : {-0.3, -1.0, -2.5}) {
         const auto got = estimate(surface, probe, {x0, 0, 0}, 300'000, 8,
                                   [](const ProbeSurface::Crossing&) { return 1.0; });
-        const auto wall = estimate(surface, probe, {x0, 0, 0}, 300'000, 8,
-                                   [](const ProbeSurface::Crossing& q) {
-                                       return q.positionMm.z < -1e-3 ? 1.0 : 0.0;
-                                   });
+        const auto wall = estimate(
+            surface, probe, {x0, 0, 0}, 300'000, 8,
+            [](const ProbeSurface::Crossing& q) { return q.positionMm.z < -1e-3 ? 1.0 : 0.0; });
         for (int c = 0; c < 3; ++c) {
             double floorShare = 0.0, wallShare = 0.0;
             for (const auto& t : profile().terms) {

@@ -10,6 +10,7 @@
 #include "dermis/base/Error.h"
 #include "dermis/physics/Sampling.h"
 #include "dermis/reference/ProfileSampling.h"
+#include "support/TestSupport.h"
 
 using namespace dermis;
 using namespace dermis::reference;
@@ -72,14 +73,9 @@ TEST(ProfileSampler, PlanarDensityIntegratesToOne) {
 TEST(ProfileSampler, RefusesAProfileWithNoWeight) {
     physics::GaussianSum none;
     none.terms.push_back({1.0, glm::dvec3(0.0)});
-    try {
-        ProfileSampler s(none, "materials.skin.profile");
-        ADD_FAILURE() << "accepted";
-    } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("materials.skin.profile: every weight"),
-                  std::string::npos)
-            << e.what();
-    }
+    const std::string message =
+        test::thrownMessage([&] { ProfileSampler s(none, "materials.skin.profile"); });
+    EXPECT_EQ(message.rfind("materials.skin.profile: every weight", 0), 0u) << message;
     // A channel of zero weight samples nothing and has no density.
     physics::GaussianSum red;
     red.terms.push_back({0.5, glm::dvec3(1.0, 0.0, 0.0)});

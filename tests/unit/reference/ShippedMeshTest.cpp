@@ -14,6 +14,7 @@
 #include "dermis/reference/MeshBoundary.h"
 #include "dermis/reference/RandomWalk.h"
 #include "support/TestSupport.h"
+#include "unit/reference/Furnace.h"
 
 using namespace dermis;
 using namespace dermis::reference;
@@ -57,43 +58,9 @@ TEST(ShippedMesh, LosslessHeadIsInvisibleInAWhiteFurnace) {
     const MeshBoundary boundary(p, mesh.indices, "LeePerrySmith.glb");
     // σt small enough that a walk across the ~200 mm head takes tens of collisions.
     const ChannelMedium medium{0.05, 1.0, 0.0, 1.4};
-    std::vector<double> cdf;  // triangle areas, cumulative
-    const size_t triangles = mesh.indices.size() / 3;
-    double total = 0.0;
-    for (size_t t = 0; t < triangles; ++t) {
-        const glm::dvec3 a(p[mesh.indices[3 * t]]), b(p[mesh.indices[3 * t + 1]]),
-            c(p[mesh.indices[3 * t + 2]]);
-        total += 0.5 * glm::length(glm::cross(b - a, c - a));
-        cdf.push_back(total);
-    }
-    const size_t walks = 20'000;
-    double meanCos = 0.0;
-    size_t escaped = 0, entered = 0;
-    for (size_t i = 0; i < walks; ++i) {
-        physics::Pcg32 rng = physics::streamFor(21, i);
-        const size_t t =
-            size_t(std::lower_bound(cdf.begin(), cdf.end(), rng.uniform() * total) - cdf.begin());
-        const glm::dvec3 a(p[mesh.indices[3 * t]]), b(p[mesh.indices[3 * t + 1]]),
-            c(p[mesh.indices[3 * t + 2]]);
-        double u = rng.uniform(), v = rng.uniform();
-        if (u + v > 1.0) u = 1.0 - u, v = 1.0 - v;
-        const glm::dvec3 start = a + u * (b - a) + v * (c - a);
-        const glm::dvec3 n = glm::normalize(glm::cross(b - a, c - a));
-        glm::dvec3 tx, ty;
-        physics::basisAround(n, tx, ty);
-        const glm::dvec3 local = physics::cosineHemisphere(rng.uniform(), rng.uniform());
-        const Entry e =
-            enterMedium(-(local.x * tx + local.y * ty + local.z * n), n, medium.ior, rng.uniform());
-        double cosOut = glm::dot(e.direction, n);
-        if (e.entered) {
-            ++entered;
-            const WalkResult r = walk(boundary, medium, start, e.direction, rng);
-            ASSERT_EQ(r.end, WalkEnd::Escaped) << "walk " << i << " after " << r.collisions;
-            cosOut = glm::dot(r.direction, r.normal);
-            ++escaped;
-        }
-        meanCos += cosOut;
-    }
-    EXPECT_EQ(escaped, entered);
-    EXPECT_NEAR(meanCos / walks, 2.0 / 3.0, 0.01);
+    const test::FurnaceResult r = test::runFurnace(boundary, p, mesh.indices, medium, 20'000, 21);
+    EXPECT_EQ(r.escaped, r.entered);
+    EXPECT_GT(r.entered, r.walks * 9 / 10);
+    EXPECT_NEAR(r.meanCos, 2.0 / 3.0, 0.01);
+    EXPECT_NEAR(r.meanCos2, 0.5, 0.01);
 }

@@ -43,8 +43,6 @@ public:
                    std::vector<Crossing>& out) const;
 
 private:
-    std::vector<glm::dvec3> mPositions;
-    std::vector<uint32_t> mIndices;
     std::vector<glm::dvec3> mFaceNormals;
     std::unique_ptr<raycast::TriangleScene> mScene;
     double mEpsilonMm = 0.0;
