@@ -20,17 +20,18 @@ struct FurnaceResult {
     double meanCos = 0.0, meanCos2 = 0.0;  // of every light path's exit, reflected ones too
 };
 
-inline FurnaceResult runFurnace(const reference::Boundary& boundary,
-                                std::span<const glm::vec3> positionsMm,
-                                std::span<const uint32_t> indices,
-                                const reference::ChannelMedium& medium, size_t walks,
-                                uint64_t seed,
-                                const std::function<void(const reference::WalkResult&)>& onExit = {}) {
-    const auto corner = [&](size_t t, int k) { return glm::dvec3(positionsMm[indices[3 * t + k]]); };
+inline FurnaceResult runFurnace(
+    const reference::Boundary& boundary, std::span<const glm::vec3> positionsMm,
+    std::span<const uint32_t> indices, const reference::ChannelMedium& medium, size_t walks,
+    uint64_t seed, const std::function<void(const reference::WalkResult&)>& onExit = {}) {
+    const auto corner = [&](size_t t, int k) {
+        return glm::dvec3(positionsMm[indices[3 * t + k]]);
+    };
     std::vector<double> cdf;  // triangle areas, cumulative
     double total = 0.0;
     for (size_t t = 0; t < indices.size() / 3; ++t) {
-        total += 0.5 * glm::length(glm::cross(corner(t, 1) - corner(t, 0), corner(t, 2) - corner(t, 0)));
+        total +=
+            0.5 * glm::length(glm::cross(corner(t, 1) - corner(t, 0), corner(t, 2) - corner(t, 0)));
         cdf.push_back(total);
     }
     FurnaceResult r;
@@ -53,7 +54,8 @@ inline FurnaceResult runFurnace(const reference::Boundary& boundary,
         double cosOut = glm::dot(e.direction, n);
         if (e.entered) {
             ++r.entered;
-            const reference::WalkResult w = reference::walk(boundary, medium, start, e.direction, rng);
+            const reference::WalkResult w =
+                reference::walk(boundary, medium, start, e.direction, rng);
             if (onExit) onExit(w);
             if (w.end != reference::WalkEnd::Escaped) continue;
             ++r.escaped;
