@@ -35,7 +35,8 @@ function(dermis_library name folder)
     file(GLOB_RECURSE sources CONFIGURE_DEPENDS "${dir}/*.cpp")
     add_library(dermis_${name} STATIC ${sources})
     add_library(dermis::${name} ALIAS dermis_${name})
-    set_target_properties(dermis_${name} PROPERTIES EXPORT_NAME ${name} POSITION_INDEPENDENT_CODE ON)
+    set_target_properties(dermis_${name} PROPERTIES EXPORT_NAME ${name} POSITION_INDEPENDENT_CODE ON
+                          DERMIS_FOLDER "${folder}")
     target_include_directories(dermis_${name}
         PUBLIC "$<BUILD_INTERFACE:${dir}/include>" "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>"
         PRIVATE "${dir}")
@@ -180,8 +181,9 @@ install(TARGETS ${dermis_libraries} dermis_core dermis_shader_limits dermis_warn
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 foreach(lib IN LISTS dermis_libraries)
-    string(REPLACE "dermis_" "" name ${lib})
-    string(REGEX REPLACE "^(base|physics|asset|io|scene|bake|gl|render)$" "core/\\1" folder ${name})
+    # The folder dermis_library was given, so a new library's headers install without a
+    # second list to keep in step.
+    get_target_property(folder ${lib} DERMIS_FOLDER)
     install(DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/${folder}/include/" DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()
 install(FILES "${dermis_generated_include}/dermis/shaders/limits.h"
