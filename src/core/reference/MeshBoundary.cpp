@@ -8,6 +8,7 @@
 
 #include "TriangleGeometry.h"
 #include "dermis/base/Error.h"
+#include "dermis/physics/Sampling.h"
 
 namespace dermis::reference {
 
@@ -19,9 +20,7 @@ struct PositionKey {
 };
 struct PositionHash {
     size_t operator()(const PositionKey& k) const {
-        return std::hash<uint64_t>()((uint64_t(k.x) * 0x9E3779B97F4A7C15ULL) ^
-                                     (uint64_t(k.y) << 21) ^
-                                     (uint64_t(k.z) * 0xBF58476D1CE4E5B9ULL));
+        return size_t(physics::mixSeed(physics::mixSeed((uint64_t(k.x) << 32) | k.y) ^ k.z));
     }
 };
 

@@ -78,7 +78,7 @@ ProbeResult ProfileProbe::sample(const ProbeSurface& surface, const FramedPoint&
     if (!(density > 0.0)) return {};
     const double distance = glm::length(result.other.positionMm - from.positionMm);
     const double scale = double(found.size()) / density;
-    for (int c = 0; c < 3; ++c) result.weight[c] = mSampler.profile().evaluate(distance)[c] * scale;
+    result.weight = mSampler.profile().evaluate(distance) * scale;
     return result;
 }
 
@@ -95,12 +95,13 @@ double ProfileProbe::pdf(const FramedPoint& from, const glm::dvec3& otherMm,
     // A channel's probes reach only the sphere of its reach about the point.
     const double distance = glm::length(d);
     double density = 0.0;
-    for (int axis = 0; axis < 3; ++axis)
+    for (int axis = 0; axis < 3; ++axis) {
+        const glm::dvec3 planar = mSampler.planarPdfRgb(projected[axis]);
         for (int c = 0; c < 3; ++c) {
             if (!(distance < mReachMm[c])) continue;
-            density += kAxisProbability[axis] * (1.0 / 3.0) *
-                       mSampler.planarPdf(c, projected[axis]) * std::abs(n[axis]);
+            density += kAxisProbability[axis] * (1.0 / 3.0) * planar[c] * std::abs(n[axis]);
         }
+    }
     return density;
 }
 

@@ -32,9 +32,15 @@ double ProfileSampler::sampleRadiusMm(int channel, double u1, double u2) const {
 }
 
 double ProfileSampler::planarPdf(int channel, double radiusMm) const {
-    const double total = mTotal[channel];
-    if (!(total > 0.0)) return 0.0;
-    return mProfile.evaluate(radiusMm)[channel] / total;
+    return planarPdfRgb(radiusMm)[channel];
+}
+
+glm::dvec3 ProfileSampler::planarPdfRgb(double radiusMm) const {
+    const glm::dvec3 r = mProfile.evaluate(radiusMm);
+    glm::dvec3 out(0.0);
+    for (int c = 0; c < 3; ++c)
+        if (mTotal[c] > 0.0) out[c] = r[c] / mTotal[c];
+    return out;
 }
 
 double ProfileSampler::radiusContainingMm(int channel, double fraction) const {

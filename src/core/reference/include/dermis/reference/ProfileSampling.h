@@ -21,6 +21,8 @@ public:
     // The density of the sampled point over the plane, mm⁻²: R_c(r) / R_d,c (integrates to
     // 1 over the plane); 0 for a channel of zero weight.
     double planarPdf(int channel, double radiusMm) const;
+    // planarPdf for the three channels at once (one evaluation of the profile).
+    glm::dvec3 planarPdfRgb(double radiusMm) const;
     // The radius within which a fraction `fraction` of channel c's reflectance lies (the
     // probe rays' reach), mm.
     double radiusContainingMm(int channel, double fraction) const;
