@@ -62,9 +62,11 @@ target_link_libraries(dermis_io PUBLIC dermis_asset dermis_base
 dermis_library(metrics core/metrics)
 target_link_libraries(dermis_metrics PUBLIC dermis_asset dermis_base)
 
-# The reference renderer's transport: media, boundaries, random walks, exact solutions.
+# The reference renderer: its transport (media, boundaries, random walks, exact solutions,
+# profile probes) and the path tracer of a scene (dermis reference).
 dermis_library(reference core/reference)
-target_link_libraries(dermis_reference PUBLIC dermis_raycast dermis_physics dermis_base)
+target_link_libraries(dermis_reference PUBLIC dermis_scene dermis_raycast dermis_asset dermis_physics
+                      dermis_base PRIVATE Threads::Threads)
 
 dermis_library(scene core/scene)
 target_link_libraries(dermis_scene PUBLIC dermis_io dermis_asset dermis_physics dermis_base
@@ -141,7 +143,7 @@ add_executable(dermis ${app_sources})
 target_include_directories(dermis PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/app"
                            "${CMAKE_CURRENT_BINARY_DIR}/generated")
 target_compile_definitions(dermis PRIVATE DERMIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(dermis PRIVATE dermis_tools dermis_metrics dermis_core dermis_platform CLI11::CLI11
+target_link_libraries(dermis PRIVATE dermis_tools dermis_metrics dermis_reference dermis_core dermis_platform CLI11::CLI11
                       dermis_warnings)
 if(DERMIS_BUILD_VIEWER)
     target_link_libraries(dermis PRIVATE dermis_imgui_backends)

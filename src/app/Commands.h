@@ -18,6 +18,7 @@ void registerBakeCommand(CLI::App& root, CommandAction& action);
 void registerViewCommand(CLI::App& root, CommandAction& action);
 void registerGalleryCommand(CLI::App& root, CommandAction& action);
 void registerCompareCommand(CLI::App& root, CommandAction& action);
+void registerReferenceCommand(CLI::App& root, CommandAction& action);
 
 // Text shared by --help and the README: who made the demo assets (CC BY 3.0 needs it).
 extern const char* const kAssetCredits;

@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
     app::registerViewCommand(root, action);
     app::registerGalleryCommand(root, action);
     app::registerCompareCommand(root, action);
+    app::registerReferenceCommand(root, action);
     try {
         root.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

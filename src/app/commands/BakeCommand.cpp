@@ -1,23 +1,19 @@
 // dermis bake: precomputed maps from a mesh. `dermis bake ao` writes the ambient-occlusion
 // map the scene key materials.*.ao_map reads (docs/ao-bake.md).
-#include <unistd.h>
-
-#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <limits>
 #include <memory>
 #include <string>
 
 #include "AppScene.h"
 #include "Commands.h"
 #include "OutputFile.h"
+#include "Progress.h"
 #include "dermis/bake/AoBaker.h"
 #include "dermis/base/Error.h"
 #include "dermis/base/FileIo.h"
-#include "dermis/base/MessageText.h"
 #include "dermis/io/image/ImageFile.h"
 #include "dermis/io/mesh/MeshLoader.h"
 #include "dermis/scene/SceneAssets.h"
@@ -36,61 +32,6 @@ struct BakeAoOptions {
     bool quiet = false;
 };
 
-// Progress on stderr: a bar redrawn in place on a terminal; on a pipe or a log file, where
-// '\r' would pile up, a line at each quarter.
-class ProgressReporter {
-public:
-    explicit ProgressReporter(bool quiet) : mQuiet(quiet), mTty(::isatty(STDERR_FILENO) == 1) {}
-
-    void update(double fraction) {
-        if (mQuiet) return;
-        const int percent = int(std::floor(std::clamp(fraction, 0.0, 1.0) * 100.0));
-        if (mTty) {
-            if (percent == mLastPercent) return;
-            constexpr int kWidth = 40;
-            const int full = percent * kWidth / 100;
-            std::fprintf(stderr, "\rdermis: baking AO [%s%s] %3d%%",
-                         std::string(size_t(full), '#').c_str(),
-                         std::string(size_t(kWidth - full), ' ').c_str(), percent);
-            if (percent == 100) std::fputc('\n', stderr);
-            std::fflush(stderr);
-            mLastPercent = percent;
-        } else {
-            const int quarter = percent / 25;
-            if (quarter <= mLastQuarter) return;
-            std::fprintf(stderr, "dermis: baking AO %d%%\n", quarter * 25);
-            mLastQuarter = quarter;
-        }
-    }
-
-    // After an error, end the half-drawn bar so the error message starts on its own line.
-    void abandon() {
-        if (!mQuiet && mTty && mLastPercent >= 0 && mLastPercent < 100) std::fputc('\n', stderr);
-    }
-
-private:
-    bool mQuiet;
-    bool mTty;
-    int mLastPercent = -1;  // terminal: the percentage drawn last
-    int mLastQuarter = 0;   // pipe: the last quarter printed (0 = none yet)
-};
-
-// --seed: a decimal integer in [0, 2^64 − 1]; a sign, a fraction or a larger number is
-// an error, not a wrapped seed.
-uint64_t parseSeed(const std::string& text) {
-    uint64_t seed = 0;
-    const char* end = text.data() + text.size();
-    const auto [ptr, ec] = std::from_chars(text.data(), end, seed);
-    const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
-    if (digits && ec == std::errc::result_out_of_range)
-        throw Error("--seed: {} is out of range (0 to {})", base::quotedInput(text),
-                    std::numeric_limits<uint64_t>::max());
-    if (!digits || ec != std::errc() || ptr != end)
-        throw Error("--seed: expected an integer from 0 to {}, got {}",
-                    std::numeric_limits<uint64_t>::max(), base::quotedInput(text));
-    return seed;
-}
-
 int runBakeAo(const BakeAoOptions& o) {
     const uint64_t seed = parseSeed(o.seed);
     const std::filesystem::path out = o.out;
@@ -106,7 +47,7 @@ int runBakeAo(const BakeAoOptions& o) {
     Mesh mesh = io::loadMesh(resolveAsset(o.mesh, std::filesystem::current_path(), "mesh"));
     if (o.flipV) flipTextureV(mesh);  // as the scene key objects[].flip_v does
 
-    ProgressReporter reporter(o.quiet);
+    ProgressReporter reporter("baking AO", o.quiet);
     bake::AoBakeOptions options = o.bake;
     options.seed = seed;
     options.progress = [&reporter](double fraction) { reporter.update(fraction); };

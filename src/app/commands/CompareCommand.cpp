@@ -24,7 +24,7 @@ namespace dermis::app {
 namespace {
 
 struct CompareOptions {
-    std::string reference, test, heatmap, mask;
+    std::string reference, test, heatmap, mask, noiseFloor;
     bool json = false;
     double pixelsPerDegree = 0.0;  // 0: the papers' monitor (67.02)
 };
@@ -112,32 +112,23 @@ double maskedMean(const metrics::FlipMap& m, const metrics::Mask& mask) {
     return s / double(n);
 }
 
-int runCompare(const CompareOptions& o) {
-    const Kind kind = kindOf(o.reference);
-    if (kindOf(o.test) != kind)
-        throw Error("{} and {}: compare needs two PNGs or two EXRs, not one of each", o.reference,
-                    o.test);
-    if (!o.heatmap.empty()) {
-        if (base::lowerExtension(o.heatmap) != ".png")
-            throw Error("--heatmap {}: the heat map is written as .png", o.heatmap);
-        checkOutputFolder(o.heatmap, "--heatmap ");
-    }
-    metrics::Viewing viewing;
-    if (o.pixelsPerDegree > 0.0)
-        viewing.monitorWidthPixels =
-            o.pixelsPerDegree /
-            (viewing.monitorDistanceM / viewing.monitorWidthM * std::numbers::pi / 180.0);
+// Every score of `test` against `reference` (one kind), and the FLIP map.
+struct Scores {
+    nlohmann::ordered_json json;
+    metrics::FlipMap flip;
+};
 
+Scores score(const std::string& reference, const std::string& test, Kind kind,
+             const std::string& maskPath, const metrics::Viewing& viewing) {
     nlohmann::ordered_json j;
     metrics::FlipMap flip;
     metrics::Mask mask;
     if (kind == Kind::Ldr) {
-        const LdrImage r = loadLdr(o.reference), t = loadLdr(o.test);
+        const LdrImage r = loadLdr(reference), t = loadLdr(test);
         if (r.linear.width != t.linear.width || r.linear.height != t.linear.height)
-            throw Error("{} is {}x{} but {} is {}x{}: compare needs images of one size",
-                        o.reference, r.linear.width, r.linear.height, o.test, t.linear.width,
-                        t.linear.height);
-        if (!o.mask.empty()) mask = loadMask(o.mask, r.linear.width, r.linear.height);
+            throw Error("{} is {}x{} but {} is {}x{}: compare needs images of one size", reference,
+                        r.linear.width, r.linear.height, test, t.linear.width, t.linear.height);
+        if (!maskPath.empty()) mask = loadMask(maskPath, r.linear.width, r.linear.height);
         flip = metrics::ldrFlip(r.linear, t.linear, viewing);
         j["flip"] = maskedMean(flip, mask);
         j["rel_mse"] = metrics::relativeMse(r.linear, t.linear, 0.01, mask);
@@ -150,11 +141,11 @@ int runCompare(const CompareOptions& o) {
         j["height"] = r.linear.height;
         j["hdr"] = false;
     } else {
-        const ImageF r = loadHdr(o.reference), t = loadHdr(o.test);
+        const ImageF r = loadHdr(reference), t = loadHdr(test);
         if (r.width != t.width || r.height != t.height)
-            throw Error("{} is {}x{} but {} is {}x{}: compare needs images of one size",
-                        o.reference, r.width, r.height, o.test, t.width, t.height);
-        if (!o.mask.empty()) mask = loadMask(o.mask, r.width, r.height);
+            throw Error("{} is {}x{} but {} is {}x{}: compare needs images of one size", reference,
+                        r.width, r.height, test, t.width, t.height);
+        if (!maskPath.empty()) mask = loadMask(maskPath, r.width, r.height);
         const metrics::HdrFlipMap h = metrics::hdrFlip(r, t, viewing);
         flip = h;
         double peak = 0.0;
@@ -175,6 +166,40 @@ int runCompare(const CompareOptions& o) {
         j["stop_exposure"] = h.stopExposure;
         j["exposures"] = h.exposures;
     }
+    return {std::move(j), std::move(flip)};
+}
+
+int runCompare(const CompareOptions& o) {
+    const Kind kind = kindOf(o.reference);
+    if (kindOf(o.test) != kind)
+        throw Error("{} and {}: compare needs two PNGs or two EXRs, not one of each", o.reference,
+                    o.test);
+    if (!o.heatmap.empty()) {
+        if (base::lowerExtension(o.heatmap) != ".png")
+            throw Error("--heatmap {}: the heat map is written as .png", o.heatmap);
+        checkOutputFolder(o.heatmap, "--heatmap ");
+    }
+    metrics::Viewing viewing;
+    if (o.pixelsPerDegree > 0.0)
+        viewing.monitorWidthPixels =
+            o.pixelsPerDegree /
+            (viewing.monitorDistanceM / viewing.monitorWidthM * std::numbers::pi / 180.0);
+
+    if (!o.noiseFloor.empty() && kindOf(o.noiseFloor) != kind)
+        throw Error("--noise-floor {}: the second estimate must be a {} like {}", o.noiseFloor,
+                    kind == Kind::Ldr ? "PNG" : "EXR", o.reference);
+    Scores scores = score(o.reference, o.test, kind, o.mask, viewing);
+    nlohmann::ordered_json& j = scores.json;
+    const metrics::FlipMap& flip = scores.flip;
+    // The Monte Carlo noise floor: the same scores between the reference and a second,
+    // independent estimate of it (dermis reference --second).
+    nlohmann::ordered_json floor;
+    if (!o.noiseFloor.empty()) {
+        const Scores n = score(o.reference, o.noiseFloor, kind, o.mask, viewing);
+        for (const char* key : {"flip", "rel_mse", "rel_l2", "mse", "psnr", "ssim"})
+            floor[key] = n.json[key];
+        j["noise_floor"] = floor;
+    }
     j["pixels_per_degree"] = viewing.pixelsPerDegree();
     if (!o.heatmap.empty()) io::writePng(o.heatmap, heatmap(flip));
 
@@ -184,14 +209,25 @@ int runCompare(const CompareOptions& o) {
         const bool hdr = j["hdr"].get<bool>();
         std::printf("%s vs %s (%dx%d, %s)\n", o.test.c_str(), o.reference.c_str(),
                     j["width"].get<int>(), j["height"].get<int>(), hdr ? "HDR" : "LDR");
-        std::printf("  %s-FLIP   %.6f\n", hdr ? "HDR" : "LDR", j["flip"].get<double>());
-        std::printf("  relMSE     %.6g\n", j["rel_mse"].get<double>());
-        std::printf("  rel. L2    %.6g\n", j["rel_l2"].get<double>());
-        std::printf("  PSNR       %s\n",
-                    j["psnr"].is_null()
-                        ? "inf (identical)"
-                        : fmt::format("{:.2f} dB", j["psnr"].get<double>()).c_str());
-        std::printf("  SSIM       %.6f\n", j["ssim"].get<double>());
+        // "  (noise floor X)" after a score when --noise-floor is given.
+        auto floorOf = [&](const char* key, const char* format) -> std::string {
+            if (floor.is_null()) return {};
+            if (floor[key].is_null()) return "  (noise floor: identical)";
+            return "  (noise floor " + fmt::format(fmt::runtime(format), floor[key].get<double>()) +
+                   ")";
+        };
+        std::printf("  %s-FLIP   %.6f%s\n", hdr ? "HDR" : "LDR", j["flip"].get<double>(),
+                    floorOf("flip", "{:.6f}").c_str());
+        std::printf("  relMSE     %.6g%s\n", j["rel_mse"].get<double>(),
+                    floorOf("rel_mse", "{:.6g}").c_str());
+        std::printf("  rel. L2    %.6g%s\n", j["rel_l2"].get<double>(),
+                    floorOf("rel_l2", "{:.6g}").c_str());
+        std::printf("  PSNR       %s%s\n",
+                    j["psnr"].is_null() ? "inf (identical)"
+                                        : fmt::format("{:.2f} dB", j["psnr"].get<double>()).c_str(),
+                    floorOf("psnr", "{:.2f} dB").c_str());
+        std::printf("  SSIM       %.6f%s\n", j["ssim"].get<double>(),
+                    floorOf("ssim", "{:.6f}").c_str());
         if (!o.heatmap.empty()) std::printf("  heat map   %s\n", o.heatmap.c_str());
     }
     return 0;
@@ -210,10 +246,15 @@ void registerCompareCommand(CLI::App& root, CommandAction& action) {
     cmd->add_option("test", opts->test, "Test image, the same size and format")->required();
     cmd->add_flag("--json", opts->json,
                   "Print {flip, rel_mse, rel_l2, mse, psnr (null when identical), ssim, width,\n"
-                  "height, hdr, [start_exposure, stop_exposure, exposures], pixels_per_degree}");
+                  "height, hdr, [start_exposure, stop_exposure, exposures], pixels_per_degree,\n"
+                  "[noise_floor: {flip, rel_mse, rel_l2, mse, psnr, ssim}]}");
     cmd->add_option("--heatmap", opts->heatmap, "Write the per-pixel FLIP error as OUT.png");
     cmd->add_option("--mask", opts->mask,
                     "Only the pixels brighter than 127 in this PNG (the images' size) count");
+    cmd->add_option("--noise-floor", opts->noiseFloor,
+                    "A second, independent estimate of REFERENCE (dermis reference --second): the\n"
+                    "same scores of REFERENCE against it are the Monte Carlo noise floor, printed\n"
+                    "beside each score (a TEST closer than the floor is within the noise)");
     cmd->add_option("--ppd", opts->pixelsPerDegree,
                     "Pixels per degree of visual angle (default 67.02: a 0.7 m wide 3840-pixel\n"
                     "monitor at 0.7 m)")

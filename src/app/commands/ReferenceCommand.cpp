@@ -1,0 +1,250 @@
+// dermis reference: the scene `dermis render` draws, path traced on the CPU in the same units
+// (linear radiance EXR), the ground truth `dermis compare` measures renders against
+// (docs/reference.md).
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <glm/gtc/matrix_inverse.hpp>
+#include <glm/mat3x3.hpp>
+#include <memory>
+#include <thread>
+
+#include "AppScene.h"
+#include "Commands.h"
+#include "OutputFile.h"
+#include "Progress.h"
+#include "dermis/base/Error.h"
+#include "dermis/base/FileIo.h"
+#include "dermis/io/image/ImageFile.h"
+#include "dermis/physics/Sampling.h"
+#include "dermis/reference/ReferenceRenderer.h"
+#include "dermis/render/Deformation.h"
+#include "dermis/render/resources/GpuScene.h"
+#include "dermis/scene/SceneAssets.h"
+
+namespace dermis::app {
+
+namespace {
+struct ReferenceCommandOptions {
+    std::string scene;
+    std::string out;
+    std::string second;
+    std::string mode = "profile";
+    int spp = 64;
+    std::string seed = "1";
+    int threads = 0;
+    int width = 0, height = 0;
+    double time = 0.0;
+    std::vector<std::string> overrides;
+    bool quiet = false;
+};
+
+// The second estimate's seed: a stream no --seed value of the first estimate shares.
+constexpr uint64_t kSecondEstimateSalt = 0x5ECD'E571'A7E0'0002ULL;
+
+std::atomic<bool> gInterrupted{false};
+extern "C" void onInterrupt(int) {
+    gInterrupted = true;
+}
+
+// Ctrl-C (SIGINT) and SIGTERM stop the render after the tiles in flight while this lives.
+class InterruptGuard {
+public:
+    InterruptGuard() {
+        gInterrupted = false;
+        mPreviousInt = std::signal(SIGINT, onInterrupt);
+        mPreviousTerm = std::signal(SIGTERM, onInterrupt);
+    }
+    ~InterruptGuard() {
+        std::signal(SIGINT, mPreviousInt);
+        std::signal(SIGTERM, mPreviousTerm);
+    }
+    InterruptGuard(const InterruptGuard&) = delete;
+    InterruptGuard& operator=(const InterruptGuard&) = delete;
+
+private:
+    void (*mPreviousInt)(int) = SIG_DFL;
+    void (*mPreviousTerm)(int) = SIG_DFL;
+};
+
+// Every object posed as the renderer draws it at scene time `time`: flip_v, the rig's
+// deformation, the transform (positions by the model matrix, normals by its inverse
+// transpose, tangents by its upper 3 × 3 as shaders/irradiance/uv_space.vert does).
+std::vector<reference::ReferenceObject> posedObjects(
+    const Scene& scene, const SceneAssets& assets,
+    const std::map<std::string, reference::ReferenceMaterial>& materials, double time) {
+    std::vector<reference::ReferenceObject> out;
+    for (size_t i = 0; i < scene.objects.size(); ++i) {
+        const ObjectDesc& obj = scene.objects[i];
+        const auto found = assets.meshes.find(obj.mesh);
+        if (found == assets.meshes.end())
+            throw Error("{}: mesh not among the scene's loaded assets", obj.mesh);
+        Mesh mesh = found->second;
+        if (obj.flipV) flipTextureV(mesh);
+        const ObjectDeformation d = resolveDeformation(obj, mesh.rig.get(), i);
+        if (d.rig) mesh = deformCpu(mesh, *d.rig, frameAt(d, time));
+        const glm::mat4 model = modelMatrix(obj.transform);
+        const glm::mat3 normalMatrix = glm::mat3(glm::inverseTranspose(model));
+        const glm::mat3 tangentMatrix = glm::mat3(model);
+        reference::ReferenceObject r;
+        r.name = mesh.name.empty() ? obj.mesh : mesh.name;
+        r.material = &materials.at(obj.material);
+        r.indices = mesh.indices;
+        for (const Vertex& v : mesh.vertices) {
+            r.positionsWorld.push_back(glm::vec3(model * glm::vec4(v.posObject, 1.0f)));
+            const glm::vec3 n = normalMatrix * v.normalObject;
+            const float length = glm::length(n);
+            r.normalsWorld.push_back(length > 0.0f ? n / length : n);
+            r.tangentsWorld.push_back(
+                glm::vec4(tangentMatrix * glm::vec3(v.tangentObject), v.tangentObject.w));
+            r.uvs.push_back(v.uv);
+        }
+        out.push_back(std::move(r));
+    }
+    return out;
+}
+
+int runReference(const ReferenceCommandOptions& o) {
+    if (o.mode == "volume")
+        throw Error(
+            "--mode volume: the volumetric random walk has its transport (core/reference) but "
+            "no scene key for a material's medium yet; use --mode profile (docs/reference.md)");
+    if (o.mode != "profile") throw Error("--mode: expected profile or volume, got '{}'", o.mode);
+    const uint64_t seed = parseSeed(o.seed);
+    for (const std::string& path : {o.out, o.second}) {
+        if (path.empty()) continue;
+        if (base::lowerExtension(path) != ".exr")
+            throw Error("{}: output must end in .exr (linear radiance, as dermis render writes it)",
+                        path);
+        checkOutputFolder(path);
+    }
+    if (!o.second.empty() && std::filesystem::absolute(o.second).lexically_normal() ==
+                                 std::filesystem::absolute(o.out).lexically_normal())
+        throw Error("--second: {} is also --out; the two estimates need two files", o.second);
+
+    std::vector<std::string> overrides = o.overrides;
+    if (o.width > 0) overrides.push_back("render.width=" + std::to_string(o.width));
+    if (o.height > 0) overrides.push_back("render.height=" + std::to_string(o.height));
+    LoadedScene loaded = loadCommandScene(o.scene, overrides);
+    if (loaded.scene.render.view != "final")
+        throw Error("{}: render.view is '{}'; the reference renders the final image only",
+                    loaded.sourceName, loaded.scene.render.view);
+
+    const auto start = std::chrono::steady_clock::now();
+    const int threads =
+        o.threads > 0 ? o.threads : int(std::max(1u, std::thread::hardware_concurrency()));
+    std::vector<ImageF> images;
+    withSceneContext(loaded, [&] {
+        const Scene& scene = loaded.scene;
+        const SceneAssets assets = loadSceneAssets(scene);
+        std::map<std::string, reference::ReferenceMaterial> materials;
+        for (const auto& [name, desc] : scene.materials)
+            materials.emplace(name,
+                              reference::makeReferenceMaterial(desc, assets, scene.render.gamma));
+        const std::vector<reference::ReferenceObject> objects =
+            posedObjects(scene, assets, materials, o.time);
+        reference::ReferenceOptions options;
+        options.samplesPerPixel = o.spp;
+        options.threads = threads;
+        if (!scene.environment.empty())
+            options.environment = &assets.environments.at(scene.environment);
+        InterruptGuard guard;
+        options.cancel = &gInterrupted;
+        const int estimates = o.second.empty() ? 1 : 2;
+        for (int e = 0; e < estimates; ++e) {
+            ProgressReporter reporter(estimates == 1
+                                          ? std::string("reference")
+                                          : fmt::format("reference, estimate {} of 2", e + 1),
+                                      o.quiet);
+            options.seed = e == 0 ? seed : physics::mixSeed(seed ^ kSecondEstimateSalt);
+            options.progress = [&reporter](int done, int total) {
+                reporter.update(double(done) / total);
+            };
+            std::optional<ImageF> image;
+            try {
+                image = reference::renderReference(scene, objects, options);
+            } catch (...) {
+                reporter.abandon();
+                throw;
+            }
+            if (!image) {
+                reporter.abandon();
+                return;
+            }
+            images.push_back(std::move(*image));
+        }
+    });
+    if (images.size() < (o.second.empty() ? 1u : 2u)) {
+        std::fprintf(stderr, "dermis: reference: interrupted; nothing written\n");
+        return 130;
+    }
+    io::writeExr(o.out, images[0]);
+    if (!o.second.empty()) {
+        try {
+            io::writeExr(o.second, images[1]);
+        } catch (...) {
+            std::error_code ec;
+            std::filesystem::remove(o.out, ec);
+            throw;
+        }
+    }
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (!o.quiet)
+        std::fprintf(stderr,
+                     "dermis: wrote %s%s%s (%dx%d, %d spp, seed %s, mode %s) in %.2f s on %d "
+                     "thread%s\n",
+                     o.out.c_str(), o.second.empty() ? "" : " and ", o.second.c_str(),
+                     loaded.scene.render.width, loaded.scene.render.height, o.spp, o.seed.c_str(),
+                     o.mode.c_str(), seconds, threads, threads == 1 ? "" : "s");
+    return 0;
+}
+}  // namespace
+
+void registerReferenceCommand(CLI::App& root, CommandAction& action) {
+    auto opts = std::make_shared<ReferenceCommandOptions>();
+    CLI::App* cmd = root.add_subcommand(
+        "reference",
+        "Path trace a scene on the CPU: the ground truth of what dermis render approximates,\n"
+        "in the same units (linear radiance EXR, as render --out x.exr), for dermis compare.\n"
+        "Profile mode: subsurface light by the material's own diffusion profile as a separable\n"
+        "BSSRDF (probe rays, so light through thin parts too), ray-cast shadows, the\n"
+        "environment importance-sampled. Same seed and spp, same image, whatever --threads.\n"
+        "Ctrl-C stops it and writes nothing. See docs/reference.md.");
+    cmd->add_option("scene", opts->scene,
+                    "Scene file (JSON, docs/scene-format.md); without it, the scene dermis render "
+                    "draws by default");
+    cmd->add_option("--out,-o", opts->out, "Output image: FILE.exr")->required();
+    cmd->add_option("--second", opts->second,
+                    "Also write a second, independent estimate (another random stream, same spp)\n"
+                    "to FILE.exr: dermis compare OUT SECOND is the Monte Carlo noise floor");
+    cmd->add_option("--mode", opts->mode,
+                    "profile: subsurface transport by the material's diffusion profile; volume:\n"
+                    "a random walk through the material's medium (not available yet)")
+        ->capture_default_str();
+    cmd->add_option("--spp", opts->spp, "Samples per pixel (noise falls as 1/sqrt(spp))")
+        ->check(CLI::Range(1, 1 << 20))
+        ->capture_default_str();
+    cmd->add_option("--seed", opts->seed,
+                    "Random seed, an integer from 0 to 2^64 - 1 (same seed, same image)")
+        ->capture_default_str();
+    cmd->add_option("--threads", opts->threads,
+                    "Worker threads; 0 = all cores (same image either way)")
+        ->check(CLI::Range(0, 1024))
+        ->capture_default_str();
+    cmd->add_option("--width", opts->width, "Output width in pixels (overrides render.width)")
+        ->check(CLI::Range(1, 16384));
+    cmd->add_option("--height", opts->height, "Output height in pixels (overrides render.height)")
+        ->check(CLI::Range(1, 16384));
+    cmd->add_option("--time", opts->time,
+                    "Scene time in seconds: animated objects are posed at\n"
+                    "objects[].animation.time + speed * T, as dermis render --time T")
+        ->check(finiteNumber())
+        ->capture_default_str();
+    addSetOption(cmd, opts->overrides);
+    cmd->add_flag("--quiet,-q", opts->quiet, "Print nothing on success (no progress either)");
+    cmd->callback([&action, opts] { action = [opts] { return runReference(*opts); }; });
+}
+
+}  // namespace dermis::app

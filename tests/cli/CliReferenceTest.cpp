@@ -1,0 +1,135 @@
+// `dermis reference`: the same units as `dermis render` (a plane reads the same in both),
+// the same bytes whatever --threads, a second estimate for the noise floor that `dermis
+// compare --noise-floor` reports, and its refusals (docs/reference.md).
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <nlohmann/json.hpp>
+
+#include "CliTestUtil.h"
+#include "dermis/io/image/ImageFile.h"
+
+using namespace dermis::clitest;
+using dermis::test::runDermis;
+
+namespace {
+
+std::string trace(const dermis::test::CommandResult& r) {
+    return "\n  exit " + std::to_string(r.exitCode) + "\n  stderr: [" + r.err + "]\n  stdout: [" +
+           r.out + "]";
+}
+
+double meanRed(const fs::path& exr) {
+    const dermis::ImageF im = dermis::io::loadImageF(exr);
+    double s = 0.0;
+    for (size_t i = 0; i < size_t(im.width) * size_t(im.height); ++i)
+        s += im.pixels[i * size_t(im.channels)];
+    return s / double(size_t(im.width) * size_t(im.height));
+}
+
+}  // namespace
+
+// The suite's plane (albedo 0.5, irradiance 1, profile gpu-gems-3, 100 mm wide): render
+// reads 0.5 and so must the reference, within its noise at 128 spp (about 1 %).
+TEST(CliReference, PlaneReadsWhatRenderReads) {
+    const fs::path dir = testDir();
+    writeScene(dir / "plane.json", planeScene());
+    auto r = runDermis("reference " + q(dir / "plane.json") + " --out " + q(dir / "ref.exr") +
+                       " --spp 128 -q");
+    ASSERT_EQ(r.exitCode, 0) << trace(r);
+    EXPECT_TRUE(r.err.empty()) << trace(r);
+    r = runDermis("render " + q(dir / "plane.json") + " --out " + q(dir / "gpu.exr") + " -q");
+    ASSERT_EQ(r.exitCode, 0) << trace(r);
+    const double reference = meanRed(dir / "ref.exr"), rendered = meanRed(dir / "gpu.exr");
+    EXPECT_NEAR(rendered, 0.5, 0.01);
+    EXPECT_NEAR(reference, rendered, 0.03 * rendered);
+}
+
+TEST(CliReference, SameBytesWhateverTheThreadsAndASecondEstimateForTheFloor) {
+    const fs::path dir = testDir();
+    writeScene(dir / "plane.json", planeScene());
+    const std::string base = "reference " + q(dir / "plane.json") + " --spp 8 -q";
+    auto r = runDermis(base + " --threads 1 --out " + q(dir / "one.exr"));
+    ASSERT_EQ(r.exitCode, 0) << trace(r);
+    r = runDermis(base + " --threads 3 --out " + q(dir / "three.exr") + " --second " +
+                  q(dir / "second.exr"));
+    ASSERT_EQ(r.exitCode, 0) << trace(r);
+    EXPECT_EQ(readAll(dir / "one.exr"), readAll(dir / "three.exr"));
+    EXPECT_NE(readAll(dir / "one.exr"), readAll(dir / "second.exr"));
+    // The noise floor: compare scores the reference against its second estimate too.
+    r = runDermis("compare " + q(dir / "one.exr") + " " + q(dir / "one.exr") + " --noise-floor " +
+                  q(dir / "second.exr") + " --json");
+    ASSERT_EQ(r.exitCode, 0) << trace(r);
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["flip"].get<double>(), 0.0);
+    EXPECT_GT(j["noise_floor"]["flip"].get<double>(), 0.0);
+    EXPECT_GT(j["noise_floor"]["rel_mse"].get<double>(), 0.0);
+    r = runDermis("compare " + q(dir / "one.exr") + " " + q(dir / "three.exr") + " --noise-floor " +
+                  q(dir / "second.exr"));
+    ASSERT_EQ(r.exitCode, 0) << trace(r);
+    EXPECT_NE(r.out.find("(noise floor "), std::string::npos) << trace(r);
+}
+
+TEST(CliReference, RefusesInOneLine) {
+    const fs::path dir = testDir();
+    writeScene(dir / "plane.json", planeScene());
+    const std::string scene = "reference " + q(dir / "plane.json");
+    expectBadInput(dir, {"png output",
+                         scene + " --out " + q(dir / "ref.png"),
+                         "ref.png",
+                         {".exr"},
+                         dir / "ref.png"});
+    expectBadInput(dir, {"volume mode",
+                         scene + " --mode volume --out " + q(dir / "v.exr"),
+                         "--mode volume",
+                         {"medium"},
+                         dir / "v.exr"});
+    expectBadInput(dir, {"unknown mode",
+                         scene + " --mode fast --out " + q(dir / "f.exr"),
+                         "--mode",
+                         {"profile or volume"},
+                         dir / "f.exr"});
+    expectBadInput(dir, {"seed",
+                         scene + " --seed -3 --out " + q(dir / "s.exr"),
+                         "--seed",
+                         {"integer"},
+                         dir / "s.exr"});
+    expectBadInput(dir, {"second is out",
+                         scene + " --out " + q(dir / "a.exr") + " --second " + q(dir / "a.exr"),
+                         "a.exr",
+                         {"two files"},
+                         dir / "a.exr"});
+    expectBadInput(dir, {"missing scene",
+                         "reference " + q(dir / "none.json") + " --out " + q(dir / "n.exr"),
+                         "none.json",
+                         {"not found|no such|cannot"},
+                         dir / "n.exr"});
+    expectBadInput(dir, {"missing folder",
+                         scene + " --out " + q(dir / "no-folder" / "x.exr"),
+                         "no-folder",
+                         {"does not exist"},
+                         {}});
+    writeText(dir / "notes.txt", "x");
+    dermis::io::writeExr(dir / "a.exr", dermis::ImageF{4, 4, 3, std::vector<float>(48, 1.0f)});
+    expectBadInput(dir, {"noise floor kind",
+                         "compare " + q(dir / "a.exr") + " " + q(dir / "a.exr") +
+                             " --noise-floor " + q(dir / "notes.txt"),
+                         "notes.txt",
+                         {".png", ".exr"},
+                         {}});
+}
+
+// Ctrl-C: the render stops within a row of pixels, says so, exits 130 and writes nothing.
+TEST(CliReference, InterruptWritesNothing) {
+    const fs::path dir = testDir();
+    writeScene(dir / "plane.json", planeScene());
+    const std::string command = "timeout --preserve-status -s INT 1 " +
+                                q(std::string(DERMIS_EXECUTABLE)) + " reference " +
+                                q(dir / "plane.json") + " --spp 1000000 --out " +
+                                q(dir / "ref.exr") + " 2>" + q(dir / "err.txt");
+    const int status = std::system(command.c_str());
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 130);
+    EXPECT_NE(readAll(dir / "err.txt").find("interrupted; nothing written"), std::string::npos);
+    EXPECT_FALSE(fs::exists(dir / "ref.exr"));
+}
