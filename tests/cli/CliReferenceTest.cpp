@@ -123,7 +123,7 @@ TEST(CliReference, RefusesInOneLine) {
 TEST(CliReference, InterruptWritesNothing) {
     const fs::path dir = testDir();
     writeScene(dir / "plane.json", planeScene());
-    const std::string command = "timeout --preserve-status -s INT 1 " +
+    const std::string command = "timeout --preserve-status -s INT 2 " +
                                 q(std::string(DERMIS_EXECUTABLE)) + " reference " +
                                 q(dir / "plane.json") + " --spp 1000000 --out " +
                                 q(dir / "ref.exr") + " 2>" + q(dir / "err.txt");

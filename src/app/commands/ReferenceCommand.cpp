@@ -106,6 +106,8 @@ std::vector<reference::ReferenceObject> posedObjects(
 }
 
 int runReference(const ReferenceCommandOptions& o) {
+    // From the start, so a Ctrl-C while the scene loads also ends in "nothing written".
+    InterruptGuard guard;
     if (o.mode == "volume")
         throw Error(
             "--mode volume: the volumetric random walk has its transport (core/reference) but "
@@ -149,7 +151,6 @@ int runReference(const ReferenceCommandOptions& o) {
         options.threads = threads;
         if (!scene.environment.empty())
             options.environment = &assets.environments.at(scene.environment);
-        InterruptGuard guard;
         options.cancel = &gInterrupted;
         const int estimates = o.second.empty() ? 1 : 2;
         for (int e = 0; e < estimates; ++e) {
