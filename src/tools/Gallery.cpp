@@ -254,6 +254,21 @@ std::vector<Row> rows(const RowContext& c) {
                        Figure::Difference, {});
         row.pending = "dermis has no bloom pass yet (technique §8.4)";
     }
+    {
+        Panel reference = panel("B", "dermis reference, profile mode, 64 spp");
+        reference.referenceSpp = 64;
+        Row& row = add(18, "Texture-space diffusion vs its Monte Carlo reference",
+                       "docs/reference.md (not in technique §9)",
+                       "How far the real-time approximation is from the light transport it "
+                       "approximates: B path traces the same scene, with the profile as a "
+                       "separable BSSRDF and ray-cast shadows. The difference is mostly B's "
+                       "noise, the silhouettes and what the shadow and translucent shadow maps "
+                       "miss.",
+                       Figure::Flip, {panel("A", "baseline (dermis render)"), reference});
+        row.note =
+            "B is one 64-spp estimate: part of the difference is its noise (docs/reference.md "
+            "measures the noise floor with a second estimate).";
+    }
     return r;
 }
 
@@ -264,7 +279,8 @@ std::vector<int> parseRowList(const std::string& text, const std::string& what) 
         if (s.empty() || s.size() > 3 || !std::all_of(s.begin(), s.end(), ::isdigit))
             throw Error("{}: expected row numbers like 3,7,12-14, got '{}'", what, text);
         const int n = std::stoi(s);
-        if (n < 1 || n > 17) throw Error("{}: row {} does not exist (rows are 1 to 17)", what, n);
+        if (n < 1 || n > kRowCount)
+            throw Error("{}: row {} does not exist (rows are 1 to {})", what, n, kRowCount);
         return n;
     };
     while (start <= text.size()) {

@@ -61,7 +61,7 @@ const nlohmann::json& rowNumber(const Built& b, int n) {
 
 void checkEveryRenderableRowHasItsPanelsAndThePendingOneIsListed(const Built& g) {
     const auto& rows = g.record["rows"];
-    ASSERT_EQ(rows.size(), 16u) << "rows 1-16 render; 17 (bloom) is pending";
+    ASSERT_EQ(rows.size(), 17u) << "rows 1-16 and 18 render; 17 (bloom) is pending";
     for (const auto& r : rows) {
         SCOPED_TRACE("row " + std::to_string(r["number"].get<int>()));
         ASSERT_GE(r["panels"].size(), 2u);
@@ -82,7 +82,7 @@ void checkEveryRenderableRowHasItsPanelsAndThePendingOneIsListed(const Built& g)
     EXPECT_EQ(g.record["pending"][0]["number"], 17);
     EXPECT_NE(g.run.err.find("wrote"), std::string::npos) << trace(g.run);
     EXPECT_NE(g.run.err.find(" s on "), std::string::npos) << "total time printed" << trace(g.run);
-    EXPECT_NE(g.run.err.find("34/34"), std::string::npos) << "progress shown" << trace(g.run);
+    EXPECT_NE(g.run.err.find("36/36"), std::string::npos) << "progress shown" << trace(g.run);
 }
 
 void checkPageReferencesEveryImageAndNoMissingOne(const Built& g) {
@@ -127,6 +127,10 @@ void checkPanelsThatMustDifferDiffer(const Built& g) {
         if (k.find("inside") != std::string::npos) inside = std::stod(v.get<std::string>());
     }
     EXPECT_GT(band, inside) << "energy conservation acts most at the silhouettes";
+    // Row 18: the render is near its reference but not identical to it (64 spp of noise).
+    const std::string flip = rowNumber(g, 18)["figures"]["LDR-FLIP of A against B (0: identical)"];
+    EXPECT_GT(std::stod(flip), 0.005) << flip;
+    EXPECT_LT(std::stod(flip), 0.2) << flip;
     EXPECT_EQ(rowNumber(g, 5)["figures"]["A: 2-term fit, rel. RMS error (green)"], "9.56 %");
     EXPECT_EQ(rowNumber(g, 5)["figures"]["B: 4-term fit, rel. RMS error (green)"], "1.25 %");
 }
@@ -272,9 +276,9 @@ TEST(CliGalleryBadInput, OptionsAndScenesAreRefusedWithOneLine) {
     writeText(dir / "file.txt", "x");
     writeText(dir / "bad.json", "{ not json");
     expectBadInput(dir, {"unknown row",
-                         "gallery --only 18 --out " + q(dir / "g"),
-                         "--only 18",
-                         {"row 18", "1 to 17"},
+                         "gallery --only 19 --out " + q(dir / "g"),
+                         "--only 19",
+                         {"row 19", "1 to 18"},
                          dir / "g"});
     expectBadInput(dir, {"malformed rows",
                          "gallery --only 3,x --out " + q(dir / "g"),

@@ -17,12 +17,15 @@
 #include "AppScene.h"
 #include "Commands.h"
 #include "OutputFile.h"
+#include "ReferenceScene.h"
 #include "dermis/base/Error.h"
 #include "dermis/base/FileIo.h"
 #include "dermis/io/image/ImageFile.h"
+#include "dermis/metrics/Flip.h"
 #include "dermis/physics/Fit.h"
 #include "dermis/physics/GaussianSum.h"
 #include "dermis/physics/MaterialPresets.h"
+#include "dermis/physics/Srgb.h"
 #include "dermis/platform/GlContext.h"
 #include "dermis/render/Renderer.h"
 #include "dermis/tools/FitPlot.h"
@@ -143,7 +146,7 @@ int runGallery(const GalleryOptions& o, const std::string& invocation) {
     const fs::path outDir = o.out;
     // Every output check before the work (minutes of rendering): the longest name the
     // gallery writes inside the folder must fit, the folder must be creatable and writable.
-    checkOutputPathLength(outDir / "row-17-difference.png", "--out ");
+    checkOutputPathLength(outDir / "row-18-difference.png", "--out ");
     if (fs::exists(outDir) && !fs::is_directory(outDir))
         throw Error("{}: --out names a file, not a folder", o.out);
     {
@@ -283,9 +286,29 @@ int runGallery(const GalleryOptions& o, const std::string& invocation) {
                                               : p.scene == backlitText ? backlitFile.string()
                                                                        : p.scene;
                 const std::string sceneShown = p.scene.empty() ? sceneText : p.scene;
+                const LoadedScene loaded = loadCommandSceneQuietly(scenePath, sets);
+                if (p.referenceSpp > 0) {
+                    // The same configuration path traced (docs/reference.md); the page's
+                    // command writes the EXR, the panel is it through the output pass.
+                    panel.command = fmt::format("dermis reference {} --spp {} --out {}.exr",
+                                                shellQuote(sceneShown), p.referenceSpp,
+                                                file.substr(0, file.size() - 4));
+                    for (const auto& s : sets) panel.command += " --set " + shellQuote(s);
+                    withSceneContext(loaded, [&] {
+                        const ReferenceWorld world = buildReferenceWorld(loaded.scene, 0.0);
+                        reference::ReferenceOptions options;
+                        options.samplesPerPixel = p.referenceSpp;
+                        options.environment = world.environment;
+                        const ImageF radiance =
+                            *reference::renderReference(loaded.scene, world.objects, options);
+                        panel.image = displayImage(radiance, loaded.scene.render);
+                    });
+                    result.panels.push_back(std::move(panel));
+                    progress.step(fmt::format("row {} {}", row->number, p.letter));
+                    continue;
+                }
                 panel.command = "dermis render " + shellQuote(sceneShown) + " --out " + file;
                 for (const auto& s : sets) panel.command += " --set " + shellQuote(s);
-                const LoadedScene loaded = loadCommandSceneQuietly(scenePath, sets);
                 withSceneContext(loaded, [&] {
                     if (!renderer)
                         renderer = std::make_unique<Renderer>(loaded.scene, library);
@@ -348,6 +371,21 @@ int runGallery(const GalleryOptions& o, const std::string& invocation) {
                     add("pixels brighter in B (transmission)", percent(t.percent));
                     add("mean B - A there, R / G / B (levels)",
                         fmt::format("{:.1f} / {:.1f} / {:.1f}", t.red, t.green, t.blue));
+                    break;
+                }
+                case Figure::Flip: {
+                    // LDR-FLIP of the displayed panels, as `dermis compare` on the PNGs.
+                    auto decoded = [](const Image8& im) {
+                        ImageF f{im.width, im.height, 3,
+                                 std::vector<float>(size_t(im.width) * size_t(im.height) * 3)};
+                        for (size_t i = 0; i < f.pixels.size() / 3; ++i)
+                            for (size_t c = 0; c < 3; ++c)
+                                f.pixels[i * 3 + c] =
+                                    physics::decodeSrgb8(im.pixels[i * size_t(im.channels) + c]);
+                        return f;
+                    };
+                    add("LDR-FLIP of A against B (0: identical)",
+                        fmt::format("{:.4f}", metrics::ldrFlip(decoded(b), decoded(a)).mean));
                     break;
                 }
                 case Figure::Seams:

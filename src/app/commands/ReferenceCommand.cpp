@@ -5,8 +5,6 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
-#include <glm/gtc/matrix_inverse.hpp>
-#include <glm/mat3x3.hpp>
 #include <memory>
 #include <thread>
 
@@ -14,14 +12,11 @@
 #include "Commands.h"
 #include "OutputFile.h"
 #include "Progress.h"
+#include "ReferenceScene.h"
 #include "dermis/base/Error.h"
 #include "dermis/base/FileIo.h"
 #include "dermis/io/image/ImageFile.h"
 #include "dermis/physics/Sampling.h"
-#include "dermis/reference/ReferenceRenderer.h"
-#include "dermis/render/Deformation.h"
-#include "dermis/render/resources/GpuScene.h"
-#include "dermis/scene/SceneAssets.h"
 
 namespace dermis::app {
 
@@ -68,43 +63,6 @@ private:
     void (*mPreviousTerm)(int) = SIG_DFL;
 };
 
-// Every object posed as the renderer draws it at scene time `time`: flip_v, the rig's
-// deformation, the transform (positions by the model matrix, normals by its inverse
-// transpose, tangents by its upper 3 × 3 as shaders/irradiance/uv_space.vert does).
-std::vector<reference::ReferenceObject> posedObjects(
-    const Scene& scene, const SceneAssets& assets,
-    const std::map<std::string, reference::ReferenceMaterial>& materials, double time) {
-    std::vector<reference::ReferenceObject> out;
-    for (size_t i = 0; i < scene.objects.size(); ++i) {
-        const ObjectDesc& obj = scene.objects[i];
-        const auto found = assets.meshes.find(obj.mesh);
-        if (found == assets.meshes.end())
-            throw Error("{}: mesh not among the scene's loaded assets", obj.mesh);
-        Mesh mesh = found->second;
-        if (obj.flipV) flipTextureV(mesh);
-        const ObjectDeformation d = resolveDeformation(obj, mesh.rig.get(), i);
-        if (d.rig) mesh = deformCpu(mesh, *d.rig, frameAt(d, time));
-        const glm::mat4 model = modelMatrix(obj.transform);
-        const glm::mat3 normalMatrix = glm::mat3(glm::inverseTranspose(model));
-        const glm::mat3 tangentMatrix = glm::mat3(model);
-        reference::ReferenceObject r;
-        r.name = mesh.name.empty() ? obj.mesh : mesh.name;
-        r.material = &materials.at(obj.material);
-        r.indices = mesh.indices;
-        for (const Vertex& v : mesh.vertices) {
-            r.positionsWorld.push_back(glm::vec3(model * glm::vec4(v.posObject, 1.0f)));
-            const glm::vec3 n = normalMatrix * v.normalObject;
-            const float length = glm::length(n);
-            r.normalsWorld.push_back(length > 0.0f ? n / length : n);
-            r.tangentsWorld.push_back(
-                glm::vec4(tangentMatrix * glm::vec3(v.tangentObject), v.tangentObject.w));
-            r.uvs.push_back(v.uv);
-        }
-        out.push_back(std::move(r));
-    }
-    return out;
-}
-
 int runReference(const ReferenceCommandOptions& o) {
     // From the start, so a Ctrl-C while the scene loads also ends in "nothing written".
     InterruptGuard guard;
@@ -139,18 +97,11 @@ int runReference(const ReferenceCommandOptions& o) {
     std::vector<ImageF> images;
     withSceneContext(loaded, [&] {
         const Scene& scene = loaded.scene;
-        const SceneAssets assets = loadSceneAssets(scene);
-        std::map<std::string, reference::ReferenceMaterial> materials;
-        for (const auto& [name, desc] : scene.materials)
-            materials.emplace(name,
-                              reference::makeReferenceMaterial(desc, assets, scene.render.gamma));
-        const std::vector<reference::ReferenceObject> objects =
-            posedObjects(scene, assets, materials, o.time);
+        const ReferenceWorld world = buildReferenceWorld(scene, o.time);
         reference::ReferenceOptions options;
         options.samplesPerPixel = o.spp;
         options.threads = threads;
-        if (!scene.environment.empty())
-            options.environment = &assets.environments.at(scene.environment);
+        options.environment = world.environment;
         options.cancel = &gInterrupted;
         const int estimates = o.second.empty() ? 1 : 2;
         for (int e = 0; e < estimates; ++e) {
@@ -164,7 +115,7 @@ int runReference(const ReferenceCommandOptions& o) {
             };
             std::optional<ImageF> image;
             try {
-                image = reference::renderReference(scene, objects, options);
+                image = reference::renderReference(scene, world.objects, options);
             } catch (...) {
                 reporter.abandon();
                 throw;

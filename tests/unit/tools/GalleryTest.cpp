@@ -42,7 +42,7 @@ RowContext headContext() {
 
 TEST(GalleryRows, EveryRowOfSpecSection9InOrderWithItsPanels) {
     const std::vector<Row> all = rows(headContext());
-    ASSERT_EQ(all.size(), 17u);
+    ASSERT_EQ(all.size(), 18u);
     for (size_t i = 0; i < all.size(); ++i) {
         const Row& r = all[i];
         EXPECT_EQ(r.number, int(i) + 1);
@@ -55,7 +55,8 @@ TEST(GalleryRows, EveryRowOfSpecSection9InOrderWithItsPanels) {
         EXPECT_EQ(r.panels[1].letter, "B");
         // A row compares two different configurations.
         EXPECT_TRUE(r.panels[0].knob != r.panels[1].knob ||
-                    r.panels[0].fitCount != r.panels[1].fitCount)
+                    r.panels[0].fitCount != r.panels[1].fitCount ||
+                    r.panels[0].referenceSpp != r.panels[1].referenceSpp)
             << r.number;
     }
     EXPECT_FALSE(all[16].pending.empty()) << "bloom is not built";
@@ -123,13 +124,18 @@ TEST(GalleryRows, EveryPanelsAssignmentsParseAsASceneWould) {
     EXPECT_EQ(sceneOf(16, 1).materials.at("skin").detail.tiles.size(), 3u);
     EXPECT_FLOAT_EQ(sceneOf(16, 1).camera.fovYDeg, 10.0f);
     EXPECT_FLOAT_EQ(sceneOf(8, 0).materials.at("skin").specular.rhoS, 0.3f);
+    // Row 18: the baseline against its reference, the same configuration path traced.
+    EXPECT_EQ(all[17].figure, Figure::Flip);
+    EXPECT_EQ(all[17].panels[0].referenceSpp, 0);
+    EXPECT_GT(all[17].panels[1].referenceSpp, 0);
+    EXPECT_EQ(all[17].panels[0].knob, all[17].panels[1].knob);
 }
 
 TEST(GalleryRows, RowListsParseAndBadOnesAreRefused) {
     EXPECT_EQ(parseRowList("3", "--only"), (std::vector<int>{3}));
     EXPECT_EQ(parseRowList("14,3,12-13,3", "--only"), (std::vector<int>{3, 12, 13, 14}));
-    EXPECT_EQ(parseRowList("1-17", "--only").size(), 17u);
-    for (const char* bad : {"", "0", "18", "a", "3,", ",3", "5-2", "1-", "-4", "3 ,4", "1000"})
+    EXPECT_EQ(parseRowList("1-18", "--only").size(), 18u);
+    for (const char* bad : {"", "0", "19", "a", "3,", ",3", "5-2", "1-", "-4", "3 ,4", "1000"})
         EXPECT_THROW(parseRowList(bad, "--only"), Error) << "'" << bad << "'";
 }
 

@@ -23,6 +23,7 @@ enum class Figure {
     Transmitted,  // mean B − A per channel where B is brighter (light through thin parts)
     Seams,        // share of the object darker in A than in B (dark seam lines)
     FitError,     // relative RMS error of each panel's fit (fit plots)
+    Flip,         // LDR-FLIP between the panels (row 18: the render against its reference)
 };
 
 struct Panel {
@@ -34,6 +35,9 @@ struct Panel {
     std::vector<std::string> knob;
     // > 0: this panel is the `dermis fit` plot of that many Gaussians, not a render.
     int fitCount = 0;
+    // > 0: this panel is `dermis reference` of the same configuration at this many samples
+    // per pixel (docs/reference.md), shown through the renderer's exposure and tone curve.
+    int referenceSpp = 0;
 };
 
 struct Row {
@@ -61,16 +65,19 @@ struct RowContext {
     std::string oneGaussianProfile, dipoleProfile, threeGaussianProfile;
 };
 
+inline constexpr int kRowCount = 18;
+
 // The technique §9 common baseline as --set assignments (6 Gaussians, stretch correction with
 // blurred stretch, KSK m = 0.3, mix 0.5, energy conservation, gamma, TSM, seam mask,
 // 1024² textures), plus the panel size.
 std::vector<std::string> baselineKnobs(const std::string& material, int sizePx);
 
-// Every row of technique §9, in order, renderable or with its pending reason.
+// Every row of technique §9, in order, renderable or with its pending reason, then row 18:
+// the baseline against its Monte Carlo reference (not in technique §9).
 std::vector<Row> rows(const RowContext& context);
 
 // Parses "--only 3,7,12-14" into row numbers (sorted, unique); throws dermis::Error naming
-// `what` for anything else or a number outside 1..17.
+// `what` for anything else or a number outside 1..kRowCount.
 std::vector<int> parseRowList(const std::string& text, const std::string& what);
 
 // ---- measures on 8-bit sRGB images (what the page shows) -----------------------------
