@@ -7,10 +7,6 @@ using namespace dermis::clitest;
 using dermis::test::runDermis;
 
 namespace {
-std::string trace(const dermis::test::CommandResult& r) {
-    return "\n--- stdout:\n" + r.out + "\n--- stderr:\n" + r.err;
-}
-
 nlohmann::json morphPlaneScene(const fs::path& dir) {
     auto doc = planeScene();
     doc["objects"][0] = {{"mesh", dermis::test::writeMorphPlane(dir / "plane.gltf", 4).string()},

@@ -12,11 +12,6 @@ using dermis::test::runDermis;
 
 namespace {
 
-std::string trace(const dermis::test::CommandResult& r) {
-    return "\n  exit " + std::to_string(r.exitCode) + "\n  stderr: [" + r.err + "]\n  stdout: [" +
-           r.out + "]";
-}
-
 // A 32×24 grey ramp, each channel v + offset (0..255).
 void writeRamp(const fs::path& p, int offset, int width = 32) {
     dermis::Image8 im{width, 24, 3, std::vector<uint8_t>(size_t(width) * 24 * 3)};

@@ -18,10 +18,6 @@ namespace {
 
 using dermis::test::runDermis;
 
-std::string trace(const CommandResult& r) {
-    return "\n  exit " + std::to_string(r.exitCode) + "\n  stderr: " + r.err;
-}
-
 constexpr const char* kSmall =
     " --size 128 --set render.irradiance_size=256 --set render.shadow_size=512";
 

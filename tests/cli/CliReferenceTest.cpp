@@ -14,11 +14,6 @@ using dermis::test::runDermis;
 
 namespace {
 
-std::string trace(const dermis::test::CommandResult& r) {
-    return "\n  exit " + std::to_string(r.exitCode) + "\n  stderr: [" + r.err + "]\n  stdout: [" +
-           r.out + "]";
-}
-
 double meanRed(const fs::path& exr) {
     const dermis::ImageF im = dermis::io::loadImageF(exr);
     double s = 0.0;

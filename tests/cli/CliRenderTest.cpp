@@ -34,11 +34,6 @@ PngHeader readPngHeader(const fs::path& p) {
     return h;
 }
 
-std::string trace(const dermis::test::CommandResult& r) {
-    return "\n  exit " + std::to_string(r.exitCode) + "\n  stderr: [" + r.err + "]\n  stdout: [" +
-           r.out + "]";
-}
-
 }  // namespace
 
 TEST(CliRender, PngHasSignatureAndRequestedSize) {

@@ -39,6 +39,12 @@ inline nlohmann::json planeScene() {
     })");
 }
 
+// A command's exit status and output, for a failed expectation's message.
+inline std::string trace(const CommandResult& r) {
+    return "\n  exit " + std::to_string(r.exitCode) + "\n  stderr: [" + r.err + "]\n  stdout: [" +
+           r.out + "]";
+}
+
 // A fresh scratch folder named after the running test (parameterised names included).
 inline fs::path testDir() {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
@@ -124,8 +130,7 @@ inline CommandResult expectBadInput(const fs::path& dir, const BadInput& b) {
     const auto before = listTree(dir);
     CommandResult r = dermis::test::runDermis(b.args);
     const auto after = listTree(dir);
-    const std::string trace = "\n  exit " + std::to_string(r.exitCode) + "\n  stderr: [" + r.err +
-                              "]\n  stdout: [" + r.out + "]";
+    const std::string trace = clitest::trace(r);
 
     EXPECT_NE(r.exitCode, 0) << "a bad input must exit non-zero" << trace;
     EXPECT_LT(r.exitCode, 128) << "the program was killed by a signal (crash)" << trace;

@@ -31,40 +31,45 @@ constexpr double kProbeReachShare = 0.9999;
 
 // --- Maps ------------------------------------------------------------------------------------
 
-ReferenceTexture ReferenceTexture::colour(const Image8& image, bool srgb, const std::string& name) {
+namespace {
+// Throws naming `name` unless `image` is a well-formed 8-bit image of 1–4 channels.
+void checkImage(const Image8& image, const std::string& name) {
     if (image.width < 1 || image.height < 1 || image.channels < 1 || image.channels > 4 ||
         image.pixels.size() != image.expectedSize())
         throw Error("{}: not a valid 8-bit image ({}x{}x{})", name, image.width, image.height,
                     image.channels);
+}
+}  // namespace
+
+template <typename Decode>
+ReferenceTexture ReferenceTexture::decoded(const Image8& image, const std::string& name,
+                                           Decode decode) {
+    checkImage(image, name);
     ReferenceTexture t;
     t.mWidth = image.width;
     t.mHeight = image.height;
     t.mTexels.resize(size_t(image.width) * image.height);
-    for (size_t i = 0; i < t.mTexels.size(); ++i) {
-        const uint8_t* p = &image.pixels[i * image.channels];
-        for (int c = 0; c < 3; ++c) {
-            const uint8_t v = image.channels >= 3 ? p[c] : p[0];
-            t.mTexels[i][c] = srgb ? physics::decodeSrgb8(v) : float(v) / 255.0f;
-        }
-    }
+    for (size_t i = 0; i < t.mTexels.size(); ++i)
+        t.mTexels[i] = decode(&image.pixels[i * image.channels], image.channels);
     return t;
 }
 
+ReferenceTexture ReferenceTexture::colour(const Image8& image, bool srgb, const std::string& name) {
+    return decoded(image, name, [srgb](const uint8_t* p, int channels) {
+        glm::vec3 c;
+        for (int k = 0; k < 3; ++k) {
+            const uint8_t v = channels >= 3 ? p[k] : p[0];
+            c[k] = srgb ? physics::decodeSrgb8(v) : float(v) / 255.0f;
+        }
+        return c;
+    });
+}
+
 ReferenceTexture ReferenceTexture::grey(const Image8& image, const std::string& name) {
-    if (image.width < 1 || image.height < 1 || image.channels < 1 || image.channels > 4 ||
-        image.pixels.size() != image.expectedSize())
-        throw Error("{}: not a valid 8-bit image ({}x{}x{})", name, image.width, image.height,
-                    image.channels);
-    ReferenceTexture t;
-    t.mWidth = image.width;
-    t.mHeight = image.height;
-    t.mTexels.resize(size_t(image.width) * image.height);
-    for (size_t i = 0; i < t.mTexels.size(); ++i) {
-        const uint8_t* p = &image.pixels[i * image.channels];
-        const int v = image.channels >= 3 ? (p[0] * 77 + p[1] * 150 + p[2] * 29) >> 8 : p[0];
-        t.mTexels[i] = glm::vec3(float(v) / 255.0f);
-    }
-    return t;
+    return decoded(image, name, [](const uint8_t* p, int channels) {
+        const int v = channels >= 3 ? (p[0] * 77 + p[1] * 150 + p[2] * 29) >> 8 : p[0];
+        return glm::vec3(float(v) / 255.0f);
+    });
 }
 
 glm::dvec3 ReferenceTexture::sample(const glm::dvec2& uv) const {

@@ -49,6 +49,10 @@ public:
     glm::dvec3 sample(const glm::dvec2& uv) const;
 
 private:
+    // Every texel through decode(first byte, channel count) → linear RGB.
+    template <typename Decode>
+    static ReferenceTexture decoded(const Image8& image, const std::string& name, Decode decode);
+
     int mWidth = 0, mHeight = 0;
     std::vector<glm::vec3> mTexels;  // row 0 = top (v = 0)
 };
