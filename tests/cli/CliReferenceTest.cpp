@@ -65,6 +65,28 @@ TEST(CliReference, SameBytesWhateverTheThreadsAndASecondEstimateForTheFloor) {
     EXPECT_NE(r.out.find("(noise floor "), std::string::npos) << trace(r);
 }
 
+// --view as render's: the plane has no specular, so diffuse is the final image to the byte,
+// specular is black, and g is the green channel as grey.
+TEST(CliReference, ViewsSplitTheImage) {
+    const fs::path dir = testDir();
+    writeScene(dir / "plane.json", planeScene());
+    const std::string base = "reference " + q(dir / "plane.json") + " --spp 4 -q";
+    for (const char* view : {"final", "diffuse", "specular", "g"}) {
+        const auto r =
+            runDermis(base + " --view " + view + " --out " + q(dir / (std::string(view) + ".exr")));
+        ASSERT_EQ(r.exitCode, 0) << view << trace(r);
+    }
+    EXPECT_EQ(readAll(dir / "final.exr"), readAll(dir / "diffuse.exr"));
+    const dermis::ImageF specular = dermis::io::loadImageF(dir / "specular.exr");
+    const dermis::ImageF final = dermis::io::loadImageF(dir / "final.exr");
+    const dermis::ImageF green = dermis::io::loadImageF(dir / "g.exr");
+    for (size_t i = 0; i < specular.pixels.size(); i += 4) {
+        EXPECT_EQ(specular.pixels[i + 1], 0.0f);
+        EXPECT_EQ(green.pixels[i], final.pixels[i + 1]);
+        EXPECT_EQ(green.pixels[i + 2], final.pixels[i + 1]);
+    }
+}
+
 TEST(CliReference, RefusesInOneLine) {
     const fs::path dir = testDir();
     writeScene(dir / "plane.json", planeScene());
@@ -84,6 +106,11 @@ TEST(CliReference, RefusesInOneLine) {
                          "--mode",
                          {"profile or volume"},
                          dir / "f.exr"});
+    expectBadInput(dir, {"texture view",
+                         scene + " --view stretch --out " + q(dir / "t.exr"),
+                         "plane.json",
+                         {"stretch", "final, diffuse"},
+                         dir / "t.exr"});
     expectBadInput(dir, {"seed",
                          scene + " --seed -3 --out " + q(dir / "s.exr"),
                          "--seed",

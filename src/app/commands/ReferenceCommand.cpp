@@ -5,6 +5,7 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <thread>
 
@@ -30,6 +31,7 @@ struct ReferenceCommandOptions {
     std::string seed = "1";
     int threads = 0;
     int width = 0, height = 0;
+    std::string view;
     double time = 0.0;
     std::vector<std::string> overrides;
     bool quiet = false;
@@ -86,10 +88,21 @@ int runReference(const ReferenceCommandOptions& o) {
     std::vector<std::string> overrides = o.overrides;
     if (o.width > 0) overrides.push_back("render.width=" + std::to_string(o.width));
     if (o.height > 0) overrides.push_back("render.height=" + std::to_string(o.height));
+    if (!o.view.empty()) overrides.push_back("render.view=\"" + o.view + "\"");
     LoadedScene loaded = loadCommandScene(o.scene, overrides);
-    if (loaded.scene.render.view != "final")
-        throw Error("{}: render.view is '{}'; the reference renders the final image only",
-                    loaded.sourceName, loaded.scene.render.view);
+    using Component = reference::ReferenceOptions::Component;
+    static const std::map<std::string, Component> kComponents{{"final", Component::Final},
+                                                              {"diffuse", Component::Diffuse},
+                                                              {"specular", Component::Specular},
+                                                              {"r", Component::R},
+                                                              {"g", Component::G},
+                                                              {"b", Component::B}};
+    const auto component = kComponents.find(loaded.scene.render.view);
+    if (component == kComponents.end())
+        throw Error(
+            "{}: render.view is '{}'; the reference renders final, diffuse, specular, r, g or "
+            "b (the other views are the renderer's own textures)",
+            loaded.sourceName, loaded.scene.render.view);
 
     const auto start = std::chrono::steady_clock::now();
     const int threads =
@@ -102,6 +115,7 @@ int runReference(const ReferenceCommandOptions& o) {
         options.samplesPerPixel = o.spp;
         options.threads = threads;
         options.environment = world.environment;
+        options.component = component->second;
         options.cancel = &gInterrupted;
         const int estimates = o.second.empty() ? 1 : 2;
         for (int e = 0; e < estimates; ++e) {
@@ -189,6 +203,11 @@ void registerReferenceCommand(CLI::App& root, CommandAction& action) {
         ->check(CLI::Range(1, 16384));
     cmd->add_option("--height", opts->height, "Output height in pixels (overrides render.height)")
         ->check(CLI::Range(1, 16384));
+    cmd->add_option(
+        "--view", opts->view,
+        "What to show (overrides render.view): final, diffuse or specular (either part\n"
+        "alone, as dermis render --view), or r, g, b (one channel of the final image as\n"
+        "grey)");
     cmd->add_option("--time", opts->time,
                     "Scene time in seconds: animated objects are posed at\n"
                     "objects[].animation.time + speed * T, as dermis render --time T")

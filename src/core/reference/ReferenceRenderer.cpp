@@ -482,6 +482,20 @@ private:
                 specular += E * rs * cosL * f;
             }
         }
+        switch (mOptions.component) {
+            case ReferenceOptions::Component::Diffuse:
+                return diffuse;
+            case ReferenceOptions::Component::Specular:
+                return specular;
+            case ReferenceOptions::Component::R:
+                return glm::dvec3((diffuse + specular).r);
+            case ReferenceOptions::Component::G:
+                return glm::dvec3((diffuse + specular).g);
+            case ReferenceOptions::Component::B:
+                return glm::dvec3((diffuse + specular).b);
+            case ReferenceOptions::Component::Final:
+                break;
+        }
         return diffuse + specular;
     }
 

@@ -88,6 +88,10 @@ struct ReferenceOptions {
     const std::atomic<bool>* cancel = nullptr;  // set: stop after the tiles in flight
     // The environment map (scene.environment's radiance, linear RGB(A)); null: none.
     const ImageF* environment = nullptr;
+    // What the pixels hold, as render.view: the final image, its diffuse or specular part
+    // alone, or one channel of the final image as grey.
+    enum class Component { Final, Diffuse, Specular, R, G, B };
+    Component component = Component::Final;
 };
 
 // Width × height from scene.render, 4 channels (alpha 1), linear radiance before exposure
