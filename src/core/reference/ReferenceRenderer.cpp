@@ -519,6 +519,10 @@ std::optional<ImageF> renderReference(const Scene& scene, std::span<const Refere
                                       const ReferenceOptions& options) {
     const int width = scene.render.width, height = scene.render.height;
     if (width < 1 || height < 1) throw Error("render size {}x{} is empty", width, height);
+    if (objects.empty())
+        throw Error(
+            "scene has no objects to render (add one to objects[], e.g. --set "
+            "objects.0.mesh=builtin:sphere --set objects.0.material=NAME)");
     if (options.samplesPerPixel < 1)
         throw Error("samples per pixel must be at least 1, not {}", options.samplesPerPixel);
     const Tracer tracer(scene, objects, options);

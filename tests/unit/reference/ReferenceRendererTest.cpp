@@ -123,6 +123,14 @@ TEST(ReferenceRenderer, SameImageWhateverTheThreadCount) {
     EXPECT_NE(one.pixels, other.pixels);
 }
 
+TEST(ReferenceRenderer, RefusesAnEmptySceneAsTheRendererDoes) {
+    const Scene scene = planeScene(20.0);
+    EXPECT_NE(test::thrownMessage([&] {
+                  renderReference(scene, std::span<const ReferenceObject>(), ReferenceOptions{});
+              }).find("no objects to render"),
+              std::string::npos);
+}
+
 TEST(ReferenceRenderer, CancelledRenderReturnsNothing) {
     const Scene scene = planeScene(20.0);
     const ReferenceMaterial white = whiteMaterial();
