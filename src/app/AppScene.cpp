@@ -35,6 +35,18 @@ void addSetOption(CLI::App* cmd, std::vector<std::string>& overrides) {
         ->allow_extra_args(false);
 }
 
+void addOutputSizeOptions(CLI::App* cmd, int& width, int& height) {
+    cmd->add_option("--width", width, "Output width in pixels (overrides render.width)")
+        ->check(CLI::Range(1, 16384));
+    cmd->add_option("--height", height, "Output height in pixels (overrides render.height)")
+        ->check(CLI::Range(1, 16384));
+}
+
+void appendOutputSizeOverrides(int width, int height, std::vector<std::string>& overrides) {
+    if (width > 0) overrides.push_back("render.width=" + std::to_string(width));
+    if (height > 0) overrides.push_back("render.height=" + std::to_string(height));
+}
+
 CLI::Validator finiteNumber() {
     return CLI::Validator(
         [](std::string& text) -> std::string {

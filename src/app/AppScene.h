@@ -31,6 +31,11 @@ auto withSceneContext(const LoadedScene& loaded, F&& f) -> decltype(f());
 
 // Adds the --set option (repeatable) to a command.
 void addSetOption(CLI::App* cmd, std::vector<std::string>& overrides);
+// Adds --width and --height (1 to 16384 pixels, overriding render.width / render.height), as
+// render, bench and reference take them; 0 (not given) keeps the scene's.
+void addOutputSizeOptions(CLI::App* cmd, int& width, int& height);
+// The --set assignments those options stand for, appended to `overrides`.
+void appendOutputSizeOverrides(int width, int height, std::vector<std::string>& overrides);
 
 // A check for number options: a finite number (CLI::Range and CLI::NonNegativeNumber let
 // "nan" through, and "1e999" reads as infinity). Combine with a range: ->check(finiteNumber())

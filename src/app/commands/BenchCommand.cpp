@@ -46,8 +46,7 @@ int runBench(const BenchOptions& o) {
     if (o.animation && o.cameraOnly)
         throw Error("bench: --animation and --camera-only exclude each other");
     std::vector<std::string> overrides = o.overrides;
-    if (o.width > 0) overrides.push_back("render.width=" + std::to_string(o.width));
-    if (o.height > 0) overrides.push_back("render.height=" + std::to_string(o.height));
+    appendOutputSizeOverrides(o.width, o.height, overrides);
     if (!o.json.empty()) checkOutputFolder(o.json);
     LoadedScene loaded = loadCommandScene(o.scene, overrides);
     auto context = platform::createHeadlessContext();
@@ -244,10 +243,7 @@ void registerBenchCommand(CLI::App& root, CommandAction& action) {
     cmd->add_option("--warmup", opts->warmup, "Unmeasured frames first")
         ->check(CLI::Range(1, 1000))
         ->capture_default_str();
-    cmd->add_option("--width", opts->width, "Output width in pixels (overrides render.width)")
-        ->check(CLI::Range(1, 16384));
-    cmd->add_option("--height", opts->height, "Output height in pixels (overrides render.height)")
-        ->check(CLI::Range(1, 16384));
+    addOutputSizeOptions(cmd, opts->width, opts->height);
     cmd->add_option(
         "--json", opts->json,
         "Also write {renderer, width, height, irradiance_size, frames, timer, passes: [{name, "

@@ -86,8 +86,7 @@ int runReference(const ReferenceCommandOptions& o) {
         throw Error("--second: {} is also --out; the two estimates need two files", o.second);
 
     std::vector<std::string> overrides = o.overrides;
-    if (o.width > 0) overrides.push_back("render.width=" + std::to_string(o.width));
-    if (o.height > 0) overrides.push_back("render.height=" + std::to_string(o.height));
+    appendOutputSizeOverrides(o.width, o.height, overrides);
     if (!o.view.empty()) overrides.push_back("render.view=\"" + o.view + "\"");
     LoadedScene loaded = loadCommandScene(o.scene, overrides);
     using Component = reference::ReferenceOptions::Component;
@@ -199,10 +198,7 @@ void registerReferenceCommand(CLI::App& root, CommandAction& action) {
                     "Worker threads; 0 = all cores (same image either way)")
         ->check(CLI::Range(0, 1024))
         ->capture_default_str();
-    cmd->add_option("--width", opts->width, "Output width in pixels (overrides render.width)")
-        ->check(CLI::Range(1, 16384));
-    cmd->add_option("--height", opts->height, "Output height in pixels (overrides render.height)")
-        ->check(CLI::Range(1, 16384));
+    addOutputSizeOptions(cmd, opts->width, opts->height);
     cmd->add_option(
         "--view", opts->view,
         "What to show (overrides render.view): final, diffuse or specular (either part\n"

@@ -80,8 +80,7 @@ int runRender(const RenderOptions& o) {
     if (sequence) checkOutputPathLength(frameName(o.out, o.frames - 1));
 
     std::vector<std::string> overrides = o.overrides;
-    if (o.width > 0) overrides.push_back("render.width=" + std::to_string(o.width));
-    if (o.height > 0) overrides.push_back("render.height=" + std::to_string(o.height));
+    appendOutputSizeOverrides(o.width, o.height, overrides);
     if (!o.view.empty()) overrides.push_back("render.view=\"" + o.view + "\"");
     LoadedScene loaded = loadCommandScene(o.scene, overrides);
 
@@ -154,10 +153,7 @@ void registerRenderCommand(CLI::App& root, CommandAction& action) {
                                         "else a built-in procedural scene, and says which.");
     cmd->add_option("scene", opts->scene, "Scene file (JSON, docs/scene-format.md)");
     cmd->add_option("--out,-o", opts->out, "Output image: FILE.png or FILE.exr")->required();
-    cmd->add_option("--width", opts->width, "Output width in pixels (overrides render.width)")
-        ->check(CLI::Range(1, 16384));
-    cmd->add_option("--height", opts->height, "Output height in pixels (overrides render.height)")
-        ->check(CLI::Range(1, 16384));
+    addOutputSizeOptions(cmd, opts->width, opts->height);
     cmd->add_option(
         "--view", opts->view,
         "What to show (overrides render.view): " + viewGrammar() +

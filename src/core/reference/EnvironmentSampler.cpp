@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <glm/geometric.hpp>
 #include <numbers>
 
 #include "dermis/base/Error.h"
@@ -89,11 +88,10 @@ EnvironmentSampler::Sample EnvironmentSampler::sample(double u1, double u2) cons
 }
 
 int EnvironmentSampler::texelOf(const glm::dvec3& directionWorld, int& column, int& row) const {
+    // v = θ/π, the coordinate whose cosine the sampler draws uniformly.
     const glm::dvec2 uv = physics::equirectUv(directionWorld, mFrame);
     column = std::clamp(int(uv.x * mWidth), 0, mWidth - 1);
-    // Row from cos θ, the coordinate the sampler is uniform in (exact at the texel edges).
-    const glm::dvec3 d = directionWorld / std::sqrt(glm::dot(directionWorld, directionWorld));
-    row = std::clamp(int(std::acos(std::clamp(d.y, -1.0, 1.0)) / kPi * mHeight), 0, mHeight - 1);
+    row = std::clamp(int(uv.y * mHeight), 0, mHeight - 1);
     return row * mWidth + column;
 }
 

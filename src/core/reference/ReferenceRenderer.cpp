@@ -1,6 +1,7 @@
 #include "dermis/reference/ReferenceRenderer.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <exception>
 #include <glm/geometric.hpp>
@@ -18,6 +19,7 @@
 #include "dermis/raycast/TriangleScene.h"
 #include "dermis/reference/EnvironmentSampler.h"
 #include "dermis/reference/ProfileProbe.h"
+#include "dermis/scene/Limits.h"
 
 namespace dermis::reference {
 
@@ -124,11 +126,6 @@ glm::dvec3 albedoPower(const glm::dvec3& albedo, double e) {
     return r;
 }
 
-// The Blinn-Phong/Phong exponent of a Beckmann m (render/ShaderUniforms: n = 2/m² − 2, ≥ 1).
-double matchedExponent(double m) {
-    return std::max(double(2.0f / float(m * m) - 2.0f), 1.0);
-}
-
 // A point of an object's surface with what shading needs there.
 struct SurfacePoint {
     size_t object = 0;
@@ -144,6 +141,9 @@ struct SurfacePoint {
 struct MaterialState {
     std::unique_ptr<ProfileProbe> probe;  // null: profile "none"
     std::vector<physics::Lobe> lobes;
+    // Blinn-Phong/Phong: each lobe's exponent matched to its m as the renderer's uniforms
+    // match it, n = max(2/m² − 2, 1), not scaled by the roughness map (nor is the shader's).
+    std::vector<double> exponents;
 };
 
 class Tracer {
@@ -164,8 +164,14 @@ public:
             const physics::GaussianSum profile = m->desc.profile.gaussians();
             if (!profile.terms.empty())
                 s.probe = std::make_unique<ProfileProbe>(profile, kProbeReachShare, o.name.c_str());
-            for (const SpecularLobe& l : m->desc.specular.lobes)
+            if (m->desc.specular.lobes.size() > size_t(kMaxSpecularLobes))
+                throw Error("{}: {} specular lobes, more than the {} a material may have", o.name,
+                            m->desc.specular.lobes.size(), kMaxSpecularLobes);
+            for (const SpecularLobe& l : m->desc.specular.lobes) {
                 s.lobes.push_back({l.weight, l.roughness});
+                s.exponents.push_back(
+                    std::max(physics::blinnPhongExponentForRoughness(l.roughness), 1.0));
+            }
             mMaterials.emplace(m, std::move(s));
         }
         if (options.environment)
@@ -340,27 +346,23 @@ private:
     double specularBrdf(const SurfacePoint& p, const glm::dvec3& N, const glm::dvec3& V,
                         const glm::dvec3& L, double scale) const {
         const SpecularDesc& s = p.material->desc.specular;
+        const MaterialState& st = state(p.material);
         if (glm::dot(N, L) <= 0.0 || glm::dot(N, V) <= 0.0) return 0.0;
+        if (s.model == SpecularModel::Ksk) {
+            // One half vector and Fresnel term for every lobe, m scaled by the roughness map.
+            std::array<physics::Lobe, kMaxSpecularLobes> scaled;
+            const size_t n = std::min(st.lobes.size(), scaled.size());
+            for (size_t j = 0; j < n; ++j)
+                scaled[j] = {st.lobes[j].weight, std::min(st.lobes[j].roughnessM * scale, 1.0)};
+            return physics::kskSpecularLobes(N, V, L, std::span(scaled.data(), n), s.f0);
+        }
         double sum = 0.0;
-        for (const physics::Lobe& l : state(p.material).lobes) {
-            switch (s.model) {
-                case SpecularModel::Ksk:
-                    sum += l.weight *
-                           physics::kskSpecular(N, V, L, std::min(l.roughnessM * scale, 1.0), s.f0);
-                    break;
-                // The exponent matched to m as the renderer's uniforms match it, n = 2/m² − 2
-                // (not scaled by the roughness map: the shader does not scale it either).
-                case SpecularModel::BlinnPhong:
-                    sum += l.weight * s.f0 *
-                           physics::blinnPhongSpecular(N, V, L, matchedExponent(l.roughnessM));
-                    break;
-                case SpecularModel::Phong:
-                    sum += l.weight * s.f0 *
-                           physics::phongSpecular(N, V, L, matchedExponent(l.roughnessM));
-                    break;
-                case SpecularModel::None:
-                    break;
-            }
+        for (size_t j = 0; j < st.lobes.size(); ++j) {
+            const double n = st.exponents[j];
+            if (s.model == SpecularModel::BlinnPhong)
+                sum += st.lobes[j].weight * s.f0 * physics::blinnPhongSpecular(N, V, L, n);
+            else if (s.model == SpecularModel::Phong)
+                sum += st.lobes[j].weight * s.f0 * physics::phongSpecular(N, V, L, n);
         }
         return sum;
     }
