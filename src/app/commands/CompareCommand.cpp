@@ -12,12 +12,12 @@
 
 #include "Commands.h"
 #include "OutputFile.h"
+#include "dermis/asset/Image.h"
 #include "dermis/base/Error.h"
 #include "dermis/base/FileIo.h"
 #include "dermis/io/image/ImageFile.h"
 #include "dermis/metrics/Flip.h"
 #include "dermis/metrics/ImageMetrics.h"
-#include "dermis/physics/Srgb.h"
 
 namespace dermis::app {
 
@@ -45,12 +45,10 @@ struct LdrImage {
 
 LdrImage loadLdr(const std::string& path) {
     const Image8 im = io::loadImage8(path, 3);
-    LdrImage out{{im.width, im.height, 3, std::vector<float>(im.pixels.size())}, {}};
-    out.linear = out.encoded;
-    for (size_t i = 0; i < im.pixels.size(); ++i) {
+    LdrImage out{{im.width, im.height, 3, std::vector<float>(im.pixels.size())},
+                 asset::fromSrgb8(im)};
+    for (size_t i = 0; i < im.pixels.size(); ++i)
         out.encoded.pixels[i] = float(im.pixels[i]) / 255.0f;
-        out.linear.pixels[i] = physics::srgbToLinear(out.encoded.pixels[i]);
-    }
     return out;
 }
 

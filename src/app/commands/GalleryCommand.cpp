@@ -18,6 +18,7 @@
 #include "Commands.h"
 #include "OutputFile.h"
 #include "ReferenceScene.h"
+#include "dermis/asset/Image.h"
 #include "dermis/base/Error.h"
 #include "dermis/base/FileIo.h"
 #include "dermis/io/image/ImageFile.h"
@@ -25,7 +26,6 @@
 #include "dermis/physics/Fit.h"
 #include "dermis/physics/GaussianSum.h"
 #include "dermis/physics/MaterialPresets.h"
-#include "dermis/physics/Srgb.h"
 #include "dermis/platform/GlContext.h"
 #include "dermis/render/Renderer.h"
 #include "dermis/tools/FitPlot.h"
@@ -375,17 +375,10 @@ int runGallery(const GalleryOptions& o, const std::string& invocation) {
                 }
                 case Figure::Flip: {
                     // LDR-FLIP of the displayed panels, as `dermis compare` on the PNGs.
-                    auto decoded = [](const Image8& im) {
-                        ImageF f{im.width, im.height, 3,
-                                 std::vector<float>(size_t(im.width) * size_t(im.height) * 3)};
-                        for (size_t i = 0; i < f.pixels.size() / 3; ++i)
-                            for (size_t c = 0; c < 3; ++c)
-                                f.pixels[i * 3 + c] =
-                                    physics::decodeSrgb8(im.pixels[i * size_t(im.channels) + c]);
-                        return f;
-                    };
                     add("LDR-FLIP of A against B (0: identical)",
-                        fmt::format("{:.4f}", metrics::ldrFlip(decoded(b), decoded(a)).mean));
+                        fmt::format(
+                            "{:.4f}",
+                            metrics::ldrFlip(asset::fromSrgb8(b), asset::fromSrgb8(a)).mean));
                     break;
                 }
                 case Figure::Seams:

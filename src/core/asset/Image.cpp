@@ -1,4 +1,4 @@
-// Checks on and conversions of in-memory images: findNonFinite and toSrgb8 (ImageData.h).
+// Checks on and conversions of in-memory images: findNonFinite, toSrgb8 and fromSrgb8 (Image.h).
 #include "dermis/asset/Image.h"
 
 #include <cmath>
@@ -31,6 +31,17 @@ Image8 toSrgb8(const ImageF& linear) {
             out.pixels.push_back(physics::encodeSrgb8(v));
         }
     }
+    return out;
+}
+
+ImageF fromSrgb8(const Image8& encoded) {
+    const size_t texels = size_t(encoded.width) * size_t(encoded.height);
+    ImageF out{encoded.width, encoded.height, 3, std::vector<float>(texels * 3)};
+    const size_t stride = size_t(encoded.channels);
+    for (size_t i = 0; i < texels; ++i)
+        for (size_t c = 0; c < 3; ++c)
+            out.pixels[i * 3 + c] =
+                physics::decodeSrgb8(encoded.pixels[i * stride + (stride >= 3 ? c : 0)]);
     return out;
 }
 

@@ -49,5 +49,9 @@ std::optional<size_t> findNonFinite(const ImageF& image);
 // are sRGB-encoded (encodeSrgb8, Srgb.h); alpha (channel 2 of 2, channel 4 of 4) is stored
 // linearly, rounded and clamped, as PNG expects.
 Image8 toSrgb8(const ImageF& linear);
+// The other way, for measuring what a PNG shows: linear RGB (3 channels) from an 8-bit
+// sRGB image of 1–4 channels (decodeSrgb8 per colour channel; grey is replicated, alpha
+// dropped).
+ImageF fromSrgb8(const Image8& encoded);
 
 }  // namespace dermis::asset
