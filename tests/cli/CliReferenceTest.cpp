@@ -3,6 +3,7 @@
 // compare --noise-floor` reports, and its refusals (docs/reference.md).
 #include <sys/wait.h>
 
+#include <array>
 #include <cstdlib>
 #include <nlohmann/json.hpp>
 
@@ -38,6 +39,47 @@ TEST(CliReference, PlaneReadsWhatRenderReads) {
     const double reference = meanRed(dir / "ref.exr"), rendered = meanRed(dir / "gpu.exr");
     EXPECT_NEAR(rendered, 0.5, 0.01);
     EXPECT_NEAR(reference, rendered, 0.03 * rendered);
+}
+
+// What users bring: the head scan with its maps, normal map, AO and four KSK lobes, and a
+// real HDR environment turned 90° on a sphere. The reference's channel means must stay within
+// a few per cent of render's (measured at 128²: 2 % on the head; 0.7 % on the sphere), so a
+// map decoded, posed, rotated or scaled differently from the renderer fails.
+TEST(CliReference, RealAssetsReadWhatRenderReads) {
+    if (!dermis::test::findAssetDir("lee-perry-smith/LeePerrySmith.glb") ||
+        !dermis::test::findAssetDir("hdri/studio_small_03_1k.hdr"))
+        GTEST_SKIP() << "the head or the studio HDR is not on DERMIS_ASSET_PATH";
+    const fs::path dir = testDir();
+    auto means = [](const fs::path& exr) {
+        const dermis::ImageF im = dermis::io::loadImageF(exr);
+        std::array<double, 3> m{0, 0, 0};
+        for (size_t i = 0; i < size_t(im.width) * size_t(im.height); ++i)
+            for (size_t c = 0; c < 3; ++c) m[c] += im.pixels[i * size_t(im.channels) + c];
+        for (double& v : m) v /= double(size_t(im.width) * size_t(im.height));
+        return m;
+    };
+    auto run = [&](const std::string& scene, const std::string& name, double tolerance) {
+        SCOPED_TRACE(name);
+        auto r = runDermis("reference " + scene + " --out " + q(dir / (name + "-ref.exr")) +
+                           " --spp 16 -q");
+        ASSERT_EQ(r.exitCode, 0) << trace(r);
+        r = runDermis("render " + scene + " --out " + q(dir / (name + "-gpu.exr")) + " -q");
+        ASSERT_EQ(r.exitCode, 0) << trace(r);
+        const auto ref = means(dir / (name + "-ref.exr")), gpu = means(dir / (name + "-gpu.exr"));
+        for (size_t c = 0; c < 3; ++c) EXPECT_NEAR(ref[c], gpu[c], tolerance * gpu[c]) << c;
+    };
+    run("--width 96 --height 96", "head", 0.05);
+    nlohmann::json sphere = nlohmann::json::parse(R"({
+      "units_mm": 1.0,
+      "camera": {"projection": "orthographic", "eye": [0, 0, 10], "target": [0, 0, 0], "ortho_height": 2.5},
+      "lights": [],
+      "environment": "hdri/studio_small_03_1k.hdr", "environment_rotation_deg": 90,
+      "objects": [{"mesh": "builtin:sphere", "material": "white"}],
+      "materials": {"white": {"albedo": [1, 1, 1], "profile": "none", "specular": {"model": "none"}}},
+      "render": {"width": 48, "height": 48}
+    })");
+    writeScene(dir / "sphere.json", sphere);
+    run(q(dir / "sphere.json"), "sphere", 0.03);
 }
 
 TEST(CliReference, SameBytesWhateverTheThreadsAndASecondEstimateForTheFloor) {

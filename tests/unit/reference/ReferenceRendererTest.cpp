@@ -10,6 +10,7 @@
 #include <numbers>
 
 #include "dermis/physics/Sampling.h"
+#include "dermis/physics/Srgb.h"
 #include "dermis/reference/EnvironmentSampler.h"
 #include "dermis/reference/ReferenceRenderer.h"
 #include "support/TestSupport.h"
@@ -237,4 +238,31 @@ TEST(ReferenceRenderer, ErrorFallsAsOneOverRootSpp) {
     const double ratio = rmsError(8) / rmsError(128);
     EXPECT_GT(ratio, 4.0 * 0.8);
     EXPECT_LT(ratio, 4.0 * 1.2);
+}
+
+// Maps are sampled as GL samples them: bilinear between texel centres, repeating past either
+// edge (negative UVs and UVs above 1 included), at UVs that fall between texels.
+TEST(ReferenceTexture, BilinearBetweenCentresAndRepeatingPastTheEdges) {
+    const Image8 stripe{2, 1, 3, {0, 0, 0, 255, 255, 255}};  // black, white
+    const ReferenceTexture t = ReferenceTexture::colour(stripe, false, "stripe");
+    EXPECT_DOUBLE_EQ(t.sample({0.25, 0.5}).r, 0.0);  // texel 0's centre
+    EXPECT_DOUBLE_EQ(t.sample({0.75, 0.3}).g, 1.0);  // texel 1's centre, any v
+    EXPECT_DOUBLE_EQ(t.sample({0.5, 0.5}).b, 0.5);   // halfway between the centres
+    EXPECT_DOUBLE_EQ(t.sample({0.0, 0.5}).r, 0.5);   // the edge: texel 1 wrapped in
+    EXPECT_DOUBLE_EQ(t.sample({0.375, 0.5}).r, 0.25);
+    EXPECT_DOUBLE_EQ(t.sample({-0.75, 0.5}).r, 0.0);  // ≡ 0.25
+    EXPECT_DOUBLE_EQ(t.sample({1.75, -2.0}).r, 1.0);  // ≡ 0.75
+    // sRGB decoding of colour maps; grey roles read luma as the renderer's upload does.
+    const Image8 one{1, 1, 3, {100, 200, 50}};
+    EXPECT_NEAR(ReferenceTexture::colour(one, true, "one").sample({0.3, 0.7}).g,
+                physics::decodeSrgb8(200), 1e-7);
+    EXPECT_DOUBLE_EQ(ReferenceTexture::grey(one, "one").sample({0.5, 0.5}).r,
+                     double(float((100 * 77 + 200 * 150 + 50 * 29) >> 8) / 255.0f));
+    const Image8 greyMap{1, 1, 1, {51}};
+    EXPECT_DOUBLE_EQ(ReferenceTexture::colour(greyMap, false, "grey").sample({0.5, 0.5}).b,
+                     double(51.0f / 255.0f));
+    EXPECT_NE(test::thrownMessage([] {
+                  ReferenceTexture::grey(Image8{2, 2, 3, std::vector<uint8_t>(5)}, "short.png");
+              }).find("short.png"),
+              std::string::npos);
 }
