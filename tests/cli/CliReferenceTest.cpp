@@ -129,6 +129,37 @@ TEST(CliReference, ViewsSplitTheImage) {
     }
 }
 
+// Volume mode on a closed sphere: a material without a medium walks skin1 and says so;
+// one given by --set is walked without a word; the image is the same whatever --threads;
+// normalised (the albedo is the colour) reads the albedo on the lit cap, within noise, while
+// absolute keeps the medium's own, darker reflectance.
+TEST(CliReference, VolumeModeWalksTheMediumOfAClosedMesh) {
+    const fs::path dir = testDir();
+    nlohmann::json scene = planeScene();
+    scene["objects"][0]["mesh"] = "builtin:sphere";
+    scene["objects"][0]["transform"]["scale"] = 200;  // radius 200 mm: flat to skin1
+    scene["camera"]["ortho_height"] = 40;
+    scene["camera"]["eye"] = {0, 0, 1000};
+    writeScene(dir / "sphere.json", scene);
+    const std::string base = "reference " + q(dir / "sphere.json") + " --mode volume --spp 64";
+    auto r = runDermis(base + " --threads 1 --out " + q(dir / "one.exr"));
+    ASSERT_EQ(r.exitCode, 0) << trace(r);
+    EXPECT_NE(r.err.find("materials.skin has no medium; walking skin1"), std::string::npos)
+        << trace(r);
+    r = runDermis(base + " --threads 2 -q --out " + q(dir / "two.exr"));
+    ASSERT_EQ(r.exitCode, 0) << trace(r);
+    EXPECT_TRUE(r.err.empty()) << trace(r);
+    EXPECT_EQ(readAll(dir / "one.exr"), readAll(dir / "two.exr"));
+    EXPECT_NEAR(meanRed(dir / "one.exr"), 0.5, 0.03);
+
+    r = runDermis(base + " --medium-albedo absolute --set materials.skin.medium=\"skin1\" --out " +
+                  q(dir / "absolute.exr"));
+    ASSERT_EQ(r.exitCode, 0) << trace(r);
+    EXPECT_EQ(r.err.find("has no medium"), std::string::npos) << trace(r);
+    // skin1's red reflectance is about 0.46 (docs/reference.md), under the albedo's 0.5.
+    EXPECT_NEAR(meanRed(dir / "absolute.exr"), 0.5 * 0.46, 0.03);
+}
+
 TEST(CliReference, RefusesInOneLine) {
     const fs::path dir = testDir();
     writeScene(dir / "plane.json", planeScene());
@@ -138,11 +169,23 @@ TEST(CliReference, RefusesInOneLine) {
                          "ref.png",
                          {".exr"},
                          dir / "ref.png"});
-    expectBadInput(dir, {"volume mode",
+    expectBadInput(dir, {"open mesh in volume mode",
                          scene + " --mode volume --out " + q(dir / "v.exr"),
-                         "--mode volume",
-                         {"medium"},
+                         "plane.json",
+                         {"not closed", "volume walk needs a closed surface"},
                          dir / "v.exr"});
+    expectBadInput(dir,
+                   {"medium albedo",
+                    scene + " --mode volume --medium-albedo relative --out " + q(dir / "m.exr"),
+                    "--medium-albedo",
+                    {"normalised or absolute"},
+                    dir / "m.exr"});
+    expectBadInput(dir, {"layered medium",
+                         scene + " --mode volume --set materials.skin.medium=\"skin3\" --out " +
+                             q(dir / "l.exr"),
+                         "materials.skin.medium",
+                         {"layered"},
+                         dir / "l.exr"});
     expectBadInput(dir, {"unknown mode",
                          scene + " --mode fast --out " + q(dir / "f.exr"),
                          "--mode",

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <set>
 #include <thread>
 
 #include "AppScene.h"
@@ -27,6 +28,7 @@ struct ReferenceCommandOptions {
     std::string out;
     std::string second;
     std::string mode = "profile";
+    std::string mediumAlbedo = "normalised";
     int spp = 64;
     std::string seed = "1";
     int threads = 0;
@@ -36,6 +38,9 @@ struct ReferenceCommandOptions {
     std::vector<std::string> overrides;
     bool quiet = false;
 };
+
+// What --mode volume walks for a material that names no medium.
+constexpr const char* kDefaultMedium = "skin1";
 
 // The second estimate's seed: a stream no --seed value of the first estimate shares.
 constexpr uint64_t kSecondEstimateSalt = 0x5ECD'E571'A7E0'0002ULL;
@@ -65,14 +70,33 @@ private:
     void (*mPreviousTerm)(int) = SIG_DFL;
 };
 
+// Volume mode: a material that scatters (a profile other than none) but names no medium
+// walks Jensen et al. 2001's skin1, so every shipped scene with closed meshes renders. The
+// notices for the user, one line each, are returned to print once the walk has started (a
+// scene refused before that gets its one-line error alone).
+std::string useDefaultMedia(Scene& scene) {
+    std::string notices;
+    std::set<std::string> used;
+    for (const ObjectDesc& object : scene.objects) used.insert(object.material);
+    for (auto& [name, material] : scene.materials) {
+        if (material.medium || material.profile.kind == ProfileKind::None || !used.count(name))
+            continue;
+        material.medium = MediumDesc{.preset = std::string(kDefaultMedium)};
+        notices += fmt::format(
+            "dermis: reference: materials.{0} has no medium; walking {1} (set "
+            "materials.{0}.medium to choose)\n",
+            name, kDefaultMedium);
+    }
+    return notices;
+}
+
 int runReference(const ReferenceCommandOptions& o) {
     // From the start, so a Ctrl-C while the scene loads also ends in "nothing written".
     InterruptGuard guard;
-    if (o.mode == "volume")
-        throw Error(
-            "--mode volume: the volumetric random walk has its transport (core/reference) but "
-            "no scene key for a material's medium yet; use --mode profile (docs/reference.md)");
-    if (o.mode != "profile") throw Error("--mode: expected profile or volume, got '{}'", o.mode);
+    if (o.mode != "profile" && o.mode != "volume")
+        throw Error("--mode: expected profile or volume, got '{}'", o.mode);
+    if (o.mediumAlbedo != "normalised" && o.mediumAlbedo != "absolute")
+        throw Error("--medium-albedo: expected normalised or absolute, got '{}'", o.mediumAlbedo);
     const uint64_t seed = parseSeed(o.seed);
     for (const std::string& path : {o.out, o.second}) {
         if (path.empty()) continue;
@@ -103,6 +127,8 @@ int runReference(const ReferenceCommandOptions& o) {
             "b (the other views are the renderer's own textures)",
             loaded.sourceName, loaded.scene.render.view);
 
+    std::string notices = o.mode == "volume" ? useDefaultMedia(loaded.scene) : std::string();
+
     const auto start = std::chrono::steady_clock::now();
     const int threads =
         o.threads > 0 ? o.threads : int(std::max(1u, std::thread::hardware_concurrency()));
@@ -116,6 +142,11 @@ int runReference(const ReferenceCommandOptions& o) {
         options.environment = world.environment;
         options.component = component->second;
         options.cancel = &gInterrupted;
+        options.mode = o.mode == "volume" ? reference::ReferenceOptions::Mode::Volume
+                                          : reference::ReferenceOptions::Mode::Profile;
+        options.mediumAlbedo = o.mediumAlbedo == "absolute"
+                                   ? reference::ReferenceOptions::MediumAlbedo::Absolute
+                                   : reference::ReferenceOptions::MediumAlbedo::Normalised;
         const int estimates = o.second.empty() ? 1 : 2;
         for (int e = 0; e < estimates; ++e) {
             ProgressReporter reporter(estimates == 1
@@ -123,7 +154,9 @@ int runReference(const ReferenceCommandOptions& o) {
                                           : fmt::format("reference, estimate {} of 2", e + 1),
                                       o.quiet);
             options.seed = e == 0 ? seed : physics::mixSeed(seed ^ kSecondEstimateSalt);
-            options.progress = [&reporter](int done, int total) {
+            options.progress = [&](int done, int total) {
+                if (!notices.empty() && !o.quiet) std::fputs(notices.c_str(), stderr);
+                notices.clear();
                 reporter.update(double(done) / total);
             };
             std::optional<ImageF> image;
@@ -174,8 +207,10 @@ void registerReferenceCommand(CLI::App& root, CommandAction& action) {
         "Path trace a scene on the CPU: the ground truth of what dermis render approximates,\n"
         "in the same units (linear radiance EXR, as render --out x.exr), for dermis compare.\n"
         "Profile mode: subsurface light by the material's own diffusion profile as a separable\n"
-        "BSSRDF (probe rays, so light through thin parts too), ray-cast shadows, the\n"
-        "environment importance-sampled. Same seed and spp, same image, whatever --threads.\n"
+        "BSSRDF (probe rays, so light through thin parts too). Volume mode: a random walk\n"
+        "through the material's medium inside its closed mesh (radiative transfer, no\n"
+        "profile). Ray-cast shadows, the environment importance-sampled. Same seed and spp,\n"
+        "same image, whatever --threads.\n"
         "Ctrl-C stops it and writes nothing. See docs/reference.md.");
     cmd->add_option("scene", opts->scene,
                     "Scene file (JSON, docs/scene-format.md); without it, the scene dermis render "
@@ -186,7 +221,13 @@ void registerReferenceCommand(CLI::App& root, CommandAction& action) {
                     "to FILE.exr: dermis compare OUT SECOND is the Monte Carlo noise floor");
     cmd->add_option("--mode", opts->mode,
                     "profile: subsurface transport by the material's diffusion profile; volume:\n"
-                    "a random walk through the material's medium (not available yet)")
+                    "a random walk through materials.NAME.medium (skin1 where none is set)\n"
+                    "inside the object's closed mesh; an open mesh is refused")
+        ->capture_default_str();
+    cmd->add_option("--medium-albedo", opts->mediumAlbedo,
+                    "Volume mode: normalised (the albedo is the colour a flat, evenly lit\n"
+                    "surface shows, as in render; the medium only spreads the light) or\n"
+                    "absolute (the medium's own reflectance, the albedo a pigment over it)")
         ->capture_default_str();
     cmd->add_option("--spp", opts->spp, "Samples per pixel (noise falls as 1/sqrt(spp))")
         ->check(CLI::Range(1, 1 << 20))

@@ -1,9 +1,11 @@
 #include "dermis/reference/Medium.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "dermis/base/Error.h"
 #include "dermis/physics/MaterialPresets.h"
+#include "dermis/reference/RandomWalk.h"
 
 namespace dermis::reference {
 
@@ -45,6 +47,34 @@ VolumeMedium mediumFromPreset(std::string_view name) {
     m.g = 0.0;
     m.ior = p->medium.eta;
     return m;
+}
+
+VolumeMedium volumeMedium(const MediumDesc& desc, const std::string& what) {
+    VolumeMedium m;
+    if (!desc.preset.empty()) {
+        m = mediumFromPreset(desc.preset);
+    } else {
+        m.sigmaAPerMm = glm::dvec3(desc.sigmaAPerMm);
+        m.sigmaSPerMm = glm::dvec3(desc.sigmaSPerMm);
+        m.g = desc.g;
+        m.ior = desc.ior;
+    }
+    m.validate(what);
+    return m;
+}
+
+double diffuseTransmittanceFromInside(double ior) {
+    if (ior == 1.0) return 1.0;
+    // Below the critical cosine μc nothing crosses (F = 1); above it the integrand is
+    // smooth, and a midpoint rule of 4096 nodes gives 6 digits.
+    const double muCritical = std::sqrt(std::max(0.0, 1.0 - 1.0 / (ior * ior)));
+    constexpr int kNodes = 4096;
+    double sum = 0.0;
+    for (int i = 0; i < kNodes; ++i) {
+        const double mu = muCritical + (1.0 - muCritical) * (i + 0.5) / kNodes;
+        sum += (1.0 - fresnelDielectric(mu, 1.0 / ior)) * mu;
+    }
+    return 2.0 * sum * (1.0 - muCritical) / kNodes;
 }
 
 }  // namespace dermis::reference

@@ -1,7 +1,6 @@
 #include "dermis/reference/MeshBoundary.h"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <unordered_map>
@@ -14,26 +13,56 @@ namespace dermis::reference {
 
 namespace {
 
-struct PositionKey {
-    uint32_t x, y, z;
-    bool operator==(const PositionKey&) const = default;
+struct CellKey {
+    int64_t x, y, z;
+    bool operator==(const CellKey&) const = default;
 };
-struct PositionHash {
-    size_t operator()(const PositionKey& k) const {
-        return size_t(physics::mixSeed(physics::mixSeed((uint64_t(k.x) << 32) | k.y) ^ k.z));
+struct CellHash {
+    size_t operator()(const CellKey& k) const {
+        return size_t(physics::mixSeed(
+            physics::mixSeed(physics::mixSeed(uint64_t(k.x)) ^ uint64_t(k.y)) ^ uint64_t(k.z)));
     }
 };
 
-// One id per distinct position (+0 and −0 alike).
+// One id per distinct position, positions closer than 10⁻⁶ of the mesh's extent being one
+// (a UV sphere's seam and poles come out of sin and cos a few ulps apart): each position
+// takes the id of the first earlier one within that distance, found among the 27 grid
+// cells of that size around it.
 std::vector<uint32_t> weld(std::span<const glm::vec3> positions) {
-    std::unordered_map<PositionKey, uint32_t, PositionHash> ids;
-    ids.reserve(positions.size());
     std::vector<uint32_t> out(positions.size());
+    if (positions.empty()) return out;
+    glm::dvec3 lo(positions[0]), hi(positions[0]);
+    for (const glm::vec3& p : positions) {
+        lo = glm::min(lo, glm::dvec3(p));
+        hi = glm::max(hi, glm::dvec3(p));
+    }
+    const double extent = glm::length(hi - lo);
+    const double tolerance = extent > 0.0 && std::isfinite(extent) ? 1e-6 * extent : 0.0;
+    if (tolerance == 0.0) return std::vector<uint32_t>(positions.size(), 0);
+    std::unordered_map<CellKey, std::vector<uint32_t>, CellHash> cells;  // → each id's first vertex
+    cells.reserve(positions.size());
+    uint32_t next = 0;
     for (size_t i = 0; i < positions.size(); ++i) {
-        const glm::vec3 p = positions[i] + glm::vec3(0.0f);  // −0 → +0
-        const PositionKey key{std::bit_cast<uint32_t>(p.x), std::bit_cast<uint32_t>(p.y),
-                              std::bit_cast<uint32_t>(p.z)};
-        out[i] = ids.try_emplace(key, uint32_t(ids.size())).first->second;
+        const glm::dvec3 p(positions[i]);
+        const CellKey key{int64_t(std::floor(p.x / tolerance)),
+                          int64_t(std::floor(p.y / tolerance)),
+                          int64_t(std::floor(p.z / tolerance))};
+        bool found = false;
+        for (int dx = -1; dx <= 1 && !found; ++dx)
+            for (int dy = -1; dy <= 1 && !found; ++dy)
+                for (int dz = -1; dz <= 1 && !found; ++dz) {
+                    const auto it = cells.find({key.x + dx, key.y + dy, key.z + dz});
+                    if (it == cells.end()) continue;
+                    for (uint32_t j : it->second)
+                        if (glm::length(glm::dvec3(positions[j]) - p) <= tolerance) {
+                            out[i] = out[j];
+                            found = true;
+                            break;
+                        }
+                }
+        if (found) continue;
+        out[i] = next++;
+        cells[key].push_back(uint32_t(i));
     }
     return out;
 }
@@ -123,7 +152,7 @@ std::optional<BoundaryHit> MeshBoundary::exit(const glm::dvec3& originMm,
         const auto hit = mScene->closestHit(originMm, direction, start, maxDistanceMm);
         if (!hit) return std::nullopt;
         const glm::dvec3& n = mFaceNormals[hit->triangle];
-        if (glm::dot(n, direction) > 0.0) return BoundaryHit{hit->distance, n};
+        if (glm::dot(n, direction) > 0.0) return BoundaryHit{hit->distance, n, hit->triangle};
         start = hit->distance + mEpsilonMm;
     }
     return std::nullopt;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 
+#include "dermis/reference/Medium.h"
+
 namespace dermis::reference {
 
 double fresnelDielectric(double cosIncident, double etaRatio) {
@@ -54,6 +56,7 @@ WalkResult walk(const Boundary& boundary, const ChannelMedium& medium, const glm
                 r.positionMm = p;
                 r.direction = d;
                 r.normal = n;
+                r.triangle = hit->triangle;
                 return r;
             }
             // The flight's remainder is redrawn after a reflection: the exponential
@@ -69,6 +72,7 @@ WalkResult walk(const Boundary& boundary, const ChannelMedium& medium, const glm
             r.positionMm = p;
             r.direction = refractDirection(d, -n, medium.ior);
             r.normal = n;
+            r.triangle = hit->triangle;
             return r;
         }
         p += flightMm * d;
@@ -85,6 +89,20 @@ WalkResult walk(const Boundary& boundary, const ChannelMedium& medium, const glm
     r.end = WalkEnd::Truncated;
     r.positionMm = p;
     return r;
+}
+
+double semiInfiniteReflectance(const ChannelMedium& medium, size_t walks, uint64_t seed) {
+    const HalfSpace half;
+    const double c = diffuseTransmittanceFromInside(medium.ior);
+    double sum = 0.0;
+    for (size_t i = 0; i < walks; ++i) {
+        physics::Pcg32 rng = physics::streamFor(seed, i);
+        const glm::dvec3 local = physics::cosineHemisphere(rng.uniform(), rng.uniform());
+        const double weight = (1.0 - fresnelDielectric(local.z, 1.0 / medium.ior)) / c;
+        if (weight <= 0.0) continue;
+        if (walk(half, medium, {0.0, 0.0, 0.0}, -local, rng).end == WalkEnd::Escaped) sum += weight;
+    }
+    return walks ? sum / double(walks) : 0.0;
 }
 
 }  // namespace dermis::reference

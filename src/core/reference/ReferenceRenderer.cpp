@@ -18,7 +18,10 @@
 #include "dermis/physics/Srgb.h"
 #include "dermis/raycast/TriangleScene.h"
 #include "dermis/reference/EnvironmentSampler.h"
+#include "dermis/reference/Medium.h"
+#include "dermis/reference/MeshBoundary.h"
 #include "dermis/reference/ProfileProbe.h"
+#include "dermis/reference/RandomWalk.h"
 #include "dermis/scene/Limits.h"
 
 namespace dermis::reference {
@@ -29,6 +32,8 @@ constexpr double kPi = std::numbers::pi;
 constexpr int kRhoDtSize = 64;
 // The share of each channel's profile the probes reach (ProfileProbe).
 constexpr double kProbeReachShare = 0.9999;
+// Walks per channel for a medium's R∞: a standard error under 0.0005.
+constexpr size_t kReflectanceWalks = size_t(1) << 20;
 }  // namespace
 
 // --- Maps ------------------------------------------------------------------------------------
@@ -129,6 +134,7 @@ glm::dvec3 albedoPower(const glm::dvec3& albedo, double e) {
 // A point of an object's surface with what shading needs there.
 struct SurfacePoint {
     size_t object = 0;
+    uint32_t triangle = 0;  // of the object
     glm::dvec3 positionWorld{0.0};
     glm::dvec3 faceNormal{0.0};     // as wound
     glm::dvec3 normal{0.0};         // interpolated, unit (the renderer's vNormalWorld)
@@ -144,6 +150,10 @@ struct MaterialState {
     // Blinn-Phong/Phong: each lobe's exponent matched to its m as the renderer's uniforms
     // match it, n = max(2/m² − 2, 1), not scaled by the roughness map (nor is the shader's).
     std::vector<double> exponents;
+    // Volume mode, a material with a medium: the medium and its coupling's c (Medium.h).
+    std::optional<VolumeMedium> medium;
+    double coupling = 1.0;
+    glm::dvec3 scale{1.0};  // 1/R∞ per channel (MediumAlbedo::Normalised), else 1
 };
 
 class Tracer {
@@ -167,6 +177,25 @@ public:
             if (m->desc.specular.lobes.size() > size_t(kMaxSpecularLobes))
                 throw Error("{}: {} specular lobes, more than the {} a material may have", o.name,
                             m->desc.specular.lobes.size(), kMaxSpecularLobes);
+            if (options.mode == ReferenceOptions::Mode::Volume && m->desc.medium) {
+                s.medium = volumeMedium(*m->desc.medium, o.name + ": medium");
+                s.coupling = diffuseTransmittanceFromInside(s.medium->ior);
+                if (options.mediumAlbedo == ReferenceOptions::MediumAlbedo::Normalised)
+                    for (int c = 0; c < 3; ++c) {
+                        const double r =
+                            semiInfiniteReflectance(s.medium->channel(c), kReflectanceWalks);
+                        if (!(r > 0.0))
+                            throw Error(
+                                "{}: the medium reflects nothing in {} (R = {}); its "
+                                "albedo cannot be normalised",
+                                o.name,
+                                c == 0   ? "red"
+                                : c == 1 ? "green"
+                                         : "blue",
+                                r);
+                        s.scale[c] = 1.0 / r;
+                    }
+            }
             for (const SpecularLobe& l : m->desc.specular.lobes) {
                 s.lobes.push_back({l.weight, l.roughness});
                 s.exponents.push_back(
@@ -174,6 +203,7 @@ public:
             }
             mMaterials.emplace(m, std::move(s));
         }
+        buildVolumes();
         if (options.environment)
             mEnvironment = std::make_unique<EnvironmentSampler>(
                 *options.environment, scene.environmentIntensity,
@@ -222,6 +252,19 @@ private:
         if (!(mEpsilon > 0.0)) mEpsilon = 1e-6;
     }
 
+    // Volume mode: each object whose material has a medium as the closed boundary it is.
+    void buildVolumes() {
+        mVolumes.resize(mObjects.size());
+        for (size_t k = 0; k < mObjects.size(); ++k) {
+            const ReferenceObject& o = mObjects[k];
+            if (!state(o.material).medium) continue;
+            std::vector<glm::vec3> mm(o.positionsWorld.size());
+            for (size_t i = 0; i < mm.size(); ++i)
+                mm[i] = o.positionsWorld[i] * float(mScene.unitsMm);
+            mVolumes[k] = std::make_unique<MeshBoundary>(mm, o.indices, o.name);
+        }
+    }
+
     void setupCamera() {
         const CameraDesc& c = mScene.camera;
         mEye = glm::dvec3(c.eye);
@@ -264,6 +307,7 @@ private:
         const double w = 1.0 - u - v;
         SurfacePoint p;
         p.object = k;
+        p.triangle = t;
         p.material = o.material;
         const glm::dvec3 p0(o.positionsWorld[i0]), p1(o.positionsWorld[i1]),
             p2(o.positionsWorld[i2]);
@@ -294,15 +338,15 @@ private:
         return p;
     }
 
-    // The point `c` of object k's probe surface crossing (barycentrics solved from its position).
-    SurfacePoint pointAtCrossing(size_t k, const ProbeSurface::Crossing& c) const {
+    // The point of object k's triangle t at positionMm (barycentrics solved from it): a
+    // probe's crossing or a walk's exit.
+    SurfacePoint pointAtMm(size_t k, uint32_t t, const glm::dvec3& positionMm) const {
         const ReferenceObject& o = mObjects[k];
-        const uint32_t t = c.triangle;
         const double mm = mScene.unitsMm;
         const glm::dvec3 a = glm::dvec3(o.positionsWorld[o.indices[3 * t]]) * mm;
         const glm::dvec3 e1 = glm::dvec3(o.positionsWorld[o.indices[3 * t + 1]]) * mm - a;
         const glm::dvec3 e2 = glm::dvec3(o.positionsWorld[o.indices[3 * t + 2]]) * mm - a;
-        const glm::dvec3 d = c.positionMm - a;
+        const glm::dvec3 d = positionMm - a;
         const double d11 = glm::dot(e1, e1), d12 = glm::dot(e1, e2), d22 = glm::dot(e2, e2);
         const double b1 = glm::dot(d, e1), b2 = glm::dot(d, e2);
         const double det = d11 * d22 - d12 * d12;
@@ -448,9 +492,35 @@ private:
         physics::basisAround(from.normal, from.tangent, from.bitangent);
         const ProbeResult r = probe.sample(*mProbeSurfaces[x.object], from, rng);
         if (!r.found || r.weight == glm::dvec3(0.0)) return glm::dvec3(0.0);
-        const SurfacePoint xi = pointAtCrossing(x.object, r.other);
+        const SurfacePoint xi = pointAtMm(x.object, r.other.triangle, r.other.positionMm);
         const glm::dvec3 pre = albedoPower(albedo(xi), double(xi.material->desc.mix));
         return r.weight * pre * irradiance(xi, rng);
+    }
+
+    // Volume mode's D(x_o): one walk per channel from x_o into the medium, each scoring
+    // pre(x_i) E(x_i) of its channel where it leaves, weighted by the start's coupling.
+    glm::dvec3 volumeDiffusion(const SurfacePoint& x, const MeshBoundary& boundary,
+                               const MaterialState& st, const glm::dvec3& V,
+                               physics::Pcg32& rng) const {
+        const glm::dvec3 n = boundary.outwardNormal(x.triangle);
+        if (glm::dot(n, V) <= 0.0) return glm::dvec3(0.0);  // seen from inside
+        glm::dvec3 t, b;
+        physics::basisAround(n, t, b);
+        const glm::dvec3 local = physics::cosineHemisphere(rng.uniform(), rng.uniform());
+        const glm::dvec3 inward = -glm::normalize(t * local.x + b * local.y + n * local.z);
+        const double weight =
+            (1.0 - fresnelDielectric(local.z, 1.0 / st.medium->ior)) / st.coupling;
+        if (weight <= 0.0) return glm::dvec3(0.0);
+        const glm::dvec3 startMm = x.positionWorld * mScene.unitsMm;
+        glm::dvec3 sum(0.0);
+        for (int c = 0; c < 3; ++c) {
+            const WalkResult w = walk(boundary, st.medium->channel(c), startMm, inward, rng);
+            if (w.end != WalkEnd::Escaped) continue;
+            const SurfacePoint xi = pointAtMm(x.object, w.triangle, w.positionMm);
+            const double pre = albedoPower(albedo(xi), double(xi.material->desc.mix))[c];
+            if (pre > 0.0) sum[c] = weight * st.scale[c] * pre * irradiance(xi, rng)[c];
+        }
+        return sum;
     }
 
     glm::dvec3 shade(SurfacePoint x, const glm::dvec3& V, physics::Pcg32& rng) const {
@@ -460,7 +530,10 @@ private:
         const glm::dvec3 a = albedo(x);
         const double rs = rhoS(x), scale = roughnessScale(x);
         glm::dvec3 diffuse;
-        if (st.probe) {
+        if (const MeshBoundary* volume = mVolumes.empty() ? nullptr : mVolumes[x.object].get()) {
+            diffuse = albedoPower(a, 1.0 - double(x.material->desc.mix)) *
+                      volumeDiffusion(x, *volume, st, V, rng);
+        } else if (st.probe) {
             diffuse =
                 albedoPower(a, 1.0 - double(x.material->desc.mix)) * diffusion(x, *st.probe, rng);
         } else {
@@ -509,6 +582,7 @@ private:
     std::vector<uint32_t> mFirstTriangle;  // per object, and the total at the end
     std::vector<std::unique_ptr<ProbeSurface>> mProbeSurfaces;
     std::map<const ReferenceMaterial*, MaterialState> mMaterials;
+    std::vector<std::unique_ptr<MeshBoundary>> mVolumes;  // per object; null: not walked
     std::unique_ptr<EnvironmentSampler> mEnvironment;
     double mEpsilon = 1e-6;
     glm::dvec3 mEye{0.0}, mForward{0.0, 0.0, -1.0}, mRight{1.0, 0.0, 0.0}, mUp{0.0, 1.0, 0.0};

@@ -257,3 +257,26 @@ TEST(Sampling, HenyeyGreensteinHasMeanCosineG) {
         EXPECT_NEAR(s, 1.0, 1e-4) << "g " << g;
     }
 }
+
+// R∞ under the volume mode's diffuse coupling, index matched: light entering with cosine
+// density 2μ reflects 2∫R(μ0)μ0 dμ0 with Chandrasekhar's R(μ0) = 1 − H(μ0)√(1 − α).
+TEST(RandomWalk, SemiInfiniteReflectanceOfDiffuseLightIsChandrasekhars) {
+    std::vector<double> x, w;
+    gaussLegendre01(64, x, w);
+    for (double albedo : {0.5, 0.9, 0.99}) {
+        const HFunction h(albedo);
+        double exact = 0.0;
+        for (size_t j = 0; j < x.size(); ++j)
+            exact += w[j] * 2.0 * halfSpaceReflectance(h, x[j]) * x[j];
+        const size_t walks = 400'000;
+        const double estimate =
+            semiInfiniteReflectance(ChannelMedium{3.0, albedo, 0.0, 1.0}, walks, 5);
+        std::printf("albedo %.2f: diffuse reflectance exact %.5f, walk %.5f (%+.2f %%)\n", albedo,
+                    exact, estimate, 100.0 * (estimate / exact - 1.0));
+        EXPECT_NEAR(estimate / exact, 1.0, 0.01) << albedo;
+    }
+    // Behind a dielectric boundary, internal reflection returns light to the medium for
+    // more absorption: less comes back than index matched.
+    EXPECT_LT(semiInfiniteReflectance(ChannelMedium{1.0, 0.9, 0.0, 1.4}, 100'000, 5),
+              semiInfiniteReflectance(ChannelMedium{1.0, 0.9, 0.0, 1.0}, 100'000, 5));
+}

@@ -190,7 +190,9 @@ json fullDoc() {
             "skin": {"profile": "gpu-gems-3",
                      "specular": {"lobes": [{"weight": 1, "roughness": 0.3}], "lut": true},
                      "detail": {"tiles": [{"scale": 4, "weight": 1}]}},
-            "spare": {"profile": {"gaussians": [{"variance_mm2": 1, "weights": [1, 1, 1]}]}}},
+            "spare": {"profile": {"gaussians": [{"variance_mm2": 1, "weights": [1, 1, 1]}]},
+                      "medium": {"sigma_a_per_mm": [0.1, 0.2, 0.3],
+                                 "sigma_s_per_mm": [1, 1, 1]}}},
         "render": {"msaa": 1, "transmission": true, "culling": true, "lod": true,
                    "specular_aa": true, "gamma": true}
     })");
@@ -270,6 +272,12 @@ const std::vector<KeyRow>& keyRows() {
         {"/materials/skin/detail/seed", 7, I::None, I::Upload},
         {"/materials/skin/detail/tile_size", 128, I::None, I::Upload},
         {"/materials/skin/detail/combine", "normals", I::None, I::UvWork},  // a uniform
+        // The medium is the reference's alone: nothing the renderer holds changes.
+        {"/materials/skin/medium", "skin1", I::None, I::None},
+        {"/materials/spare/medium/sigma_a_per_mm", {0.2, 0.2, 0.2}, I::None, I::None},
+        {"/materials/spare/medium/sigma_s_per_mm", {2, 2, 2}, I::None, I::None},
+        {"/materials/spare/medium/g", 0.8, I::None, I::None},
+        {"/materials/spare/medium/ior", 1.3, I::None, I::None},
         {"/render/width", 24, I::Screen, I::None},
         {"/render/height", 24, I::Screen, I::None},
         {"/render/irradiance_size", 64, I::Layout, I::None},

@@ -56,11 +56,14 @@ const char* kEveryKey = R"({
                         "strength": 2048, "seed": 7, "tile_size": 128, "combine": "normals"},
              "specular": {"model": "blinn-phong", "rho_s": 0.3, "ior": 1.5,
                           "lobes": [{"weight": 0.1, "roughness": 0.05}, {"weight": 0.5, "roughness": 0.3}],
-                          "lut": false}},
+                          "lut": false},
+             "medium": "skin2"},
     "lips": {"albedo": [0.7, 0.2, 0.2], "profile": {"gaussians": [
                 {"variance_mm2": 2.0, "weights": [0.5, 0.1, 0.0]},
                 {"variance_mm2": 0.01, "weights": [0.5, 0.9, 1.0]}]},
-             "specular": {"f0": 0.04}}
+             "specular": {"f0": 0.04},
+             "medium": {"sigma_a_per_mm": [0.1, 0.2, 0.3], "sigma_s_per_mm": [4, 5, 6],
+                        "g": 0.8, "ior": 1.33}}
   },
   "render": {"width": 640, "height": 480, "irradiance_size": 512, "shadow_size": 1024,
              "stretch_correction": false, "blurred_stretch": false, "energy_conservation": false, "gamma": false, "transmission": false,
@@ -218,6 +221,14 @@ TEST(SceneParse, EveryKeyIsRead) {
     EXPECT_DOUBLE_EQ(g.terms[0].weightsRgb.z, 1.0);
     EXPECT_DOUBLE_EQ(g.terms[1].varianceMm2, 2.0);
     EXPECT_FLOAT_EQ(lips.specular.f0, 0.04f);
+    ASSERT_TRUE(lips.medium.has_value());
+    EXPECT_TRUE(lips.medium->preset.empty());
+    expectVec(lips.medium->sigmaAPerMm, 0.1f, 0.2f, 0.3f);
+    expectVec(lips.medium->sigmaSPerMm, 4.0f, 5.0f, 6.0f);
+    EXPECT_FLOAT_EQ(lips.medium->g, 0.8f);
+    EXPECT_FLOAT_EQ(lips.medium->ior, 1.33f);
+    ASSERT_TRUE(s.materials.at("skin").medium.has_value());
+    EXPECT_EQ(s.materials.at("skin").medium->preset, "skin2");
 
     EXPECT_EQ(s.render.width, 640);
     EXPECT_EQ(s.render.height, 480);

@@ -223,6 +223,41 @@ TEST(SceneValidation, SpecularAndProfileRules) {
               "an object {\"gaussians\": [...]}, got number");
 }
 
+TEST(SceneValidation, MediumRules) {
+    EXPECT_EQ(test::parseText(R"({"materials": {"skin": {"medium": "SKIN1"}}})")
+                  .materials.at("skin")
+                  .medium->preset,
+              "skin1");  // case-insensitive, stored as the preset's own name
+    EXPECT_FALSE(test::parseText(R"({"materials": {"skin": {}}})").materials.at("skin").medium);
+    EXPECT_NE(parseError(R"({"materials": {"skin": {"medium": "skin9"}}})")
+                  .find("head.json: materials.skin.medium: unknown value 'skin9'"),
+              std::string::npos);
+    EXPECT_NE(parseError(R"({"materials": {"skin": {"medium": "skin3"}}})")
+                  .find("head.json: materials.skin.medium: 'skin3' is layered; a volume walk "
+                        "needs one medium"),
+              std::string::npos);
+    EXPECT_EQ(parseError(R"({"materials": {"skin": {"medium": {"sigma_a_per_mm": [1, 1, 1]}}}})"),
+              "head.json: materials.skin.medium.sigma_s_per_mm: required key is missing");
+    EXPECT_EQ(
+        parseError(
+            R"({"materials": {"skin": {"medium": {"sigma_a_per_mm": [0, 1, 1], "sigma_s_per_mm": [0, 1, 1]}}}})"),
+        "head.json: materials.skin.medium: sigma_a_per_mm + sigma_s_per_mm is 0 in red; a "
+        "medium must attenuate every channel");
+    EXPECT_NE(
+        parseError(
+            R"({"materials": {"skin": {"medium": {"sigma_a_per_mm": [1, 1, 1], "sigma_s_per_mm": [1, 1, 1], "g": 1}}}})")
+            .find("head.json: materials.skin.medium.g: "),
+        std::string::npos);
+    EXPECT_NE(
+        parseError(
+            R"({"materials": {"skin": {"medium": {"sigma_a_per_mm": [1, 1, 1], "sigma_s_per_mm": [1, 1, 1], "ior": 0.5}}}})")
+            .find("head.json: materials.skin.medium.ior: "),
+        std::string::npos);
+    EXPECT_NE(parseError(R"({"materials": {"skin": {"medium": 2}}})")
+                  .find("head.json: materials.skin.medium: expected one of: "),
+              std::string::npos);
+}
+
 TEST(SceneValidation, EnvironmentMustBeHdrOrExr) {
     EXPECT_EQ(parseError(R"({"environment": "sky.png"})"),
               "head.json: environment: expected a .hdr or .exr file, got 'sky.png'");

@@ -1,6 +1,8 @@
-// A material's keys (materials.NAME.*): albedo, maps, profile, specular, rim and detail.
+// A material's keys (materials.NAME.*): albedo, maps, profile, specular, rim, detail and
+// the reference's medium.
 #include <cmath>
 
+#include "dermis/physics/MaterialPresets.h"
 #include "keys/Schemas.h"
 
 namespace dermis::scene_detail {
@@ -17,6 +19,68 @@ const EnumTable<DetailCombine> kDetailCombines{{"heights", DetailCombine::Height
 const EnumTable<ProfileKind> kProfilePresets{{"gpu-gems-3", ProfileKind::GpuGems3},
                                              {"gdc-2007", ProfileKind::Gdc2007},
                                              {"none", ProfileKind::None}};
+
+}  // namespace
+
+const Schema<MediumDesc>& mediumObjectSchema();
+
+namespace {
+
+// materials.NAME.medium: a single-medium preset's name or the object form. Only
+// `dermis reference --mode volume` reads it, so a change invalidates nothing the renderer holds.
+Field<MaterialDesc> mediumField() {
+    auto names = [] {
+        std::vector<std::string> out;
+        for (const physics::MaterialPreset& p : physics::materialPresets())
+            if (p.model != physics::ProfileModel::Layers) out.push_back(p.name);
+        return out;
+    };
+    std::string list;
+    for (const std::string& n : names()) list += (list.empty() ? "" : ", ") + n;
+    auto f = field<MaterialDesc>(
+        "medium", "string or object", "—",
+        "one of: " + list + "; or {\"sigma_a_per_mm\": [...], \"sigma_s_per_mm\": [...]}",
+        "docs/reference.md",
+        "The participating medium dermis reference --mode volume walks inside the object "
+        "(a preset of dermis fit, or coefficients); render does not read it.");
+    f.defaultText = "none (--mode volume walks skin1)";
+    f.read = [names, list](const ParseContext& c, const json& j, const std::string& p,
+                           MaterialDesc& d) {
+        const std::string expected =
+            "one of: " + list + ", or an object {\"sigma_a_per_mm\": [...], ...}";
+        if (j.is_string()) {
+            const auto name = j.get<std::string>();
+            const physics::MaterialPreset* preset = physics::findMaterialPreset(name);
+            if (!preset) c.fail(p, unknownValue(name, names(), expected));
+            if (preset->model == physics::ProfileModel::Layers)
+                c.fail(p, fmt::format("'{}' is layered; a volume walk needs one medium ({})",
+                                      preset->name, expected));
+            MediumDesc m;
+            m.preset = preset->name;
+            d.medium = m;
+            return;
+        }
+        if (!j.is_object())
+            c.fail(p, fmt::format("expected {}, got {}", expected, describeJson(j)));
+        MediumDesc m;
+        readObject(c, j, p, mediumObjectSchema(), m);
+        d.medium = m;
+    };
+    f.write = [](const MaterialDesc& d, const WriteOptions& w) -> std::optional<json> {
+        if (!d.medium) return std::nullopt;
+        if (!d.medium->preset.empty()) return d.medium->preset;
+        return writeObject(mediumObjectSchema(), *d.medium, w);
+    };
+    f.describeChildren = [](const MaterialDesc&, const std::string& p,
+                            std::vector<SceneKeyDoc>& out) {
+        describeSchema(mediumObjectSchema(), MediumDesc{}, p, out);
+    };
+    f.invalidates = Invalidates::None;
+    f.changes = [](const MaterialDesc&, const MaterialDesc&, Invalidates) {
+        return Invalidates::None;
+    };
+    return f;
+}
 
 }  // namespace
 
@@ -124,6 +188,37 @@ const Schema<DetailDesc>& detailSchema() {
                         "bumps (for the comparison only)."),
         },
         {}};
+    return s;
+}
+
+// The object form of a medium: {"sigma_a_per_mm": [...], "sigma_s_per_mm": [...], ...}.
+const Schema<MediumDesc>& mediumObjectSchema() {
+    static const Schema<MediumDesc> s = [] {
+        Schema<MediumDesc> m{
+            {
+                vec3("sigma_a_per_mm", &MediumDesc::sigmaAPerMm, VecKind::Color, "mm⁻¹",
+                     "technique §2.1", "Absorption coefficient σa per channel."),
+                vec3("sigma_s_per_mm", &MediumDesc::sigmaSPerMm, VecKind::Color, "mm⁻¹",
+                     "technique §2.1",
+                     "Scattering coefficient σs per channel (not reduced: σs′ = σs (1 − g))."),
+                number("g", &MediumDesc::g, open(-1, 1), "—", "docs/reference.md",
+                       "Henyey–Greenstein mean cosine of the phase function (0 isotropic)."),
+                number("ior", &MediumDesc::ior, closed(1, 3), "—", "docs/reference.md",
+                       "Index of refraction of the boundary, inside over outside (1: index "
+                       "matched)."),
+            },
+            [](const ParseContext& c, const json&, const std::string& p, MediumDesc& d) {
+                for (int ch = 0; ch < 3; ++ch)
+                    if (!(d.sigmaAPerMm[ch] + d.sigmaSPerMm[ch] > 0.0f))
+                        c.fail(p, fmt::format("sigma_a_per_mm + sigma_s_per_mm is 0 in {}; a "
+                                              "medium must attenuate every channel",
+                                              ch == 0   ? "red"
+                                              : ch == 1 ? "green"
+                                                        : "blue"));
+            }};
+        m.fields[0].required = m.fields[1].required = true;
+        return m;
+    }();
     return s;
 }
 
@@ -244,6 +339,7 @@ const Schema<MaterialDesc>& materialSchema() {
         m.fields.push_back(
             object("detail", &MaterialDesc::detail, &detailSchema, "technique §7",
                    "Tileable detail bumps (summed heights, one normal), off by default."));
+        m.fields.push_back(mediumField());
         return m;
     }();
     return s;

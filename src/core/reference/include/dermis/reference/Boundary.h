@@ -3,6 +3,7 @@
 // a point inside first leaves, and the outward normal there. Closed meshes answer through
 // Embree; the analytic shapes here are the validation tests' media (a half-space, a
 // sphere). Lengths mm.
+#include <cstdint>
 #include <glm/vec3.hpp>
 #include <optional>
 
@@ -11,6 +12,7 @@ namespace dermis::reference {
 struct BoundaryHit {
     double distanceMm = 0.0;  // along the unit direction, > 0
     glm::dvec3 outwardNormal{0.0, 0.0, 1.0};
+    uint32_t triangle = 0;  // which triangle of a mesh was crossed (0 for analytic shapes)
 };
 
 class Boundary {

@@ -5,6 +5,8 @@
 #include <string>
 #include <string_view>
 
+#include "dermis/scene/SceneDesc.h"
+
 namespace dermis::reference {
 
 // One colour channel of a medium, as a walk reads it.
@@ -31,5 +33,15 @@ struct VolumeMedium {
 // (σa, σs′), and the preset's η. Throws dermis::Error naming the list for an unknown name
 // or for a preset that is layered (skin3 has no single medium).
 VolumeMedium mediumFromPreset(std::string_view name);
+
+// A scene's materials.NAME.medium as a walk reads it (its preset looked up), validated;
+// throws dermis::Error naming `what`.
+VolumeMedium volumeMedium(const MediumDesc& desc, const std::string& what);
+
+// The share of diffuse light inside the medium that crosses its boundary outward:
+// c = 2 ∫₀¹ (1 − F(μ)) μ dμ, F the Fresnel reflectance from inside (1 past the critical
+// angle). The normalisation of the diffuse coupling cos θ (1 − F(cos θ)) / (c π)
+// (docs/reference.md, "Volume mode"); 1 for ior 1, 0.471 for 1.4.
+double diffuseTransmittanceFromInside(double ior);
 
 }  // namespace dermis::reference

@@ -1,9 +1,10 @@
 #pragma once
 // A closed triangle mesh as the boundary of a medium (Boundary.h), traced with Embree.
 // Positions are in mm (the scene's units times units_mm, posed). The mesh must be closed
-// and consistently oriented once vertices at the same position are welded (UV seams split
-// vertices; they do not open the surface): every edge borders exactly two triangles, in
-// opposite directions. Inward winding is detected by the signed volume and flipped.
+// and consistently oriented once vertices at the same position (within 10⁻⁶ of the mesh's
+// extent) are welded (UV seams split vertices; they do not open the surface): every edge
+// borders exactly two triangles, in opposite directions. Inward winding is detected by the signed
+// volume and flipped.
 #include <glm/vec3.hpp>
 #include <memory>
 #include <span>
@@ -36,6 +37,8 @@ public:
                                     double maxDistanceMm, bool fromSurface) const override;
 
     double volumeMm3() const { return mVolumeMm3; }
+    // Triangle t's unit normal, pointing out of the medium.
+    const glm::dvec3& outwardNormal(uint32_t t) const { return mFaceNormals[t]; }
     // Crossings closer than this to an origin on the surface (exit's fromSurface) are the
     // surface the walk stands on.
     double epsilonMm() const { return mEpsilonMm; }

@@ -50,6 +50,7 @@ struct WalkResult {
     glm::dvec3 positionMm{0.0};  // where it left (Escaped) or stopped
     glm::dvec3 direction{0.0};   // outside, after refraction (Escaped)
     glm::dvec3 normal{0.0};      // the boundary's outward normal where it left (Escaped)
+    uint32_t triangle = 0;       // the boundary's triangle where it left (Escaped)
     uint64_t collisions = 0;
     uint64_t internalReflections = 0;
 };
@@ -60,5 +61,12 @@ struct WalkResult {
 WalkResult walk(const Boundary& boundary, const ChannelMedium& medium, const glm::dvec3& startMm,
                 const glm::dvec3& direction, physics::Pcg32& rng, const WalkLimits& limits = {},
                 bool startsOnSurface = true);
+
+// R∞: the fraction of light entering a semi-infinite slab of `medium` that leaves it
+// again, under the volume mode's diffuse coupling (entry directions of density
+// cos θ (1 − F(cos θ)) / (c π), Medium.h), from `walks` walks of the streams of `seed`:
+// the same number every call. Lengths drop out. Its standard error is below
+// 0.5 / √walks.
+double semiInfiniteReflectance(const ChannelMedium& medium, size_t walks, uint64_t seed = 1);
 
 }  // namespace dermis::reference

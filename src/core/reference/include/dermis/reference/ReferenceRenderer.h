@@ -14,6 +14,14 @@
 // R̂ is the material's profile normalised to white, pre = albedo^mix, post = albedo^(1−mix).
 // With profile "none" the diffuse is albedo(x_o)·E(x_o), as in the renderer.
 //
+// Volume mode (options.mode) replaces D(x_o) for materials with a medium by a random walk
+// (RandomWalk.h) from x_o into the object's closed mesh: the walk starts in a direction of
+// density cos θ (1 − F(cos θ)) / (c π) (F the boundary's Fresnel reflectance from inside, c
+// its normalisation, Medium.h), reflects internally by F, and where it leaves at x_i scores
+// pre(x_i) · E(x_i), one walk per colour channel, divided by R∞ unless options say the
+// albedo is absolute. The outside couples to the medium as the renderer couples them: what
+// the specular lobes do not reflect (ρdt) enters, diffusely.
+//
 // Not modelled (the renderer's extras, not light transport): rim light, detail bumps,
 // materials.*.transmission (the probes carry all transmission at its physical amount).
 // Deterministic: pixel p's samples draw from their own stream of (seed, p), so the image
@@ -92,12 +100,26 @@ struct ReferenceOptions {
     // alone, or one channel of the final image as grey.
     enum class Component { Final, Diffuse, Specular, R, G, B };
     Component component = Component::Final;
+    // How light travels under the surface of a material with a profile. Profile: by the
+    // profile as a separable BSSRDF. Volume: by a random walk through the material's
+    // medium (materials.NAME.medium) inside the object's closed mesh, for every material
+    // that has one; the others as in Profile.
+    enum class Mode { Profile, Volume };
+    Mode mode = Mode::Profile;
+    // Volume mode: what the material's albedo means. Normalised: the colour a flat,
+    // uniformly lit surface shows, as in `render` (each channel's walks are divided by the
+    // medium's semi-infinite reflectance R∞, so the medium says how light spreads and the
+    // albedo how much returns). Absolute: a thin pigment layer over the medium (pre/post as
+    // mix splits it), the medium's own reflectance kept; albedo 1 is the medium alone.
+    enum class MediumAlbedo { Normalised, Absolute };
+    MediumAlbedo mediumAlbedo = MediumAlbedo::Normalised;
 };
 
 // Width × height from scene.render, 4 channels (alpha 1), linear radiance before exposure
 // and tone mapping, as `dermis render --out x.exr` writes it. Nothing when cancelled.
-// Throws dermis::Error naming the object for a mesh the ray caster refuses, or the
-// material for an invalid profile.
+// Throws dermis::Error naming the object for a mesh the ray caster refuses (in volume
+// mode, a mesh with a medium that is not closed), or the material for an invalid profile
+// or medium.
 std::optional<ImageF> renderReference(const Scene& scene, std::span<const ReferenceObject> objects,
                                       const ReferenceOptions& options);
 

@@ -146,6 +146,19 @@ struct DetailDesc {
     DetailCombine combine = DetailCombine::Heights;
 };
 
+// The participating medium `dermis reference --mode volume` walks inside the object
+// (docs/reference.md, "Volume mode"); the real-time renderer does not read it. Either a
+// named single-medium preset of `dermis fit` (skin1, marble, ...: its σa and σs′ with g = 0
+// and its η) or explicit coefficients. Lengths mm, coefficients mm⁻¹.
+struct MediumDesc {
+    std::string preset;           // non-empty: the preset, and the numbers below unused
+    glm::vec3 sigmaAPerMm{0.0f};  // absorption σa, each ≥ 0
+    glm::vec3 sigmaSPerMm{0.0f};  // scattering σs (not reduced), each ≥ 0; σa + σs > 0
+    float g = 0.0f;               // Henyey–Greenstein mean cosine, (−1, 1)
+    float ior = 1.4f;             // the boundary's index, inside over outside, [1, 3]
+    bool operator==(const MediumDesc&) const = default;
+};
+
 struct MaterialDesc {
     std::string albedoMap;               // sRGB colour map; empty: use `albedo`
     glm::vec3 albedo{0.8f, 0.6f, 0.5f};  // linear RGB constant, [0, 1]
@@ -161,6 +174,7 @@ struct MaterialDesc {
     SpecularDesc specular;
     RimDesc rim;
     DetailDesc detail;
+    std::optional<MediumDesc> medium;  // none: --mode volume walks skin1 and says so
 };
 
 enum class SeamMode { Mask, Dilate, ClearColor, None };
