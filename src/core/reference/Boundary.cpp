@@ -14,6 +14,24 @@ std::optional<BoundaryHit> HalfSpace::exit(const glm::dvec3& originMm, const glm
     return BoundaryHit{t, {0.0, 0.0, 1.0}};
 }
 
+std::optional<BoundaryHit> Slab::exit(const glm::dvec3& originMm, const glm::dvec3& direction,
+                                      double maxDistanceMm, bool) const {
+    // Each face is left only moving out through it, so a point on one face moving in
+    // never finds the face it stands on.
+    double t = 0.0;
+    glm::dvec3 normal{0.0, 0.0, 1.0};
+    if (direction.z > 0.0) {
+        t = std::max(0.0, -originMm.z) / direction.z;
+    } else if (direction.z < 0.0) {
+        t = std::max(0.0, originMm.z + mThicknessMm) / -direction.z;
+        normal = {0.0, 0.0, -1.0};
+    } else {
+        return std::nullopt;
+    }
+    if (t > maxDistanceMm) return std::nullopt;
+    return BoundaryHit{t, normal};
+}
+
 std::optional<BoundaryHit> Sphere::exit(const glm::dvec3& originMm, const glm::dvec3& direction,
                                         double maxDistanceMm, bool) const {
     // From inside, the far root of |o + t d|² = r² is the exit: t = −b + √(b² − c).

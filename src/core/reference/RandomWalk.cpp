@@ -91,6 +91,81 @@ WalkResult walk(const Boundary& boundary, const ChannelMedium& medium, const glm
     return r;
 }
 
+SpectralWalkResult walkSpectral(const Boundary& boundary, const VolumeMedium& medium,
+                                const glm::dvec3& startMm, const glm::dvec3& direction,
+                                physics::Pcg32& rng, const WalkLimits& limits,
+                                bool startsOnSurface) {
+    SpectralWalkResult r;
+    double sigmaT[3], logAlbedo[3];
+    for (int c = 0; c < 3; ++c) {
+        const ChannelMedium ch = medium.channel(c);
+        sigmaT[c] = ch.sigmaTPerMm;
+        logAlbedo[c] = ch.albedo > 0.0 ? std::log(ch.albedo) : -INFINITY;
+    }
+    const int hero = std::min(2, int(3.0 * rng.uniform()));
+    // Per channel: the log of the path's density, and of its contribution (the density
+    // times α^n); the roulette's survival probabilities divided out.
+    double logDensity[3] = {0.0, 0.0, 0.0}, logContribution[3] = {0.0, 0.0, 0.0};
+    double survival = 1.0;
+    auto weights = [&] {
+        const double top = std::max({logDensity[0], logDensity[1], logDensity[2]});
+        double mean = 0.0;
+        for (double l : logDensity) mean += std::exp(l - top) / 3.0;
+        glm::dvec3 w;
+        for (int c = 0; c < 3; ++c) w[c] = std::exp(logContribution[c] - top) / mean / survival;
+        return w;
+    };
+    glm::dvec3 p = startMm, d = direction;
+    bool onSurface = startsOnSurface;
+    uint64_t reflections = 0;
+    const double ior = medium.ior;
+    while (true) {
+        const double flightMm = -std::log(1.0 - rng.uniform()) / sigmaT[hero];
+        if (const auto hit = boundary.exit(p, d, flightMm, onSurface)) {
+            for (int c = 0; c < 3; ++c) {
+                logDensity[c] -= sigmaT[c] * hit->distanceMm;
+                logContribution[c] -= sigmaT[c] * hit->distanceMm;
+            }
+            p += hit->distanceMm * d;
+            const glm::dvec3& n = hit->outwardNormal;
+            if (ior != 1.0 && rng.uniform() < fresnelDielectric(glm::dot(d, n), 1.0 / ior)) {
+                d = reflectDirection(d, n);
+                onSurface = true;
+                if (++reflections > limits.maxCollisions) break;
+                continue;
+            }
+            r.end = WalkEnd::Escaped;
+            r.weight = weights();
+            r.positionMm = p;
+            r.direction = ior == 1.0 ? d : refractDirection(d, -n, ior);
+            r.normal = n;
+            r.triangle = hit->triangle;
+            return r;
+        }
+        p += flightMm * d;
+        onSurface = false;
+        ++r.collisions;
+        for (int c = 0; c < 3; ++c) {
+            const double l = std::log(sigmaT[c]) - sigmaT[c] * flightMm;
+            logDensity[c] += l;
+            logContribution[c] += l + logAlbedo[c];
+        }
+        const glm::dvec3 w = weights();
+        const double keep = std::min(1.0, std::max({w.x, w.y, w.z}));
+        if (!(keep > 0.0) || rng.uniform() >= keep) {
+            r.end = WalkEnd::Absorbed;
+            r.positionMm = p;
+            return r;
+        }
+        survival *= keep;
+        if (r.collisions >= limits.maxCollisions) break;
+        d = physics::sampleHenyeyGreenstein(d, medium.g, rng.uniform(), rng.uniform());
+    }
+    r.end = WalkEnd::Truncated;
+    r.positionMm = p;
+    return r;
+}
+
 double semiInfiniteReflectance(const ChannelMedium& medium, size_t walks, uint64_t seed) {
     const HalfSpace half;
     const double c = diffuseTransmittanceFromInside(medium.ior);

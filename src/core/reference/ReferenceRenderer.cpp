@@ -497,8 +497,9 @@ private:
         return r.weight * pre * irradiance(xi, rng);
     }
 
-    // Volume mode's D(x_o): one walk per channel from x_o into the medium, each scoring
-    // pre(x_i) E(x_i) of its channel where it leaves, weighted by the start's coupling.
+    // Volume mode's D(x_o): one walk from x_o into the medium for all three channels
+    // (walkSpectral), scoring pre(x_i) E(x_i) where it leaves, weighted by the start's
+    // coupling and each channel's walk weight.
     glm::dvec3 volumeDiffusion(const SurfacePoint& x, const MeshBoundary& boundary,
                                const MaterialState& st, const glm::dvec3& V,
                                physics::Pcg32& rng) const {
@@ -511,16 +512,12 @@ private:
         const double weight =
             (1.0 - fresnelDielectric(local.z, 1.0 / st.medium->ior)) / st.coupling;
         if (weight <= 0.0) return glm::dvec3(0.0);
-        const glm::dvec3 startMm = x.positionWorld * mScene.unitsMm;
-        glm::dvec3 sum(0.0);
-        for (int c = 0; c < 3; ++c) {
-            const WalkResult w = walk(boundary, st.medium->channel(c), startMm, inward, rng);
-            if (w.end != WalkEnd::Escaped) continue;
-            const SurfacePoint xi = pointAtMm(x.object, w.triangle, w.positionMm);
-            const double pre = albedoPower(albedo(xi), double(xi.material->desc.mix))[c];
-            if (pre > 0.0) sum[c] = weight * st.scale[c] * pre * irradiance(xi, rng)[c];
-        }
-        return sum;
+        const SpectralWalkResult w =
+            walkSpectral(boundary, *st.medium, x.positionWorld * mScene.unitsMm, inward, rng);
+        if (w.end != WalkEnd::Escaped || w.weight == glm::dvec3(0.0)) return glm::dvec3(0.0);
+        const SurfacePoint xi = pointAtMm(x.object, w.triangle, w.positionMm);
+        const glm::dvec3 pre = albedoPower(albedo(xi), double(xi.material->desc.mix));
+        return weight * st.scale * w.weight * pre * irradiance(xi, rng);
     }
 
     glm::dvec3 shade(SurfacePoint x, const glm::dvec3& V, physics::Pcg32& rng) const {

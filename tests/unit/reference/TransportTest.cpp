@@ -280,3 +280,40 @@ TEST(RandomWalk, SemiInfiniteReflectanceOfDiffuseLightIsChandrasekhars) {
     EXPECT_LT(semiInfiniteReflectance(ChannelMedium{1.0, 0.9, 0.0, 1.4}, 100'000, 5),
               semiInfiniteReflectance(ChannelMedium{1.0, 0.9, 0.0, 1.0}, 100'000, 5));
 }
+
+// One spectral walk for three channels of different σt and albedo: each channel's mean
+// weight is its own diffuse reflectance (Chandrasekhar's, index matched), as three analog
+// walks would give. Flights drawn with the wrong channel's σt, a weight without the
+// density ratio, or roulette without its division all miss by far more than 1 %.
+TEST(RandomWalk, SpectralWalkGivesEachChannelItsOwnReflectance) {
+    VolumeMedium medium;
+    const glm::dvec3 albedo{0.5, 0.9, 0.99}, sigmaT{1.0, 2.5, 0.7};
+    medium.sigmaSPerMm = albedo * sigmaT;
+    medium.sigmaAPerMm = sigmaT - medium.sigmaSPerMm;
+    medium.ior = 1.0;
+    const HalfSpace half;
+    const size_t walks = 400'000;
+    glm::dvec3 sum(0.0), sum2(0.0);
+    for (size_t i = 0; i < walks; ++i) {
+        physics::Pcg32 rng = physics::streamFor(17, i);
+        const glm::dvec3 local = physics::cosineHemisphere(rng.uniform(), rng.uniform());
+        const SpectralWalkResult r = walkSpectral(half, medium, {0.0, 0.0, 0.0}, -local, rng);
+        sum += r.weight;
+        sum2 += r.weight * r.weight;
+    }
+    std::vector<double> x, w;
+    gaussLegendre01(64, x, w);
+    for (int c = 0; c < 3; ++c) {
+        const HFunction h(albedo[c]);
+        double exact = 0.0;
+        for (size_t j = 0; j < x.size(); ++j)
+            exact += w[j] * 2.0 * halfSpaceReflectance(h, x[j]) * x[j];
+        const double mean = sum[c] / double(walks);
+        const double standardError = std::sqrt((sum2[c] / double(walks) - mean * mean) / walks);
+        std::printf(
+            "channel %d (albedo %.2f, sigma_t %.1f): exact %.5f, spectral walk %.5f +- "
+            "%.5f (%+.2f %%)\n",
+            c, albedo[c], sigmaT[c], exact, mean, standardError, 100.0 * (mean / exact - 1.0));
+        EXPECT_NEAR(mean / exact, 1.0, 0.01) << c;
+    }
+}

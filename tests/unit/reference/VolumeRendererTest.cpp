@@ -103,7 +103,7 @@ TEST(VolumeRenderer, LosslessSphereBehindADielectricIsInvisibleOnAverage) {
     const Scene scene = sphereScene(20.0, 16, 0.5);
     const ReferenceMaterial m = mediumMaterial(ownMedium(0.0, 0.5, 1.4));
     const ReferenceObject o = sphere(&m);
-    const ImageF image = *renderReference(scene, std::span(&o, 1), volumeOptions(32, kAbsolute));
+    const ImageF image = *renderReference(scene, std::span(&o, 1), volumeOptions(128, kAbsolute));
     const glm::dvec3 got = mean(image);
     std::printf("lossless, ior 1.4: mean %.5f %.5f %.5f (ambient 0.5)\n", got.r, got.g, got.b);
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], 0.5, 0.005) << c;
@@ -116,7 +116,7 @@ TEST(VolumeRenderer, LargeIndexMatchedSphereReflectsChandrasekharsDiffuseReflect
     const Scene scene = sphereScene(100.0, 16, 1.0);
     const ReferenceMaterial m = mediumMaterial(ownMedium(0.2, 1.8, 1.0));  // σt 2/mm
     const ReferenceObject o = sphere(&m);
-    const ImageF image = *renderReference(scene, std::span(&o, 1), volumeOptions(64, kAbsolute));
+    const ImageF image = *renderReference(scene, std::span(&o, 1), volumeOptions(256, kAbsolute));
     const HFunction h(kAlbedo);
     std::vector<double> x, w;
     gaussLegendre01(64, x, w);

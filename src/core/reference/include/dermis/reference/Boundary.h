@@ -33,6 +33,18 @@ public:
                                     double maxDistanceMm, bool fromSurface) const override;
 };
 
+// The slab −thicknessMm ≤ z ≤ 0: the top face z = 0 (outward normal +z) and the bottom
+// face z = −thicknessMm (outward normal −z).
+class Slab final : public Boundary {
+public:
+    explicit Slab(double thicknessMm) : mThicknessMm(thicknessMm) {}
+    std::optional<BoundaryHit> exit(const glm::dvec3& originMm, const glm::dvec3& direction,
+                                    double maxDistanceMm, bool fromSurface) const override;
+
+private:
+    double mThicknessMm;
+};
+
 // The ball of radius radiusMm about the origin.
 class Sphere final : public Boundary {
 public:

@@ -62,6 +62,29 @@ WalkResult walk(const Boundary& boundary, const ChannelMedium& medium, const glm
                 const glm::dvec3& direction, physics::Pcg32& rng, const WalkLimits& limits = {},
                 bool startsOnSurface = true);
 
+// All three colour channels on one walk (spectral MIS, after Wilkie et al. 2014's hero
+// wavelength and the "chromatic" walks of production renderers): the flights are drawn with
+// one channel's σt, chosen uniformly, and each channel's weight is its path's contribution
+// over the average of the three channels' path densities (the balance heuristic: before
+// the roulette's division a weight never exceeds 3 α_c^n). Collisions multiply the weights by the
+// albedo instead of absorbing; Russian roulette on the largest weight ends a walk without bias once
+// every channel is faint. The boundary, the phase function and the limit are walk()'s. Unbiased for
+// every channel: the mean weight of channel c is what walk() with medium.channel(c) gives as an
+// escape probability.
+struct SpectralWalkResult {
+    WalkEnd end = WalkEnd::Absorbed;
+    glm::dvec3 weight{0.0};  // per channel, where the walk escaped; 0 otherwise
+    glm::dvec3 positionMm{0.0};
+    glm::dvec3 direction{0.0};
+    glm::dvec3 normal{0.0};
+    uint32_t triangle = 0;
+    uint64_t collisions = 0;
+};
+SpectralWalkResult walkSpectral(const Boundary& boundary, const VolumeMedium& medium,
+                                const glm::dvec3& startMm, const glm::dvec3& direction,
+                                physics::Pcg32& rng, const WalkLimits& limits = {},
+                                bool startsOnSurface = true);
+
 // R∞: the fraction of light entering a semi-infinite slab of `medium` that leaves it
 // again, under the volume mode's diffuse coupling (entry directions of density
 // cos θ (1 − F(cos θ)) / (c π), Medium.h), from `walks` walks of the streams of `seed`:

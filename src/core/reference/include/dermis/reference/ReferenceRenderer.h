@@ -18,7 +18,8 @@
 // (RandomWalk.h) from x_o into the object's closed mesh: the walk starts in a direction of
 // density cos θ (1 − F(cos θ)) / (c π) (F the boundary's Fresnel reflectance from inside, c
 // its normalisation, Medium.h), reflects internally by F, and where it leaves at x_i scores
-// pre(x_i) · E(x_i), one walk per colour channel, divided by R∞ unless options say the
+// pre(x_i) · E(x_i), one spectral walk for the three channels (walkSpectral), divided by
+// R∞ unless options say the
 // albedo is absolute. The outside couples to the medium as the renderer couples them: what
 // the specular lobes do not reflect (ρdt) enters, diffusely.
 //
