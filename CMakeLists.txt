@@ -38,6 +38,15 @@ if(DERMIS_BUILD_VIEWER)
 endif()
 
 add_subdirectory(src)
+# The tests need GoogleTest, a test-only package (scripts/setup --tests installs it):
+# without it dermis itself still builds.
+if(DERMIS_BUILD_TESTS)
+    find_package(GTest QUIET)
+    if(NOT GTest_FOUND)
+        message(STATUS "GoogleTest not found: the tests are not built (scripts/setup --tests)")
+        set(DERMIS_BUILD_TESTS OFF)
+    endif()
+endif()
 if(DERMIS_BUILD_TESTS)
     enable_testing()
     add_subdirectory(tests)
