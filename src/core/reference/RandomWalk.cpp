@@ -38,6 +38,29 @@ Entry enterMedium(const glm::dvec3& direction, const glm::dvec3& outwardNormal, 
     return {true, ior == 1.0 ? direction : refractDirection(direction, outwardNormal, 1.0 / ior)};
 }
 
+namespace {
+
+// Light inside reaching the boundary along d: whether it reflects back, with the smooth
+// dielectric's Fresnel probability (total internal reflection included). Index matched it
+// never does, and nothing is drawn.
+bool reflectsInside(const glm::dvec3& d, const glm::dvec3& outwardNormal, double ior,
+                    physics::Pcg32& rng) {
+    return ior != 1.0 && rng.uniform() < fresnelDielectric(glm::dot(d, outwardNormal), 1.0 / ior);
+}
+
+// A walk's result where it leaves through `hit` at p, moving along d inside.
+template <typename Result>
+void escape(Result& r, const glm::dvec3& p, const glm::dvec3& d, const BoundaryHit& hit,
+            double ior) {
+    r.end = WalkEnd::Escaped;
+    r.positionMm = p;
+    r.direction = ior == 1.0 ? d : refractDirection(d, -hit.outwardNormal, ior);
+    r.normal = hit.outwardNormal;
+    r.triangle = hit.triangle;
+}
+
+}  // namespace
+
 WalkResult walk(const Boundary& boundary, const ChannelMedium& medium, const glm::dvec3& startMm,
                 const glm::dvec3& direction, physics::Pcg32& rng, const WalkLimits& limits,
                 bool startsOnSurface) {
@@ -49,30 +72,16 @@ WalkResult walk(const Boundary& boundary, const ChannelMedium& medium, const glm
         const double flightMm = -std::log(1.0 - rng.uniform()) / medium.sigmaTPerMm;
         if (const auto hit = boundary.exit(p, d, flightMm, onSurface)) {
             p += hit->distanceMm * d;
-            const glm::dvec3& n = hit->outwardNormal;
-            const double cosI = glm::dot(d, n);
-            if (medium.ior == 1.0) {
-                r.end = WalkEnd::Escaped;
-                r.positionMm = p;
-                r.direction = d;
-                r.normal = n;
-                r.triangle = hit->triangle;
-                return r;
-            }
             // The flight's remainder is redrawn after a reflection: the exponential
             // distribution has no memory.
-            if (rng.uniform() < fresnelDielectric(cosI, 1.0 / medium.ior)) {
-                d = reflectDirection(d, n);
+            if (reflectsInside(d, hit->outwardNormal, medium.ior, rng)) {
+                d = reflectDirection(d, hit->outwardNormal);
                 onSurface = true;
                 ++r.internalReflections;
                 if (r.internalReflections > limits.maxCollisions) break;
                 continue;
             }
-            r.end = WalkEnd::Escaped;
-            r.positionMm = p;
-            r.direction = refractDirection(d, -n, medium.ior);
-            r.normal = n;
-            r.triangle = hit->triangle;
+            escape(r, p, d, *hit, medium.ior);
             return r;
         }
         p += flightMm * d;
@@ -127,19 +136,14 @@ SpectralWalkResult walkSpectral(const Boundary& boundary, const VolumeMedium& me
                 logContribution[c] -= sigmaT[c] * hit->distanceMm;
             }
             p += hit->distanceMm * d;
-            const glm::dvec3& n = hit->outwardNormal;
-            if (ior != 1.0 && rng.uniform() < fresnelDielectric(glm::dot(d, n), 1.0 / ior)) {
-                d = reflectDirection(d, n);
+            if (reflectsInside(d, hit->outwardNormal, ior, rng)) {
+                d = reflectDirection(d, hit->outwardNormal);
                 onSurface = true;
                 if (++reflections > limits.maxCollisions) break;
                 continue;
             }
-            r.end = WalkEnd::Escaped;
+            escape(r, p, d, *hit, ior);
             r.weight = weights();
-            r.positionMm = p;
-            r.direction = ior == 1.0 ? d : refractDirection(d, -n, ior);
-            r.normal = n;
-            r.triangle = hit->triangle;
             return r;
         }
         p += flightMm * d;

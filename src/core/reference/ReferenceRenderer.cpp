@@ -34,6 +34,18 @@ constexpr int kRhoDtSize = 64;
 constexpr double kProbeReachShare = 0.9999;
 // Walks per channel for a medium's R∞: a standard error under 0.0005.
 constexpr size_t kReflectanceWalks = size_t(1) << 20;
+
+// R∞ of one channel, computed once per process for each medium (about a second for 2²⁰
+// walks): --second, the gallery and every render of one medium read the same number.
+double mediumReflectance(const ChannelMedium& m) {
+    static std::mutex mutex;
+    static std::map<std::array<double, 4>, double> cache;
+    const std::array<double, 4> key{m.sigmaTPerMm, m.albedo, m.g, m.ior};
+    std::lock_guard<std::mutex> lock(mutex);
+    const auto it = cache.find(key);
+    if (it != cache.end()) return it->second;
+    return cache[key] = semiInfiniteReflectance(m, kReflectanceWalks);
+}
 }  // namespace
 
 // --- Maps ------------------------------------------------------------------------------------
@@ -182,8 +194,7 @@ public:
                 s.coupling = diffuseTransmittanceFromInside(s.medium->ior);
                 if (options.mediumAlbedo == ReferenceOptions::MediumAlbedo::Normalised)
                     for (int c = 0; c < 3; ++c) {
-                        const double r =
-                            semiInfiniteReflectance(s.medium->channel(c), kReflectanceWalks);
+                        const double r = mediumReflectance(s.medium->channel(c));
                         if (!(r > 0.0))
                             throw Error(
                                 "{}: the medium reflects nothing in {} (R = {}); its "

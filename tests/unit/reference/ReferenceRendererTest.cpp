@@ -14,6 +14,7 @@
 #include "dermis/reference/EnvironmentSampler.h"
 #include "dermis/reference/ReferenceRenderer.h"
 #include "support/TestSupport.h"
+#include "unit/reference/ImageMean.h"
 
 using namespace dermis;
 using namespace dermis::reference;
@@ -58,13 +59,6 @@ ReferenceMaterial whiteMaterial() {
     return m;
 }
 
-glm::dvec3 mean(const ImageF& im) {
-    glm::dvec3 s(0.0);
-    for (size_t i = 0; i < size_t(im.width) * im.height; ++i)
-        for (int c = 0; c < 3; ++c) s[c] += im.pixels[i * 4 + c];
-    return s / double(size_t(im.width) * im.height);
-}
-
 }  // namespace
 
 // E = 1 head-on, albedo 1, the profile normalised to white over a square far wider than its
@@ -77,7 +71,7 @@ TEST(ReferenceRenderer, WhitePlaneReadsItsIrradiance) {
     options.samplesPerPixel = 512;
     const ImageF image = *renderReference(scene, std::span(&plane, 1), options);
     ASSERT_EQ(image.channels, 4);
-    const glm::dvec3 m = mean(image);
+    const glm::dvec3 m = test::meanRgb(image);
     // 64 pixels × 512 samples of a weight whose relative σ is about 1.5: σ_mean ≈ 0.8 %.
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(m[c], 1.0, 0.03) << "channel " << c;
     EXPECT_EQ(image.pixels[3], 1.0f);
@@ -174,7 +168,7 @@ TEST(ReferenceRenderer, UniformEnvironmentGivesPiL) {
     options.samplesPerPixel = 64;
     options.environment = &sky;
     const ImageF image = *renderReference(scene, std::span(&plane, 1), options);
-    const glm::dvec3 got = mean(image);
+    const glm::dvec3 got = test::meanRgb(image);
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], kPi * 0.25, 0.01 * kPi * 0.25);
 }
 

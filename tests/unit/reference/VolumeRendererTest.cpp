@@ -13,6 +13,7 @@
 #include "dermis/reference/Chandrasekhar.h"
 #include "dermis/reference/ReferenceRenderer.h"
 #include "support/TestSupport.h"
+#include "unit/reference/ImageMean.h"
 
 using namespace dermis;
 using namespace dermis::reference;
@@ -74,13 +75,6 @@ ReferenceOptions volumeOptions(int spp, ReferenceOptions::MediumAlbedo albedo) {
     return o;
 }
 
-glm::dvec3 mean(const ImageF& im) {
-    glm::dvec3 s(0.0);
-    for (size_t i = 0; i < size_t(im.width) * im.height; ++i)
-        for (int c = 0; c < 3; ++c) s[c] += im.pixels[i * 4 + c];
-    return s / double(size_t(im.width) * im.height);
-}
-
 constexpr auto kAbsolute = ReferenceOptions::MediumAlbedo::Absolute;
 constexpr auto kNormalised = ReferenceOptions::MediumAlbedo::Normalised;
 
@@ -104,7 +98,7 @@ TEST(VolumeRenderer, LosslessSphereBehindADielectricIsInvisibleOnAverage) {
     const ReferenceMaterial m = mediumMaterial(ownMedium(0.0, 0.5, 1.4));
     const ReferenceObject o = sphere(&m);
     const ImageF image = *renderReference(scene, std::span(&o, 1), volumeOptions(128, kAbsolute));
-    const glm::dvec3 got = mean(image);
+    const glm::dvec3 got = test::meanRgb(image);
     std::printf("lossless, ior 1.4: mean %.5f %.5f %.5f (ambient 0.5)\n", got.r, got.g, got.b);
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], 0.5, 0.005) << c;
 }
@@ -123,7 +117,7 @@ TEST(VolumeRenderer, LargeIndexMatchedSphereReflectsChandrasekharsDiffuseReflect
     double exact = 0.0;
     for (size_t j = 0; j < x.size(); ++j)
         exact += w[j] * 2.0 * halfSpaceReflectance(h, x[j]) * x[j];
-    const glm::dvec3 got = mean(image);
+    const glm::dvec3 got = test::meanRgb(image);
     const double all = (got.r + got.g + got.b) / 3.0;
     std::printf("albedo 0.9 sphere: %.5f, Chandrasekhar %.5f (%+.2f %%)\n", all, exact,
                 100.0 * (all / exact - 1.0));
@@ -141,12 +135,12 @@ TEST(VolumeRenderer, NormalisedMediumShowsTheAlbedoOnALargeSphere) {
     const ReferenceObject o = sphere(&m);
     const ImageF normalised =
         *renderReference(scene, std::span(&o, 1), volumeOptions(2000, kNormalised));
-    const glm::dvec3 got = mean(normalised);
+    const glm::dvec3 got = test::meanRgb(normalised);
     std::printf("skin1, normalised: %.4f %.4f %.4f (albedo 0.8 0.6 0.5)\n", got.r, got.g, got.b);
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c] / m.desc.albedo[c], 1.0, 0.025) << c;
     // Absolute keeps skin1's own reflectance under the albedo: redder and darker.
     const glm::dvec3 absolute =
-        mean(*renderReference(scene, std::span(&o, 1), volumeOptions(8, kAbsolute)));
+        test::meanRgb(*renderReference(scene, std::span(&o, 1), volumeOptions(8, kAbsolute)));
     for (int c = 0; c < 3; ++c) EXPECT_LT(absolute[c], 0.8 * got[c]) << c;
     EXPECT_GT(absolute.r / absolute.b, 2.0 * got.r / got.b);
 }
