@@ -52,6 +52,14 @@
 #define DERMIS_UNIT_TSM 13
 #define DERMIS_UNIT_COVERAGE 14
 #define DERMIS_UNIT_TSM_EXITS 15
+// Composite with render.method "pre-integrated" (no UV-space targets, no transmission, so
+// at most 12 of a fragment stage's 16 guaranteed units): the ring-integral LUT over
+// (N·L, curvature) and the penumbra LUT over (shadow, width) of the object's profile.
+#define DERMIS_UNIT_PRE_INTEGRATED 16
+#define DERMIS_UNIT_PENUMBRA 17
+// ... and the normal map again, through an isotropic trilinear sampler, for the per-term
+// blurred normals (explicit mip levels; no anisotropic probes).
+#define DERMIS_UNIT_NORMAL_BLURRED 18
 // Full-screen UV-space and output passes (blur, dilation, texture view, output).
 #define DERMIS_UNIT_SOURCE 0
 #define DERMIS_UNIT_STRETCH 1

@@ -2,7 +2,9 @@
 // the irradiance levels, renormalised to white) at this fragment's UV plus the light
 // transmitted through thin parts, times albedo^(1−mix), times the exit energy term ρdt(N·V),
 // plus unblurred white specular. With "profile: none" the diffuse is the dry baseline
-// albedo·E evaluated per pixel.
+// albedo·E evaluated per pixel. Compiled with DERMIS_PRE_INTEGRATED for render.method
+// "pre-integrated" (Penner & Borshukov 2011): the diffusion comes from the profile's LUTs
+// here, per pixel, with no UV-space input (preIntegratedIrradiance below).
 #include "common/material.glsl"
 #include "common/specular.glsl"
 #include "common/energy.glsl"
@@ -46,6 +48,95 @@ uniform int uSpecularAa;            // render.specular_aa
 uniform vec3 uRimColor;             // colour × intensity (0: off)
 uniform float uRimPower;
 layout(location = 0) out vec4 outRadiance;
+
+#ifdef DERMIS_PRE_INTEGRATED
+centroid in float vCurvature;  // |mean curvature|, 1/scene unit
+// The profile's LUTs (physics/PreIntegrated.h), both with texels at both ends of each axis.
+layout(binding = DERMIS_UNIT_PRE_INTEGRATED) uniform sampler2D uRingLut;    // (N·L·½+½, κ/κmax)
+layout(binding = DERMIS_UNIT_PENUMBRA) uniform sampler2D uPenumbraLut;      // (s, w/(w+scale))
+layout(binding = DERMIS_UNIT_NORMAL_BLURRED) uniform sampler2D uNormalMapBlurred;  // uNormalMap, isotropic
+uniform float uMaxCurvaturePerMm;
+uniform float uPenumbraScaleMm;
+// The profile's terms as the normal map sees them: term i's mip level (the level whose
+// texels span its width, 2σ_i) and its weight per channel, w_i / Σ w (CompositePass).
+uniform int uTermCount;
+uniform float uTermNormalLod[DERMIS_MAX_PROFILE_GAUSSIANS];
+uniform vec3 uTermWeight[DERMIS_MAX_PROFILE_GAUSSIANS];
+uniform vec3 uDetailGainRgb;   // share of the detail bumps each channel's scattering keeps
+
+// A coordinate in [0, 1] onto a LUT axis of n texels whose first and last texel centres are
+// its ends.
+float lutCoord(float x, float n) { return (clamp(x, 0.0, 1.0) * (n - 1.0) + 0.5) / n; }
+
+// The shading normal as each channel's light sees it (Penner 2011, "blurred normals"),
+// linearised like the diffusion itself: the normal map blurred by the channel's profile,
+// Σ_i w_i·(normal map at term i's mip level, never finer than the pixel's footprint), and
+// the detail bumps as much as the channel's profile passes them at their period. Red, whose
+// weight lies in the wide terms, sees the smoothest skin, but keeps the share its narrow
+// terms carry, as texture-space diffusion does.
+void channelNormals(vec3 normalWorld, vec4 tangentWorld, vec2 uv, out vec3 Nc[3]) {
+    vec3 N = normalize(normalWorld);
+    for (int c = 0; c < 3; ++c) Nc[c] = N;
+    if (uHasNormalMap == 0 && uDetailCount == 0) return;
+    vec3 T = tangentWorld.xyz - N * dot(N, tangentWorld.xyz);
+    if (dot(T, T) < 1e-12) return;
+    T = normalize(T);
+    vec3 B = cross(N, T) * (tangentWorld.w < 0.0 ? -1.0 : 1.0);
+    vec3 t[3] = vec3[3](vec3(0.0, 0.0, 1.0), vec3(0.0, 0.0, 1.0), vec3(0.0, 0.0, 1.0));
+    if (uHasNormalMap != 0) {
+        float footprint = textureQueryLod(uNormalMapBlurred, uv).y;
+        t[0] = t[1] = t[2] = vec3(0.0);
+        for (int i = 0; i < uTermCount; ++i) {
+            vec3 n = textureLod(uNormalMapBlurred, uv, max(uTermNormalLod[i], footprint)).xyz * 2.0 - 1.0;
+            for (int c = 0; c < 3; ++c) t[c] += uTermWeight[i][c] * n;
+        }
+    }
+    vec3 d = uDetailCount > 0 ? detailNormal(uv) : vec3(0.0, 0.0, 1.0);
+    for (int c = 0; c < 3; ++c) {
+        vec3 tc = uDetailCount > 0 ? vec3(t[c].xy + uDetailGainRgb[c] * d.xy, t[c].z) : t[c];
+        Nc[c] = normalize(T * tc.x + B * tc.y + N * max(tc.z, 1e-3));
+    }
+}
+
+// The light entering the skin around this point, spread by the profile, per channel:
+// Σ_L E·D(N_c·L, κ)·P(s, w)·ρdt(N·L), plus (ambient + environment)·AO, where D is the
+// ring integral on a sphere of radius 1/κ (the LUT's curvature row), P the scattered
+// shadow edge (the penumbra LUT at the filter's width on the surface), N_c channel c's
+// normal. Past the terminator N·L < 0 and D still carries the light the ring brings there.
+vec3 preIntegratedIrradiance(vec3 posWorld, vec3 geomN, vec2 uv, float rhoS, float roughnessScale, vec3 N) {
+    vec3 Nc[3];
+    channelNormals(vNormalWorld, vTangentWorld, uv, Nc);
+    if (dot(normalize(vNormalWorld), geomN) < 0.0)  // the back-face flip (see main)
+        for (int c = 0; c < 3; ++c) Nc[c] = -Nc[c];
+    vec2 ringSize = vec2(textureSize(uRingLut, 0));
+    vec2 penumbraSize = vec2(textureSize(uPenumbraLut, 0));
+    float curvatureRow = lutCoord(vCurvature / uUnitsMm / uMaxCurvaturePerMm, ringSize.y);
+    vec3 sum = vec3(0.0);
+    for (int i = 0; i < uLightCount; ++i) {
+        vec3 L, E;
+        lightIncidence(i, posWorld, L, E);
+        vec3 D;
+        for (int c = 0; c < 3; ++c)
+            D[c] = texture(uRingLut, vec2(lutCoord(dot(Nc[c], L) * 0.5 + 0.5, ringSize.x), curvatureRow))[c];
+        if (all(lessThanEqual(D, vec3(0.0)))) continue;
+        vec3 shadow = vec3(1.0);
+        if (uShadowLayer[i] >= 0) {
+            float s = shadowFactor(i, posWorld, geomN, L);
+            // The filter's ramp on the surface: (2·radius + 1) shadow texels across (the taps
+            // and their bilinear compares), stretched by 1/cos where the light grazes.
+            float cosL = max(abs(dot(geomN, L)), 0.1);
+            float widthMm = (2.0 * uShadowPcfRadius[i] + 1.0) * uShadowTexelWorld[i] * uUnitsMm / cosL;
+            shadow = texture(uPenumbraLut, vec2(lutCoord(s, penumbraSize.x),
+                                                lutCoord(widthMm / (widthMm + uPenumbraScaleMm), penumbraSize.y))).rgb;
+        }
+        sum += E * D * shadow * rhoDt(max(dot(N, L), 0.0), rhoS, roughnessScale);
+    }
+    float ao = texture(uAoMap, uv).r;
+    vec3 ambient;
+    for (int c = 0; c < 3; ++c) ambient[c] = (uAmbient + shIrradiance(Nc[c]))[c];
+    return sum + ambient * ao;
+}
+#endif
 
 // The diffusion at this fragment's UV. A chart border crosses the texel grid at any
 // angle, so the four texels of a bilinear fetch near it are partly outside the chart;
@@ -127,12 +218,20 @@ void main() {
 
     vec3 diffuse;
     vec3 transmitted = vec3(0.0);
+#ifdef DERMIS_PRE_INTEGRATED
+    if (uDiffusion != 0) {
+        // No spatial spread of the albedo, so pre- and post-scatter (mix) meet at one point.
+        diffuse = preIntegratedIrradiance(vPosWorld, geomN, vUv, rhoS, roughnessScale, N) * albedo;
+    } else
+#else
     if (uDiffusion != 0) {
         // The post-scatter albedo and the exit energy term apply to the transmitted light too.
         vec3 post = albedoPower(albedo, 1.0 - uMix);
         transmitted = transmittedAt(vPosWorld, outwardN, vUv) * post;
         diffuse = diffusionAt(vUv) * post + transmitted;
-    } else {
+    } else
+#endif
+    {
         diffuse = surfaceIrradiance(vPosWorld, N, geomN, vUv, rhoS, roughnessScale) * albedo;
     }
     float exitEnergy = rhoDt(max(dot(N, V), 0.0), rhoS, roughnessScale);  // technique §4.4
@@ -162,7 +261,9 @@ void main() {
     else if (uView == VIEW_THICKNESS) {
         // The unblurred thickness encoding exp(−k·t) of level 0: white is thin, black thick
         // or facing every light (t_mm = −ln(value)/DERMIS_THICKNESS_PER_MM).
+#ifndef DERMIS_PRE_INTEGRATED
         c = vec3(uDiffusion != 0 ? clamp(levelAt(0, vUv).a, 0.0, 1.0) : 0.0);
+#endif
     }
     outRadiance = vec4(c, 1.0);
 }

@@ -269,6 +269,23 @@ std::vector<Row> rows(const RowContext& c) {
             "B is one 64-spp estimate: part of the difference is its noise (docs/reference.md "
             "measures the noise floor with a second estimate).";
     }
+    {
+        Panel reference = panel("B", "dermis reference, profile mode, 64 spp");
+        reference.referenceSpp = 64;
+        Row& row = add(19, "Render methods against the reference: texture-space vs pre-integrated",
+                       "docs/methods.md (not in technique §9)",
+                       "The same scene, profile, lights and maps through two diffusion methods: "
+                       "A texture-space diffusion, C pre-integrated skin (Penner & Borshukov "
+                       "2011: a LUT over N.L and curvature, per-channel blurred normals). C's "
+                       "shadow edges are only as soft as the shadow filter, and its light does "
+                       "not cross thin parts; A's seams and stretch are C's curvature.",
+                       Figure::Flip,
+                       {panel("A", "texture-space (dermis render)"), reference,
+                        panel("C", "pre-integrated", {"render.method=pre-integrated"})});
+        row.note =
+            "Each method's LDR-FLIP is against the same 64-spp estimate B (its noise is "
+            "part of both).";
+    }
     return r;
 }
 

@@ -57,7 +57,7 @@ const nlohmann::json& rowNumber(const Built& b, int n) {
 
 void checkEveryRenderableRowHasItsPanelsAndThePendingOneIsListed(const Built& g) {
     const auto& rows = g.record["rows"];
-    ASSERT_EQ(rows.size(), 17u) << "rows 1-16 and 18 render; 17 (bloom) is pending";
+    ASSERT_EQ(rows.size(), 18u) << "rows 1-16, 18 and 19 render; 17 (bloom) is pending";
     for (const auto& r : rows) {
         SCOPED_TRACE("row " + std::to_string(r["number"].get<int>()));
         ASSERT_GE(r["panels"].size(), 2u);
@@ -78,7 +78,7 @@ void checkEveryRenderableRowHasItsPanelsAndThePendingOneIsListed(const Built& g)
     EXPECT_EQ(g.record["pending"][0]["number"], 17);
     EXPECT_NE(g.run.err.find("wrote"), std::string::npos) << trace(g.run);
     EXPECT_NE(g.run.err.find(" s on "), std::string::npos) << "total time printed" << trace(g.run);
-    EXPECT_NE(g.run.err.find("36/36"), std::string::npos) << "progress shown" << trace(g.run);
+    EXPECT_NE(g.run.err.find("39/39"), std::string::npos) << "progress shown" << trace(g.run);
 }
 
 void checkPageReferencesEveryImageAndNoMissingOne(const Built& g) {
@@ -127,6 +127,17 @@ void checkPanelsThatMustDifferDiffer(const Built& g) {
     const std::string flip = rowNumber(g, 18)["figures"]["LDR-FLIP of A against B (0: identical)"];
     EXPECT_GT(std::stod(flip), 0.005) << flip;
     EXPECT_LT(std::stod(flip), 0.2) << flip;
+    // Row 19: both methods near the one reference, and not the same image.
+    const auto& f19 = rowNumber(g, 19)["figures"];
+    for (const char* key : {"LDR-FLIP of A against B (0: identical)", "LDR-FLIP of C against B"}) {
+        const std::string v = f19[key];
+        EXPECT_GT(std::stod(v), 0.005) << key << " " << v;
+        EXPECT_LT(std::stod(v), 0.2) << key << " " << v;
+    }
+    EXPECT_GT(
+        std::stod(
+            rowNumber(g, 19)["figures"]["pixels changed by more than 2 levels"].get<std::string>()),
+        1.0);
     EXPECT_EQ(rowNumber(g, 5)["figures"]["A: 2-term fit, rel. RMS error (green)"], "9.56 %");
     EXPECT_EQ(rowNumber(g, 5)["figures"]["B: 4-term fit, rel. RMS error (green)"], "1.25 %");
 }
@@ -272,9 +283,9 @@ TEST(CliGalleryBadInput, OptionsAndScenesAreRefusedWithOneLine) {
     writeText(dir / "file.txt", "x");
     writeText(dir / "bad.json", "{ not json");
     expectBadInput(dir, {"unknown row",
-                         "gallery --only 19 --out " + q(dir / "g"),
-                         "--only 19",
-                         {"row 19", "1 to 18"},
+                         "gallery --only 20 --out " + q(dir / "g"),
+                         "--only 20",
+                         {"row 20", "1 to 19"},
                          dir / "g"});
     expectBadInput(dir, {"malformed rows",
                          "gallery --only 3,x --out " + q(dir / "g"),

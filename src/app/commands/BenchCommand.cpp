@@ -133,8 +133,12 @@ int runBench(const BenchOptions& o) {
         timer.gpuTimersWork() ? "GPU timer queries" : "CPU time around glFinish (no GPU timers)";
     std::printf("dermis bench: %s\n", loaded.description.c_str());
     std::printf("renderer: %s\n", context->rendererName().c_str());
-    std::printf("output %dx%d, irradiance %d², shadow %d², %d frames after %d warm-up; %s\n\n",
-                r.width, r.height, r.irradianceSize, r.shadowSize, o.frames, o.warmup, clock);
+    const std::string uvSize = r.method == RenderMethod::TextureSpace
+                                   ? fmt::format("irradiance {}²", r.irradianceSize)
+                                   : std::string("no UV-space targets");
+    std::printf("output %dx%d, method %s (%s), shadow %d², %d frames after %d warm-up; %s\n\n",
+                r.width, r.height, renderMethodName(r.method), uvSize.c_str(), r.shadowSize,
+                o.frames, o.warmup, clock);
     if (o.animation)
         std::printf(
             "animation: %d deforming object%s, %d frames across %.3f s (deform and "
@@ -205,6 +209,7 @@ int runBench(const BenchOptions& o) {
         nlohmann::json doc = {{"renderer", context->rendererName()},
                               {"width", r.width},
                               {"height", r.height},
+                              {"method", renderMethodName(r.method)},
                               {"irradiance_size", r.irradianceSize},
                               {"frames", o.frames},
                               {"timer", timer.gpuTimersWork() ? "gpu" : "cpu"},
@@ -246,7 +251,8 @@ void registerBenchCommand(CLI::App& root, CommandAction& action) {
     addOutputSizeOptions(cmd, opts->width, opts->height);
     cmd->add_option(
         "--json", opts->json,
-        "Also write {renderer, width, height, irradiance_size, frames, timer, passes: [{name, "
+        "Also write {renderer, width, height, method, irradiance_size, frames, timer, passes: "
+        "[{name, "
         "ms, wall_ms}], total_ms, layout_ms, peak_rss_mib, uv_targets_mib, shadow_size, "
         "lights, transmission, blur_levels, blur_steps, camera_only, lod_size, shaded_fraction} "
         "to FILE (lod_size, shaded_fraction: the first diffusing object's irradiance LOD and "

@@ -379,6 +379,12 @@ int runGallery(const GalleryOptions& o, const std::string& invocation) {
                         fmt::format(
                             "{:.4f}",
                             metrics::ldrFlip(asset::fromSrgb8(b), asset::fromSrgb8(a)).mean));
+                    if (result.panels.size() > 2)
+                        add("LDR-FLIP of C against B",
+                            fmt::format("{:.4f}",
+                                        metrics::ldrFlip(asset::fromSrgb8(b),
+                                                         asset::fromSrgb8(result.panels[2].image))
+                                            .mean));
                     break;
                 }
                 case Figure::Seams:

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "dermis/asset/Curvature.h"
 #include "dermis/base/Error.h"
 #include "dermis/physics/SphericalHarmonics.h"
 #include "dermis/render/resources/Camera.h"
@@ -66,6 +67,14 @@ UvPlan Renderer::planFor(const GpuObject& obj, int sizeTexels) const {
 }
 
 void Renderer::checkView() const {
+    if (mScene.render.method == RenderMethod::PreIntegrated &&
+        (mView.isUvSpace() || mView.kind == View::Kind::Transmission ||
+         mView.kind == View::Kind::Thickness))
+        throw Error(
+            "render.view: '{}' is a view of texture-space diffusion{}; render.method "
+            "\"pre-integrated\" has {} (set render.method \"texture-space\")",
+            mView.name(), mView.isUvSpace() ? " (a UV-space texture)" : "",
+            mView.isUvSpace() ? "no UV-space passes" : "no transmission through thin parts");
     if (mView.kind == View::Kind::Transmission || mView.kind == View::Kind::Thickness) {
         const bool anyShadowed = std::any_of(mScene.lights.begin(), mScene.lights.end(),
                                              [](const LightDesc& l) { return l.shadow; });
@@ -109,9 +118,11 @@ void Renderer::allocateUvTargets() {
     std::vector<std::vector<UvPlan>> plans;  // per object, per LOD; empty for profile "none"
     uint64_t bytes = 0;
     int diffusing = 0;
+    const bool textureSpace = mScene.render.method == RenderMethod::TextureSpace;
     for (const auto& obj : mGpu.objects) {
         plans.emplace_back();
-        if (planFor(obj, lodSizes[0]).levelCount() == 0) continue;
+        // Only texture-space diffusion has UV-space targets.
+        if (!textureSpace || planFor(obj, lodSizes[0]).levelCount() == 0) continue;
         ++diffusing;
         for (int size : lodSizes) {
             plans.back().push_back(planFor(obj, size));
@@ -142,6 +153,7 @@ void Renderer::allocateUvTargets() {
             "UV-space targets",
             double(bytes) / double(1u << 30));
     checkView();
+    preparePreIntegrated();
     // Once per layout (deforming meshes posed first): coverage, stretch level 0 (dilated past
     // the borders with seams = "dilate") and the blurred stretch chain (technique §3.4).
     {
@@ -157,6 +169,22 @@ void Renderer::allocateUvTargets() {
     glFinish();
     mLayoutMs =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+void Renderer::preparePreIntegrated() {
+    mPreIntegrated.clear();
+    if (mScene.render.method != RenderMethod::PreIntegrated) return;
+    mCompositePass.prepare(RenderMethod::PreIntegrated);
+    for (size_t i = 0; i < mGpu.objects.size(); ++i) {
+        GpuObject& obj = mGpu.objects[i];
+        const physics::GaussianSum profile = mScene.materials.at(obj.material).profile.gaussians();
+        if (profile.terms.empty()) continue;
+        if (!mPreIntegrated.contains(obj.material))
+            mPreIntegrated.emplace(obj.material, PreIntegratedTables::bake(profile, obj.material));
+        if (!obj.mesh.curvature)
+            obj.mesh.attachCurvature(
+                vertexMeanCurvature(mAssets.meshes.at(mScene.objects[i].mesh), obj.model));
+    }
 }
 
 void Renderer::setScene(const Scene& scene) {
@@ -443,16 +471,18 @@ void Renderer::render(PassTimer* timer) {
     lighting.environmentSh = &mEnvironmentSh;
     const int shadowed = static_cast<int>(std::count_if(
         mScene.lights.begin(), mScene.lights.end(), [](const LightDesc& l) { return l.shadow; }));
+    // Light through thin parts is a texture-space diffusion feature (technique §6).
+    const bool transmission = render.transmission && render.method == RenderMethod::TextureSpace;
     if (shadowed > 0) {
         if (plan.uvDirty) {
             // With the translucent shadow maps when transmission is on.
             const PassScope pass(timer, PassId::Shadow);
-            mShadows.ensure(render.shadowSize, shadowed, render.transmission);
+            mShadows.ensure(render.shadowSize, shadowed, transmission);
             mShadowViews = mShadowPass.run(mScene, mGpu, mShadows);
         }
         lighting.shadows = mShadowViews;
         lighting.shadowMaps = &mShadows.maps;
-        if (render.transmission) {
+        if (transmission) {
             lighting.translucent = &mShadows.translucent;
             lighting.exits = &mShadows.exits;
         }
@@ -477,8 +507,9 @@ void Renderer::render(PassTimer* timer) {
     // some computes the union, widened by a guard band, so an orbit soon runs without UV work.
     auto transmits = [&](size_t i) {
         const MaterialDesc& m = mScene.materials.at(mGpu.objects[i].material);
-        return lighting.translucent && m.transmission > 0.0f &&
-               !mUv[i].current()->plan.transmitTerms.empty();
+        const UvTargets* uv = mUv[i].current();
+        return uv && lighting.translucent && m.transmission > 0.0f &&
+               !uv->plan.transmitTerms.empty();
     };
     if (plan.cull) {
         const PassScope pass(timer, PassId::Visibility);
@@ -515,6 +546,8 @@ void Renderer::render(PassTimer* timer) {
         const MaterialDesc& material = mScene.materials.at(obj.material);
         const GpuMaterial& gpuMaterial = mGpu.materials.at(obj.material);
         CompositePass::ObjectInputs in{&obj, &gpuMaterial, &material, nullptr};
+        if (auto t = mPreIntegrated.find(obj.material); t != mPreIntegrated.end())
+            in.preIntegrated = &t->second;
         if (UvTargets* uv = mUv[i].current()) {
             in.uv = uv;
             inputs.push_back(in);

@@ -101,17 +101,25 @@ TEST_F(GlHygiene, EveryShippedSceneAndViewRendersWithoutGlErrors) {
             for (int k = 1; k < uv->plan.levelCount(); ++k)
                 views.push_back("blur:" + std::to_string(k));
         }
-        for (const auto& view : views) {
+        // Each view of texture space, then the views pre-integrated has (none of UV space,
+        // no transmission).
+        std::vector<std::pair<RenderMethod, std::string>> runs;
+        for (const auto& view : views) runs.emplace_back(RenderMethod::TextureSpace, view);
+        for (const char* view : {"final", "diffuse", "specular"})
+            runs.emplace_back(RenderMethod::PreIntegrated, view);
+        for (const auto& [method, view] : runs) {
             Scene s = scene;
+            s.render.method = method;
             s.render.view = view;
+            const std::string what = fmt::format("{} {} {}", file.filename().string(),
+                                                 renderMethodName(method), view);
             r.setScene(s);
             r.render();
             (void)r.readOutput8();
-            EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR)) << file << " view " << view;
-            for (const auto& m : counter.messages())
-                ADD_FAILURE() << file << " view " << view << ": " << m;
+            EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR)) << what;
+            for (const auto& m : counter.messages()) ADD_FAILURE() << what << ": " << m;
             counter.clear();
-            rendered.insert(file.filename().string() + " " + view);
+            rendered.insert(what);
         }
     }
     std::printf("[ measure  ] %zu scene/view renders without GL errors; skipped (no assets): %zu\n",
@@ -134,6 +142,7 @@ TEST_F(GlHygiene, RepeatedRenderAndSetSceneLeakNothing) {
         if (i % 5 == 2) d["render"]["irradiance_size"] = 64;
         if (i % 5 == 3) d["materials"]["skin"]["profile"] = "gdc-2007";
         if (i % 5 == 4) d["materials"]["skin"]["albedo"] = {0.3, 0.5, 0.7};
+        if (i % 10 == 5) d["render"]["method"] = "pre-integrated";
         return parseScene(d, {});
     };
     long objectsAfterWarmup = 0, kibAfterWarmup = 0;

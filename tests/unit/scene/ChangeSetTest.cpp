@@ -108,7 +108,8 @@ TEST(ChangeSet, MeshesAndMapsUploadAgain) {
 
 TEST(ChangeSet, TextureSpaceKeysChangeTheLayout) {
     for (const auto& [key, value] :
-         std::vector<std::pair<const char*, json>>{{"/render/irradiance_size", 64},
+         std::vector<std::pair<const char*, json>>{{"/render/method", "pre-integrated"},
+                                                   {"/render/irradiance_size", 64},
                                                    {"/render/seams", "dilate"},
                                                    {"/render/lod", false},
                                                    {"/units_mm", 2.0}}) {
@@ -278,6 +279,7 @@ const std::vector<KeyRow>& keyRows() {
         {"/materials/spare/medium/sigma_s_per_mm", {2, 2, 2}, I::None, I::None},
         {"/materials/spare/medium/g", 0.8, I::None, I::None},
         {"/materials/spare/medium/ior", 1.3, I::None, I::None},
+        {"/render/method", "pre-integrated", I::Layout, I::None},
         {"/render/width", 24, I::Screen, I::None},
         {"/render/height", 24, I::Screen, I::None},
         {"/render/irradiance_size", 64, I::Layout, I::None},

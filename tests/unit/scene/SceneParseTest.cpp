@@ -65,7 +65,7 @@ const char* kEveryKey = R"({
              "medium": {"sigma_a_per_mm": [0.1, 0.2, 0.3], "sigma_s_per_mm": [4, 5, 6],
                         "g": 0.8, "ior": 1.33}}
   },
-  "render": {"width": 640, "height": 480, "irradiance_size": 512, "shadow_size": 1024,
+  "render": {"method": "pre-integrated", "width": 640, "height": 480, "irradiance_size": 512, "shadow_size": 1024,
              "stretch_correction": false, "blurred_stretch": false, "energy_conservation": false, "gamma": false, "transmission": false,
              "seams": "clear-color", "culling": false, "lod": false, "lod_texels_per_pixel": 2.0,
              "exposure": -1.5, "tonemap": "aces", "view": "blur:3", "msaa": 8, "specular_aa": false,
@@ -230,6 +230,7 @@ TEST(SceneParse, EveryKeyIsRead) {
     ASSERT_TRUE(s.materials.at("skin").medium.has_value());
     EXPECT_EQ(s.materials.at("skin").medium->preset, "skin2");
 
+    EXPECT_EQ(s.render.method, RenderMethod::PreIntegrated);
     EXPECT_EQ(s.render.width, 640);
     EXPECT_EQ(s.render.height, 480);
     EXPECT_EQ(s.render.irradianceSize, 512);

@@ -42,7 +42,7 @@ RowContext headContext() {
 
 TEST(GalleryRows, EveryRowOfSpecSection9InOrderWithItsPanels) {
     const std::vector<Row> all = rows(headContext());
-    ASSERT_EQ(all.size(), 18u);
+    ASSERT_EQ(all.size(), 19u);
     for (size_t i = 0; i < all.size(); ++i) {
         const Row& r = all[i];
         EXPECT_EQ(r.number, int(i) + 1);
@@ -129,13 +129,19 @@ TEST(GalleryRows, EveryPanelsAssignmentsParseAsASceneWould) {
     EXPECT_EQ(all[17].panels[0].referenceSpp, 0);
     EXPECT_GT(all[17].panels[1].referenceSpp, 0);
     EXPECT_EQ(all[17].panels[0].knob, all[17].panels[1].knob);
+    // Row 19: the methods against one reference of the baseline; C is pre-integrated.
+    EXPECT_EQ(all[18].figure, Figure::Flip);
+    ASSERT_EQ(all[18].panels.size(), 3u);
+    EXPECT_GT(all[18].panels[1].referenceSpp, 0);
+    EXPECT_EQ(sceneOf(19, 0).render.method, RenderMethod::TextureSpace);
+    EXPECT_EQ(sceneOf(19, 2).render.method, RenderMethod::PreIntegrated);
 }
 
 TEST(GalleryRows, RowListsParseAndBadOnesAreRefused) {
     EXPECT_EQ(parseRowList("3", "--only"), (std::vector<int>{3}));
     EXPECT_EQ(parseRowList("14,3,12-13,3", "--only"), (std::vector<int>{3, 12, 13, 14}));
-    EXPECT_EQ(parseRowList("1-18", "--only").size(), 18u);
-    for (const char* bad : {"", "0", "19", "a", "3,", ",3", "5-2", "1-", "-4", "3 ,4", "1000"})
+    EXPECT_EQ(parseRowList("1-19", "--only").size(), 19u);
+    for (const char* bad : {"", "0", "20", "a", "3,", ",3", "5-2", "1-", "-4", "3 ,4", "1000"})
         EXPECT_THROW(parseRowList(bad, "--only"), Error) << "'" << bad << "'";
 }
 

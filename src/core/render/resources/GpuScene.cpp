@@ -20,6 +20,17 @@ void GpuMesh::draw() const {
     glDrawElements(GL_TRIANGLES, indexCount, GL_UNSIGNED_INT, nullptr);
 }
 
+void GpuMesh::attachCurvature(const std::vector<float>& perVertex) {
+    if (perVertex.empty()) return;
+    curvature =
+        gl::Buffer(perVertex.size() * sizeof(float), perVertex.data(), 0, name + " curvature");
+    const GLuint vao = vertexArray.id();
+    glVertexArrayVertexBuffer(vao, 1, curvature.id(), 0, sizeof(float));
+    glEnableVertexArrayAttrib(vao, 4);
+    glVertexArrayAttribFormat(vao, 4, 1, GL_FLOAT, GL_FALSE, 0);
+    glVertexArrayAttribBinding(vao, 4, 1);
+}
+
 glm::mat4 modelMatrix(const TransformDesc& t) {
     glm::mat4 m = glm::translate(glm::mat4(1.0f), t.translate);
     m = glm::rotate(m, glm::radians(t.rotateDeg.z), {0, 0, 1});

@@ -10,6 +10,8 @@ const EnumTable<SeamMode> kSeamModes{{"mask", SeamMode::Mask},
                                      {"dilate", SeamMode::Dilate},
                                      {"clear-color", SeamMode::ClearColor},
                                      {"none", SeamMode::None}};
+const EnumTable<RenderMethod> kMethods{{"texture-space", RenderMethod::TextureSpace},
+                                       {"pre-integrated", RenderMethod::PreIntegrated}};
 const EnumTable<Tonemap> kTonemaps{
     {"none", Tonemap::None}, {"reinhard", Tonemap::Reinhard}, {"aces", Tonemap::Aces}};
 
@@ -21,6 +23,12 @@ const Schema<RenderDesc>& renderSchema() {
     static const Schema<RenderDesc> s = [] {
         Schema<RenderDesc> r{
             {
+                tagged(Invalidates::Layout,
+                       enumeration("method", &RenderDesc::method, kMethods, "docs/methods.md",
+                                   "How the profile's diffusion is rendered: texture-space "
+                                   "(d'Eon & Luebke 2007: irradiance in UV space, blurred) or "
+                                   "pre-integrated (Penner & Borshukov 2011: a LUT over N.L and "
+                                   "curvature, per-channel blurred normals, no UV-space passes).")),
                 tagged(Invalidates::Screen,
                        integer("width", &RenderDesc::width, kTextureSize, "pixels", "dermis",
                                "Output image width (--width overrides it).")),

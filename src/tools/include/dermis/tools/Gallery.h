@@ -23,7 +23,7 @@ enum class Figure {
     Transmitted,  // mean B − A per channel where B is brighter (light through thin parts)
     Seams,        // share of the object darker in A than in B (dark seam lines)
     FitError,     // relative RMS error of each panel's fit (fit plots)
-    Flip,         // LDR-FLIP between the panels (row 18: the render against its reference)
+    Flip,         // LDR-FLIP of A (and C) against B (rows 18, 19: renders against the reference)
 };
 
 struct Panel {
@@ -65,7 +65,7 @@ struct RowContext {
     std::string oneGaussianProfile, dipoleProfile, threeGaussianProfile;
 };
 
-inline constexpr int kRowCount = 18;
+inline constexpr int kRowCount = 19;
 
 // The technique §9 common baseline as --set assignments (6 Gaussians, stretch correction with
 // blurred stretch, KSK m = 0.3, mix 0.5, energy conservation, gamma, TSM, seam mask,

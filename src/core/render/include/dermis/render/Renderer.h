@@ -29,6 +29,7 @@
 // The renderer needs a current OpenGL 4.5 core context and never creates one.
 #include <array>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -142,6 +143,9 @@ private:
     void apply(const scene::ChangeSet& changes);
     void uploadScene();
     void allocateUvTargets();
+    // render.method "pre-integrated": each material's LUTs and each mesh's curvature (the
+    // curvature once per upload).
+    void preparePreIntegrated();
     void checkView() const;
     void loadEnvironment();
     UvPlan planFor(const GpuObject& object, int sizeTexels) const;
@@ -190,6 +194,8 @@ private:
         UvTargets* current() const { return lods.empty() ? nullptr : lods[active].get(); }
     };
     std::vector<ObjectUv> mUv;  // per object
+    // render.method "pre-integrated": per material with a profile.
+    std::map<std::string, PreIntegratedTables> mPreIntegrated;
     ScreenTargets mScreen;
     double mLayoutMs = 0.0;
     uint64_t mUvTargetBytes = 0;

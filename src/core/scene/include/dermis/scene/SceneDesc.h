@@ -178,9 +178,18 @@ struct MaterialDesc {
 };
 
 enum class SeamMode { Mask, Dilate, ClearColor, None };
+// How the diffusion profile reaches the image (docs/methods.md): texture-space diffusion
+// (d'Eon & Luebke 2007, the UV-space passes), or pre-integrated skin (Penner & Borshukov
+// 2011: a LUT over N·L and curvature, no UV-space passes).
+enum class RenderMethod { TextureSpace, PreIntegrated };
+// The render.method key's value for `m` ("texture-space", "pre-integrated").
+constexpr const char* renderMethodName(RenderMethod m) {
+    return m == RenderMethod::PreIntegrated ? "pre-integrated" : "texture-space";
+}
 enum class Tonemap { None, Reinhard, Aces };
 
 struct RenderDesc {
+    RenderMethod method = RenderMethod::TextureSpace;
     int width = 1024;  // output pixels
     int height = 1024;
     int irradianceSize = 1024;      // texels per side of the UV-space targets

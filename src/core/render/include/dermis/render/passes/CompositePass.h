@@ -6,11 +6,16 @@
 //        (UvLayout) and the frame's translucent shadow maps (technique §6.4)
 //   out: (diffusion + transmitted) × albedo^(1−mix) × ρdt(N·V) + KSK specular + rim →
 //        linear HDR (RGBA16F) and depth; with profile "none" the dry baseline albedo·E
+// With render.method "pre-integrated" the diffusion comes from the material's
+// PreIntegratedTables and the mesh's curvature instead of UV space (a second program,
+// composite.frag compiled with DERMIS_PRE_INTEGRATED, built by prepare()).
 #include <vector>
 
 #include "dermis/gl/Program.h"
+#include "dermis/gl/Sampler.h"
 #include "dermis/render/resources/Camera.h"
 #include "dermis/render/resources/GpuScene.h"
+#include "dermis/render/resources/PreIntegratedTables.h"
 #include "dermis/render/resources/ShaderUniforms.h"
 #include "dermis/render/resources/Targets.h"
 
@@ -35,15 +40,26 @@ public:
         const GpuObject* object;
         const GpuMaterial* gpuMaterial;
         const MaterialDesc* material;
-        const UvTargets* uv;  // null: profile "none" (per-pixel diffuse)
+        const UvTargets* uv;  // null: profile "none" (per-pixel diffuse) or pre-integrated
+        // render.method "pre-integrated": the material's tables (null: profile "none").
+        const PreIntegratedTables* preIntegrated = nullptr;
     };
+    // Builds the program `method` needs, if not built yet (shader errors throw here, not
+    // in run()).
+    void prepare(RenderMethod method);
     void run(const std::vector<ObjectInputs>& objects, const CameraMatrices& camera,
              const FrameLighting& lighting, const LookupTables& tables, const RenderDesc& render,
              CompositeView view, ScreenTargets& screen);
 
 private:
-    void setTransmission(const ObjectInputs& o, int objectId, const FrameLighting& lighting);
+    void setTransmission(const gl::Program& program, const ObjectInputs& o, int objectId,
+                         const FrameLighting& lighting);
+    void setPreIntegrated(const ObjectInputs& o, const RenderDesc& render);
+    const gl::ShaderLibrary& mLibrary;
+    gl::Sampler mIsotropic;  // the per-term normal map reads (pre-integrated)
     gl::Program mComposite;
+    gl::Program mPreIntegrated;  // built by prepare(PreIntegrated)
+    double mUnitsMm = 1.0;       // the frame's units_mm (run)
 };
 
 }  // namespace dermis

@@ -35,7 +35,12 @@ struct GpuMesh {
     gl::Buffer vertices, indices;
     GLsizei indexCount = 0;
     GpuDeform deform;
+    // |mean curvature| per vertex, 1/scene unit, at attribute 4 (render.method
+    // "pre-integrated" only; empty until attachCurvature). From the rest pose: a deforming
+    // mesh keeps its rest curvature.
+    gl::Buffer curvature;
     void draw() const;
+    void attachCurvature(const std::vector<float>& perVertex);
 };
 
 struct GpuMaterial {
