@@ -228,6 +228,31 @@ TEST(CliBench, JsonAndTable) {
         << "temporaries left behind";
 }
 
+// --methods: the same scene once per render.method, each with its table and header, then
+// the frame totals side by side; the JSON and a --set render.method are refused.
+TEST(CliBench, MethodsSideBySide) {
+    const fs::path dir = testDir();
+    writeScene(dir / "plane.json", planeScene());
+    const auto r = runDermis("bench " + q(dir / "plane.json") + " --frames 1 --warmup 1 --methods");
+    ASSERT_EQ(r.exitCode, 0) << trace(r);
+    EXPECT_NE(r.out.find("method texture-space (irradiance"), std::string::npos) << trace(r);
+    EXPECT_NE(r.out.find("method pre-integrated (no UV-space targets)"), std::string::npos)
+        << trace(r);
+    const size_t summary = r.out.find("methods (median frame total; ratio to texture-space):");
+    ASSERT_NE(summary, std::string::npos) << trace(r);
+    const std::string tail = r.out.substr(summary);
+    EXPECT_NE(tail.find("texture-space"), std::string::npos) << tail;
+    EXPECT_NE(tail.find("1.00x"), std::string::npos) << tail;
+    EXPECT_NE(tail.find("pre-integrated"), std::string::npos) << tail;
+    for (const std::string& bad : {std::string(" --methods --json ") + q(dir / "b.json"),
+                                   std::string(" --methods --set render.method=pre-integrated")}) {
+        const auto refused = runDermis("bench " + q(dir / "plane.json") + bad);
+        EXPECT_EQ(refused.exitCode, 1) << trace(refused);
+        EXPECT_NE(refused.err.find("--methods"), std::string::npos) << trace(refused);
+    }
+    EXPECT_EQ(listTree(dir), (std::set<std::string>{"plane.json"})) << "nothing written";
+}
+
 // --camera-only: what the viewer's orbiting costs. The UV-space passes of the warm-up are
 // reused (the plane's levels hold every tile the turned view reads), so the measured frames
 // run only the culling's visibility pass, the composite and the output.

@@ -29,6 +29,7 @@ struct BenchOptions {
     std::vector<std::string> overrides;
     bool animation = false;
     bool cameraOnly = false;
+    bool methods = false;  // --methods: the whole run once per render.method
 };
 
 // --camera-only: the camera turned by this much about its up axis through the target each
@@ -42,7 +43,8 @@ double median(std::vector<double> v) {
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-int runBench(const BenchOptions& o) {
+// One measured run; returns the median frame total (ms).
+double benchOnce(const BenchOptions& o) {
     if (o.animation && o.cameraOnly)
         throw Error("bench: --animation and --camera-only exclude each other");
     std::vector<std::string> overrides = o.overrides;
@@ -231,6 +233,33 @@ int runBench(const BenchOptions& o) {
             o.json,
             std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
     }
+    return totalMedian;
+}
+
+int runBench(const BenchOptions& o) {
+    if (!o.methods) {
+        benchOnce(o);
+        return 0;
+    }
+    if (!o.json.empty())
+        throw Error(
+            "bench: --methods and --json exclude each other (write one method's JSON with "
+            "--set render.method=NAME)");
+    for (const auto& s : o.overrides)
+        if (s.starts_with("render.method="))
+            throw Error("bench: --methods sets render.method itself; drop --set {}", s);
+    // Each method in turn, the same scene and options; then their frame totals side by side.
+    std::vector<std::pair<RenderMethod, double>> totals;
+    for (RenderMethod m : {RenderMethod::TextureSpace, RenderMethod::PreIntegrated}) {
+        BenchOptions one = o;
+        one.overrides.push_back(std::string("render.method=") + renderMethodName(m));
+        totals.emplace_back(m, benchOnce(one));
+        std::printf("\n");
+    }
+    std::printf("methods (median frame total; ratio to texture-space):\n");
+    for (const auto& [m, ms] : totals)
+        std::printf("%-24s %10.3f ms %7.2fx\n", renderMethodName(m), ms,
+                    totals.front().second > 0.0 ? ms / totals.front().second : 0.0);
     return 0;
 }
 }  // namespace
@@ -266,6 +295,9 @@ void registerBenchCommand(CLI::App& root, CommandAction& action) {
                   "frame turns the camera slightly (a view-only setScene, no invalidate), so\n"
                   "the renderer reuses shadow, irradiance and blur chain and runs only\n"
                   "composite and output");
+    cmd->add_flag("--methods", opts->methods,
+                  "Measure the scene once per render.method (texture-space, pre-integrated;\n"
+                  "docs/methods.md), each as above, then print their frame totals side by side");
     addSetOption(cmd, opts->overrides);
     cmd->callback([&action, opts] { action = [opts] { return runBench(*opts); }; });
 }

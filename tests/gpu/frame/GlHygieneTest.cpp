@@ -111,8 +111,8 @@ TEST_F(GlHygiene, EveryShippedSceneAndViewRendersWithoutGlErrors) {
             Scene s = scene;
             s.render.method = method;
             s.render.view = view;
-            const std::string what = fmt::format("{} {} {}", file.filename().string(),
-                                                 renderMethodName(method), view);
+            const std::string what =
+                fmt::format("{} {} {}", file.filename().string(), renderMethodName(method), view);
             r.setScene(s);
             r.render();
             (void)r.readOutput8();
