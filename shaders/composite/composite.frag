@@ -77,21 +77,23 @@ float lutCoord(float x, float n) { return (clamp(x, 0.0, 1.0) * (n - 1.0) + 0.5)
 void channelNormals(vec3 normalWorld, vec4 tangentWorld, vec2 uv, out vec3 Nc[3]) {
     vec3 N = normalize(normalWorld);
     for (int c = 0; c < 3; ++c) Nc[c] = N;
-    if (uHasNormalMap == 0 && uDetailCount == 0) return;
+    if (uHasNormalMap == 0 && uDetailCount == 0) return;  // uniform
+    // Implicit derivatives before any per-fragment branch (GLSL leaves them undefined in a
+    // quad whose fragments diverge).
+    float footprint = textureQueryLod(uNormalMapBlurred, uv).y;
+    vec3 d = uDetailCount > 0 ? detailNormal(uv) : vec3(0.0, 0.0, 1.0);
     vec3 T = tangentWorld.xyz - N * dot(N, tangentWorld.xyz);
     if (dot(T, T) < 1e-12) return;
     T = normalize(T);
     vec3 B = cross(N, T) * (tangentWorld.w < 0.0 ? -1.0 : 1.0);
     vec3 t[3] = vec3[3](vec3(0.0, 0.0, 1.0), vec3(0.0, 0.0, 1.0), vec3(0.0, 0.0, 1.0));
     if (uHasNormalMap != 0) {
-        float footprint = textureQueryLod(uNormalMapBlurred, uv).y;
         t[0] = t[1] = t[2] = vec3(0.0);
         for (int i = 0; i < uTermCount; ++i) {
             vec3 n = textureLod(uNormalMapBlurred, uv, max(uTermNormalLod[i], footprint)).xyz * 2.0 - 1.0;
             for (int c = 0; c < 3; ++c) t[c] += uTermWeight[i][c] * n;
         }
     }
-    vec3 d = uDetailCount > 0 ? detailNormal(uv) : vec3(0.0, 0.0, 1.0);
     for (int c = 0; c < 3; ++c) {
         vec3 tc = uDetailCount > 0 ? vec3(t[c].xy + uDetailGainRgb[c] * d.xy, t[c].z) : t[c];
         Nc[c] = normalize(T * tc.x + B * tc.y + N * max(tc.z, 1e-3));
@@ -117,7 +119,7 @@ vec3 preIntegratedIrradiance(vec3 posWorld, vec3 geomN, vec2 uv, float rhoS, flo
         lightIncidence(i, posWorld, L, E);
         vec3 D;
         for (int c = 0; c < 3; ++c)
-            D[c] = texture(uRingLut, vec2(lutCoord(dot(Nc[c], L) * 0.5 + 0.5, ringSize.x), curvatureRow))[c];
+            D[c] = textureLod(uRingLut, vec2(lutCoord(dot(Nc[c], L) * 0.5 + 0.5, ringSize.x), curvatureRow), 0.0)[c];
         if (all(lessThanEqual(D, vec3(0.0)))) continue;
         vec3 shadow = vec3(1.0);
         if (uShadowLayer[i] >= 0) {
@@ -126,8 +128,8 @@ vec3 preIntegratedIrradiance(vec3 posWorld, vec3 geomN, vec2 uv, float rhoS, flo
             // and their bilinear compares), stretched by 1/cos where the light grazes.
             float cosL = max(abs(dot(geomN, L)), 0.1);
             float widthMm = (2.0 * uShadowPcfRadius[i] + 1.0) * uShadowTexelWorld[i] * uUnitsMm / cosL;
-            shadow = texture(uPenumbraLut, vec2(lutCoord(s, penumbraSize.x),
-                                                lutCoord(widthMm / (widthMm + uPenumbraScaleMm), penumbraSize.y))).rgb;
+            shadow = textureLod(uPenumbraLut, vec2(lutCoord(s, penumbraSize.x),
+                                                   lutCoord(widthMm / (widthMm + uPenumbraScaleMm), penumbraSize.y)), 0.0).rgb;
         }
         sum += E * D * shadow * rhoDt(max(dot(N, L), 0.0), rhoS, roughnessScale);
     }

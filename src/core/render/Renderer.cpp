@@ -182,8 +182,10 @@ void Renderer::preparePreIntegrated() {
         if (!mPreIntegrated.contains(obj.material))
             mPreIntegrated.emplace(obj.material, PreIntegratedTables::bake(profile, obj.material));
         if (!obj.mesh.curvature)
-            obj.mesh.attachCurvature(
-                vertexMeanCurvature(mAssets.meshes.at(mScene.objects[i].mesh), obj.model));
+            // The model's linear part: translation cannot change curvature, and far from the
+            // origin float world positions would no longer weld at the seams.
+            obj.mesh.attachCurvature(vertexMeanCurvature(mAssets.meshes.at(mScene.objects[i].mesh),
+                                                         glm::mat4(glm::mat3(obj.model))));
     }
 }
 
@@ -235,15 +237,17 @@ void Renderer::apply(const scene::ChangeSet& changes) {
     checkTextureSize(mScene.render.shadowSize, "render.shadow_size");
     const int shadowed = static_cast<int>(std::count_if(
         mScene.lights.begin(), mScene.lights.end(), [](const LightDesc& l) { return l.shadow; }));
+    // Translucent shadow maps only where they are drawn (texture-space diffusion).
+    const bool translucentMaps =
+        mScene.render.transmission && mScene.render.method == RenderMethod::TextureSpace;
     const uint64_t shadowBytes =
-        ShadowTargets::bytesFor(mScene.render.shadowSize, shadowed, mScene.render.transmission);
+        ShadowTargets::bytesFor(mScene.render.shadowSize, shadowed, translucentMaps);
     if (shadowed > 0 && shadowBytes > kMaxShadowTargetBytes)
         throw Error(
             "render.shadow_size: {} shadowed lights at {}² need {:.1f} GiB of shadow{} maps, over "
             "the {} GiB budget; lower render.shadow_size or shadow fewer lights",
             shadowed, mScene.render.shadowSize, double(shadowBytes) / double(1u << 30),
-            mScene.render.transmission ? " and translucent shadow" : "",
-            kMaxShadowTargetBytes >> 30);
+            translucentMaps ? " and translucent shadow" : "", kMaxShadowTargetBytes >> 30);
     const Scene& scene = mScene;
     if (changes.has(Invalidates::Upload)) {
         uploadScene();

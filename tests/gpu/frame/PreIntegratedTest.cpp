@@ -9,6 +9,7 @@
 #include "dermis/base/Error.h"
 #include "dermis/io/image/ImageFile.h"
 #include "dermis/physics/GaussianSum.h"
+#include "dermis/render/PassTimer.h"
 #include "gpu/GpuFixture.h"
 #include "support/RingIntegral.h"
 
@@ -23,12 +24,18 @@ constexpr int kSizePx = 96;
 // A white sphere of radius r mm (units_mm 1) seen along −Z by an orthographic camera that
 // frames it with 10 % margin, lit along +X by one unshadowed directional light of
 // irradiance 1: the equator's pixel at x reads E·D(x/r, r) per channel.
-nlohmann::json sideLitSphere(double radiusMm) {
+// With unitsMm ≠ 1 the same sphere is radiusMm/unitsMm scene units across: the curvature
+// reaches the LUT in mm⁻¹ through units_mm.
+nlohmann::json sideLitSphere(double radiusMm, double unitsMm = 1.0) {
     nlohmann::json doc = test::flatPlaneScene(kSizePx, 32);
+    const double r = radiusMm / unitsMm;  // scene units
+    doc["units_mm"] = unitsMm;
     doc["objects"][0]["mesh"] = "builtin:sphere";
-    doc["objects"][0]["transform"]["scale"] = radiusMm;
-    doc["camera"]["eye"] = {0.0, 0.0, 4.0 * radiusMm};
-    doc["camera"]["ortho_height"] = 2.2 * radiusMm;
+    doc["objects"][0]["transform"]["scale"] = r;
+    doc["objects"][0]["transform"]["translate"] = {300.0 * r, -200.0 * r, 100.0 * r};
+    doc["camera"]["eye"] = {300.0 * r, -200.0 * r, 104.0 * r};
+    doc["camera"]["target"] = {300.0 * r, -200.0 * r, 100.0 * r};
+    doc["camera"]["ortho_height"] = 2.2 * r;
     doc["lights"][0]["to_light"] = {1.0, 0.0, 0.0};
     doc["materials"]["skin"]["albedo"] = {1.0, 1.0, 1.0};
     doc["materials"]["skin"]["profile"] = "gpu-gems-3";
@@ -44,18 +51,19 @@ struct EquatorSample {
 // The row just below the image centre (y = −½ pixel: N·L = x/r whatever y), from
 // |x/r| ≤ limit.
 std::vector<EquatorSample> equator(gl::ShaderLibrary& lib, const nlohmann::json& doc,
-                                   double radiusMm, double limit) {
+                                   double limit) {
     Renderer r(parseScene(doc, {}), lib);
     r.render();
     const ImageF img = r.readRadiance();
-    const double worldPerPixel = 2.2 * radiusMm / kSizePx;
+    const double radius = doc["objects"][0]["transform"]["scale"].get<double>();  // scene units
+    const double worldPerPixel = 2.2 * radius / kSizePx;
     std::vector<EquatorSample> out;
     const int row = kSizePx / 2;
     for (int px = 0; px < kSizePx; ++px) {
         const double x = (px + 0.5 - 0.5 * kSizePx) * worldPerPixel;
-        if (std::abs(x / radiusMm) > limit) continue;
+        if (std::abs(x / radius) > limit) continue;
         const float* p = &img.pixels[(size_t(row) * img.width + px) * 4];
-        out.push_back({x / radiusMm, {p[0], p[1], p[2]}});
+        out.push_back({x / radius, {p[0], p[1], p[2]}});
     }
     return out;
 }
@@ -65,9 +73,11 @@ std::vector<EquatorSample> equator(gl::ShaderLibrary& lib, const nlohmann::json&
 TEST_F(PreIntegrated, SideLitSpheresTerminatorIsTheRingIntegral) {
     const physics::GaussianSum profile = physics::gpuGems3SkinProfile();
     constexpr double kTolerance = 2e-3;
-    for (double radiusMm : {2.0, 5.0, 20.0, 50.0}) {
+    // units_mm 1 and, for two radii, 0.25 and 18 (the head's): the same sphere in mm.
+    for (const auto& [radiusMm, unitsMm] : std::vector<std::pair<double, double>>{
+             {2.0, 1.0}, {5.0, 1.0}, {20.0, 1.0}, {50.0, 1.0}, {2.0, 0.25}, {20.0, 18.0}}) {
         double worst = 0.0, largestSpread = 0.0;
-        for (const EquatorSample& s : equator(library(), sideLitSphere(radiusMm), radiusMm, 0.8)) {
+        for (const EquatorSample& s : equator(library(), sideLitSphere(radiusMm, unitsMm), 0.8)) {
             const glm::dvec3 want =
                 test::ringIntegralBruteForce(profile, s.cosTheta, radiusMm, 20'000);
             for (int c = 0; c < 3; ++c) {
@@ -81,9 +91,9 @@ TEST_F(PreIntegrated, SideLitSpheresTerminatorIsTheRingIntegral) {
             }
         }
         std::printf(
-            "[ measure  ] pre-integrated sphere r = %g mm: terminator within %.4f of the "
-            "ring integral; the ring moves up to %.4f from N·L\n",
-            radiusMm, worst, largestSpread);
+            "[ measure  ] pre-integrated sphere r = %g mm (units_mm %g, away from the origin): "
+            "terminator within %.4f of the ring integral; the ring moves up to %.4f from N·L\n",
+            radiusMm, unitsMm, worst, largestSpread);
         // The test can fail: up to 20 mm the ring integral is further from N·L than
         // many times the tolerance (0.15 at 2 mm, 0.014 at 20 mm).
         if (radiusMm <= 20.0) {
@@ -93,7 +103,7 @@ TEST_F(PreIntegrated, SideLitSpheresTerminatorIsTheRingIntegral) {
 }
 
 TEST_F(PreIntegrated, A500MmSphereIsNDotL) {
-    for (const EquatorSample& s : equator(library(), sideLitSphere(500.0), 500.0, 0.9))
+    for (const EquatorSample& s : equator(library(), sideLitSphere(500.0), 0.9))
         for (int c = 0; c < 3; ++c)
             EXPECT_NEAR(s.radiance[c], std::max(s.cosTheta, 0.0), 0.01)
                 << "N·L " << s.cosTheta << ", channel " << c;
@@ -149,13 +159,22 @@ TEST_F(PreIntegrated, CameraMovesAreViewOnlyMethodSwitchesAreNot) {
     texture["render"]["method"] = "texture-space";
     EXPECT_TRUE(Renderer::isViewOnlyChange(parseScene(doc, {}), parseScene(moved, {})));
     EXPECT_FALSE(Renderer::isViewOnlyChange(parseScene(doc, {}), parseScene(texture, {})));
-    // No UV-space targets and no UV passes: after a camera move only composite and output.
-    Renderer r(parseScene(doc, {}), library());
-    r.render();
+    // No UV-space targets and no UV passes: the first frame runs shadow (there is a
+    // shadowed light), composite and output; after a camera move only composite and output.
+    auto shadowed = doc;
+    shadowed["lights"][0]["shadow"] = true;
+    auto shadowedMoved = shadowed;
+    shadowedMoved["camera"]["eye"] = {1.0, 2.0, 40.0};
+    Renderer r(parseScene(shadowed, {}), library());
+    PassTimer timer;
+    r.render(&timer);
+    EXPECT_EQ(timer.ran(),
+              (std::vector<PassId>{PassId::Shadow, PassId::Composite, PassId::Output}));
     EXPECT_EQ(r.uvTargets(0), nullptr);
     EXPECT_EQ(r.uvTargetBytes(), 0u);
-    r.setScene(parseScene(moved, {}));
-    EXPECT_FALSE(r.uvPassesPending());
+    r.setScene(parseScene(shadowedMoved, {}));
+    r.render(&timer);
+    EXPECT_EQ(timer.ran(), (std::vector<PassId>{PassId::Composite, PassId::Output}));
 }
 
 namespace {

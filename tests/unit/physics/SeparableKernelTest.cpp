@@ -1,10 +1,11 @@
 // The separable SSS kernel against the profile it stands for: every channel sums to 1, it
 // is symmetric with its centre at 0, its variance is the profile's 1-D variance, and a step
-// convolved with it follows the profile's step response Σ w_i Φ(x/σ_i) at the three preset
-// sizes, exactly at the taps' midpoints.
+// convolved with it follows the profile's step response (the marginal integrated here by
+// the midpoint rule) at the three preset sizes, at the taps' midpoints.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 
 #include "dermis/physics/SeparableKernel.h"
 #include "support/TestSupport.h"
@@ -21,6 +22,24 @@ glm::dvec3 stepThroughKernel(const SeparableKernel& k, double x) {
     for (size_t i = 0; i < k.offsetsMm.size(); ++i)
         sum += k.weightsRgb[i] * (k.offsetsMm[i] < x ? 1.0 : k.offsetsMm[i] == x ? 0.5 : 0.0);
     return sum;
+}
+
+// The share of the profile's 1-D marginal below x by the midpoint rule over the density
+// Σ w_i exp(−u²/2v_i)/√(2πv_i) (per channel, normalised to white), independent of the
+// kernel's own CDF.
+glm::dvec3 marginalBelow(const GaussianSum& p, double x) {
+    glm::dvec3 below(0.0), sum(0.0);
+    for (const auto& t : p.terms) sum += t.weightsRgb;
+    const double lo = -12.0 * std::sqrt(p.terms.back().varianceMm2);
+    const int n = 200'000;
+    const double h = (x - lo) / n;
+    for (int k = 0; k < n; ++k) {
+        const double u = lo + (k + 0.5) * h;
+        for (const auto& t : p.terms)
+            below += t.weightsRgb * (std::exp(-u * u / (2.0 * t.varianceMm2)) /
+                                     std::sqrt(2.0 * std::numbers::pi * t.varianceMm2) * h);
+    }
+    return below / sum;
 }
 
 }  // namespace
@@ -53,11 +72,11 @@ TEST(SeparableKernel, StepResponseIsTheProfilesAtEveryMidpointAndCloseBetween) {
     const GaussianSum p = gpuGems3SkinProfile();
     for (int taps : kSeparableKernelPresets) {
         const SeparableKernel k = buildSeparableKernel(p, taps);
-        // Exact at the midpoints between taps.
+        // At the midpoints between taps, against the marginal integrated here.
         for (size_t i = 0; i + 1 < k.offsetsMm.size(); ++i) {
             const double m = 0.5 * (k.offsetsMm[i] + k.offsetsMm[i + 1]);
-            const glm::dvec3 got = stepThroughKernel(k, m), want = profileStepResponse(p, m);
-            for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], want[c], 1e-12) << taps << " " << i;
+            const glm::dvec3 got = stepThroughKernel(k, m), want = marginalBelow(p, m);
+            for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], want[c], 1e-6) << taps << " " << i;
         }
         // Between them the staircase is off by at most one tap's weight; over the range, the
         // worst case per preset.

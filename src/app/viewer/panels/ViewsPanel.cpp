@@ -41,7 +41,8 @@ void drawViewsPanel(ViewerState& state) {
     const Scene& scene = state.renderer->scene();
     const bool shadowed = std::any_of(scene.lights.begin(), scene.lights.end(),
                                       [](const LightDesc& l) { return l.shadow; });
-    if (scene.render.transmission && shadowed) {
+    const bool textureSpace = scene.render.method == RenderMethod::TextureSpace;
+    if (scene.render.transmission && shadowed && textureSpace) {
         ImGui::TextUnformatted("thin parts:");
         ImGui::SameLine();
         button("transmission");
@@ -57,6 +58,8 @@ void drawViewsPanel(ViewerState& state) {
         button("stretch");
         for (int k = 1; k < uv->plan.levelCount(); ++k) button(fmt::format("blur:{}", k));
         ImGui::NewLine();
+    } else if (!textureSpace) {
+        ImGui::TextDisabled("UV-space and thin-part views: texture-space only (render.method)");
     } else {
         ImGui::TextDisabled("UV-space views: the first object's profile is none");
     }

@@ -1,7 +1,7 @@
 #include "dermis/render/resources/PreIntegratedTables.h"
 
 #include <cmath>
-#include <map>
+#include <list>
 #include <mutex>
 #include <numbers>
 #include <utility>
@@ -25,19 +25,32 @@ ProfileKey keyOf(const physics::GaussianSum& p) {
     return k;
 }
 
-const CpuTables& cpuTables(const physics::GaussianSum& profile) {
+// The last few profiles' tables (a renderer switching methods, tests, the gallery), most
+// recent first. Bounded: dragging a profile term in the viewer makes a new profile per
+// frame, and each pair of tables is ~120 KB.
+constexpr size_t kCachedProfiles = 8;
+
+CpuTables cpuTables(const physics::GaussianSum& profile) {
     static std::mutex mutex;
-    static std::map<ProfileKey, CpuTables> cache;
-    const std::lock_guard lock(mutex);
+    static std::list<std::pair<ProfileKey, CpuTables>> cache;
     const ProfileKey key = keyOf(profile);
-    auto it = cache.find(key);
-    if (it != cache.end()) return it->second;
+    {
+        const std::lock_guard lock(mutex);
+        for (auto it = cache.begin(); it != cache.end(); ++it)
+            if (it->first == key) {
+                cache.splice(cache.begin(), cache, it);
+                return cache.front().second;
+            }
+    }
     using T = PreIntegratedTables;
     CpuTables t{physics::bakePreIntegratedLut(profile, T::kCosTexels, T::kCurvatureTexels,
                                               T::kMaxCurvaturePerMm),
                 physics::bakePenumbraLut(profile, T::kShadowTexels, T::kWidthTexels,
                                          std::max(physics::widestSigmaMm(profile), 1e-6))};
-    return cache.emplace(key, std::move(t)).first->second;
+    const std::lock_guard lock(mutex);
+    cache.emplace_front(key, t);
+    if (cache.size() > kCachedProfiles) cache.pop_back();
+    return t;
 }
 
 gl::Texture lutTexture(const std::vector<float>& rgb, int width, int height,
@@ -56,7 +69,7 @@ gl::Texture lutTexture(const std::vector<float>& rgb, int width, int height,
 
 PreIntegratedTables PreIntegratedTables::bake(const physics::GaussianSum& profile,
                                               const std::string& label) {
-    const CpuTables& cpu = cpuTables(profile);
+    const CpuTables cpu = cpuTables(profile);
     PreIntegratedTables t;
     t.ring = lutTexture(cpu.ring.rgb, kCosTexels, kCurvatureTexels, label + " ring lut");
     t.penumbra = lutTexture(cpu.penumbra.rgb, kShadowTexels, kWidthTexels, label + " penumbra lut");

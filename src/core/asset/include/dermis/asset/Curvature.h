@@ -12,11 +12,12 @@
 namespace dermis {
 
 // |H|, the magnitude of the mean curvature (k1 + k2)/2, at each vertex, in 1/(world unit)
-// after `model`: for each edge ab, the normal curvature along it,
-// κ_ab = (n_a − n_b)·(p_a − p_b) / |p_a − p_b|² (exact, 1/r, on a sphere of radius r), averaged
-// over the edges at the vertex with cotangent weights (each edge's share of the vertex's
-// dual area: the mean over directions of the normal curvature, which is H), then smoothed by
-// `smoothingPasses` rounds of averaging with the edge neighbours. Vertices at one position (UV
+// after `model` (pass its linear part: translation changes nothing, and far from the origin
+// float world positions lose the precision the seam weld needs): for each edge ab, the normal
+// curvature along it, κ_ab = (n_a − n_b)·(p_a − p_b) / |p_a − p_b|² (exact, 1/r, on a sphere of
+// radius r), averaged over the edges at the vertex with cotangent weights (each edge's share of the
+// vertex's dual area: the mean over directions of the normal curvature, which is H), then smoothed
+// by `smoothingPasses` rounds of averaging with the edge neighbours. Vertices at one position (UV
 // seams, welded by weldPositions) share one value, so a seam shows no step. Signed first, then |·|:
 // on a scanned surface the pores' and the scanner's small ripples cancel in the signed mean rather
 // than add up. A concave ring scatters like a convex one of the same radius (the ring integral is

@@ -22,9 +22,9 @@ struct PreIntegratedTables {
     gl::Texture penumbra;  // RGBA16F kShadowTexels × kWidthTexels: the scattered shadow edge
     float penumbraScaleMm = 1.0f;  // the width axis' scale: the profile's widest σ
 
-    // Bakes both LUTs (the CPU tables are kept per process by profile: a renderer that
-    // switches back and forth, or many renderers, bake each profile once). `profile` has at
-    // least one term.
+    // Bakes both LUTs (~80 ms; the last 8 profiles' CPU tables are kept per process, so a
+    // renderer that switches back and forth, or many renderers, bake each profile once).
+    // `profile` has at least one term.
     static PreIntegratedTables bake(const physics::GaussianSum& profile, const std::string& label);
 };
 
