@@ -23,7 +23,7 @@ void CompositePass::prepare(RenderMethod method) {
                                                 .defines = {"DERMIS_PRE_INTEGRATED"}});
 }
 
-void CompositePass::setPreIntegrated(const ObjectInputs& o, const RenderDesc&) {
+void CompositePass::setPreIntegrated(const ObjectInputs& o, double unitsMm) {
     const PreIntegratedTables* t = o.preIntegrated;
     const gl::Program& p = mPreIntegrated;
     if (!t) return;
@@ -35,11 +35,11 @@ void CompositePass::setPreIntegrated(const ObjectInputs& o, const RenderDesc&) {
     p.set("uPenumbraScaleMm", t->penumbraScaleMm);
     // UV units per mm on this object (GpuObject::uvTexelsPerUnit is per scene unit, for a
     // 1-texel texture).
-    const double uvPerMm = o.object->uvTexelsPerUnit / mUnitsMm;
+    const double uvPerMm = o.object->uvTexelsPerUnit / unitsMm;
     // Each term's mip of the normal map: the level whose texels span its 2σ (a level-k
     // texel averages 2^k texels, and with the bilinear footprint that is a width of
     // ~2^(k−1)), and its weight per channel, normalised to white.
-    const physics::GaussianSum profile = o.material->profile.gaussians();
+    const physics::GaussianSum& profile = t->profile;
     constexpr int kMax = kMaxProfileGaussians;
     float lods[kMax] = {};
     glm::vec3 weights[kMax] = {};
@@ -116,7 +116,6 @@ void CompositePass::run(const std::vector<ObjectInputs>& objects, const CameraMa
     const bool preIntegrated = render.method == RenderMethod::PreIntegrated;
     DERMIS_ASSERT(!preIntegrated || mPreIntegrated.id() != 0);  // prepare() built it
     const gl::Program& p = preIntegrated ? mPreIntegrated : mComposite;
-    mUnitsMm = lighting.scene->unitsMm;
     p.use();
     p.set("uViewProj", camera.proj * camera.view);
     p.set("uEyeWorld", camera.eyeWorld);
@@ -136,7 +135,7 @@ void CompositePass::run(const std::vector<ObjectInputs>& objects, const CameraMa
         p.set("uRimPower", o.material->rim.power);
         p.set("uDiffusion", o.uv || o.preIntegrated ? 1 : 0);
         setTransmission(p, o, static_cast<int>(i + 1), lighting);
-        if (preIntegrated) setPreIntegrated(o, render);
+        if (preIntegrated) setPreIntegrated(o, lighting.scene->unitsMm);
         if (o.uv) {
             glBindTextureUnit(DERMIS_UNIT_DIFFUSION, o.uv->levels.diffusion.id());
             glBindTextureUnit(DERMIS_UNIT_NEAREST_COVERED, o.uv->layout.nearestCovered.id());

@@ -74,6 +74,7 @@ PreIntegratedTables PreIntegratedTables::bake(const physics::GaussianSum& profil
     t.ring = lutTexture(cpu.ring.rgb, kCosTexels, kCurvatureTexels, label + " ring lut");
     t.penumbra = lutTexture(cpu.penumbra.rgb, kShadowTexels, kWidthTexels, label + " penumbra lut");
     t.penumbraScaleMm = float(cpu.penumbra.scaleMm);
+    t.profile = profile;
     return t;
 }
 

@@ -128,3 +128,14 @@ const Schema<RenderDesc>& renderSchema() {
 }
 
 }  // namespace dermis::scene_detail
+
+namespace dermis {
+
+const char* renderMethodName(RenderMethod m) {
+    for (const auto& [name, value] : scene_detail::kMethods)
+        if (value == m) return name.c_str();
+    DERMIS_ASSERT(false && "render method missing from the key table");
+    return "";
+}
+
+}  // namespace dermis

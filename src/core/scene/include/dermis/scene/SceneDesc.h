@@ -182,10 +182,9 @@ enum class SeamMode { Mask, Dilate, ClearColor, None };
 // (d'Eon & Luebke 2007, the UV-space passes), or pre-integrated skin (Penner & Borshukov
 // 2011: a LUT over N·L and curvature, no UV-space passes).
 enum class RenderMethod { TextureSpace, PreIntegrated };
-// The render.method key's value for `m` ("texture-space", "pre-integrated").
-constexpr const char* renderMethodName(RenderMethod m) {
-    return m == RenderMethod::PreIntegrated ? "pre-integrated" : "texture-space";
-}
+// The render.method key's value for `m` ("texture-space", "pre-integrated"), from the key
+// table (core/scene/keys/RenderKeys.cpp), the one list of the names.
+const char* renderMethodName(RenderMethod m);
 enum class Tonemap { None, Reinhard, Aces };
 
 struct RenderDesc {

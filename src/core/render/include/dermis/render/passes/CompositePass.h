@@ -54,12 +54,11 @@ public:
 private:
     void setTransmission(const gl::Program& program, const ObjectInputs& o, int objectId,
                          const FrameLighting& lighting);
-    void setPreIntegrated(const ObjectInputs& o, const RenderDesc& render);
+    void setPreIntegrated(const ObjectInputs& o, double unitsMm);
     const gl::ShaderLibrary& mLibrary;
     gl::Sampler mIsotropic;  // the per-term normal map reads (pre-integrated)
     gl::Program mComposite;
     gl::Program mPreIntegrated;  // built by prepare(PreIntegrated)
-    double mUnitsMm = 1.0;       // the frame's units_mm (run)
 };
 
 }  // namespace dermis

@@ -21,6 +21,7 @@ struct PreIntegratedTables {
     gl::Texture ring;      // RGBA16F kCosTexels × kCurvatureTexels: D(θ, r) per channel
     gl::Texture penumbra;  // RGBA16F kShadowTexels × kWidthTexels: the scattered shadow edge
     float penumbraScaleMm = 1.0f;  // the width axis' scale: the profile's widest σ
+    physics::GaussianSum profile;  // what they were baked from (the per-term normal blur reads it)
 
     // Bakes both LUTs (~80 ms; the last 8 profiles' CPU tables are kept per process, so a
     // renderer that switches back and forth, or many renderers, bake each profile once).
